@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(posable VERSION 0.1.0 LANGUAGES CXX C)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(POSABLE_WERROR "Treat warnings as errors (CI turns this on)" OFF)
+option(POSABLE_TESTS "Build tests and benchmarks" ON)
+option(POSABLE_DESKTOP "Build the GL renderer, AR replay and desktop simulator" ON)
+
+# Warnings for the project's own targets only; system headers stay quiet.
+add_library(posable_warnings INTERFACE)
+target_compile_options(posable_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
+  $<$<BOOL:${POSABLE_WERROR}>:-Werror>)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+if(POSABLE_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(benchmark QUIET)
+  include(GoogleTest)
+endif()
+
+add_subdirectory(rigging)
+add_subdirectory(engine)
+add_subdirectory(ar)
+add_subdirectory(app)
+add_subdirectory(platform)
+if(POSABLE_TESTS)
+  add_subdirectory(tests)
+endif()

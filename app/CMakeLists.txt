@@ -1,0 +1,1 @@
+# app/: posing math, the editing session, the posable-rig CLI and the simulator's entry point.

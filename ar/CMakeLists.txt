@@ -1,0 +1,1 @@
+# posable::ar: camera pose sources (filled in with the AR work).

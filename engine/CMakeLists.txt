@@ -1,0 +1,4 @@
+add_subdirectory(scene)
+if(POSABLE_DESKTOP)
+  add_subdirectory(render)
+endif()

@@ -1,0 +1,107 @@
+#pragma once
+// A static or rigged model as plain data: what import produces, what rigging adds a skin to, what
+// the renderer draws and what export writes. Positions are in the model's own coordinates with
+// every glTF node transform already applied, so one model has one coordinate frame.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/type_precision.hpp>
+
+namespace posable::scene {
+
+/// An image used by a texture. `encoded` keeps the file bytes (PNG or JPEG) so export writes them
+/// unchanged; `rgba` is the decoded RGBA8 image, row 0 at the top.
+struct Image {
+  std::string name;
+  std::string mime_type;  // "image/png" or "image/jpeg"
+  std::vector<std::uint8_t> encoded;
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;
+};
+
+/// glTF sampler values (GL enums); -1 where the file left them unset.
+struct Sampler {
+  int mag_filter = -1;
+  int min_filter = -1;
+  int wrap_s = 10497;  // GL_REPEAT
+  int wrap_t = 10497;
+};
+
+struct Texture {
+  int image = -1;
+  int sampler = -1;
+};
+
+struct TextureRef {
+  int texture = -1;  // index into Model::textures, -1 when absent
+  int uv_set = 0;
+  float scale = 1.0f;  // normal scale or occlusion strength where it applies
+};
+
+enum class AlphaMode { Opaque, Mask, Blend };
+
+/// A glTF metallic-roughness material; other formats fill what they have.
+struct Material {
+  std::string name;
+  glm::vec4 base_color{1.0f};
+  TextureRef base_color_texture;
+  float metallic = 1.0f;
+  float roughness = 1.0f;
+  TextureRef metallic_roughness_texture;
+  TextureRef normal_texture;
+  TextureRef occlusion_texture;
+  TextureRef emissive_texture;
+  glm::vec3 emissive{0.0f};
+  AlphaMode alpha_mode = AlphaMode::Opaque;
+  float alpha_cutoff = 0.5f;
+  bool double_sided = false;
+};
+
+/// One triangle list with one material. Attribute arrays are either empty or as long as
+/// `positions`. `joints`/`weights` are the skin: 4 influences per vertex, indices into
+/// Model::skeleton.joints, weights summing to 1.
+struct Mesh {
+  std::string name;
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;
+  std::vector<glm::vec2> uvs;
+  std::vector<glm::vec4> colors;
+  std::vector<std::uint32_t> indices;  // 3 per triangle
+  int material = -1;
+  std::vector<glm::u16vec4> joints;
+  std::vector<glm::vec4> weights;
+};
+
+/// A joint of the rig. Rest frames are translations only: joint i rests at `rest_position` (model
+/// coordinates) with no rotation, so its inverse bind matrix is a translation by -rest_position.
+struct Joint {
+  std::string name;
+  int parent = -1;  // -1 for a root; parents come before their children
+  glm::vec3 rest_position{0.0f};
+  float radius = 0.0f;  // the sphere-mesh sphere, in model units, for drawing handles
+};
+
+struct Skeleton {
+  std::vector<Joint> joints;
+  [[nodiscard]] bool empty() const { return joints.empty(); }
+};
+
+struct Model {
+  std::string name;
+  std::string source_path;
+  std::vector<Mesh> meshes;
+  std::vector<Material> materials;
+  std::vector<Texture> textures;
+  std::vector<Sampler> samplers;
+  std::vector<Image> images;
+  Skeleton skeleton;  // empty until rigged; every mesh then has joints and weights
+
+  [[nodiscard]] std::size_t vertex_count() const;
+  [[nodiscard]] std::size_t triangle_count() const;
+};
+
+}  // namespace posable::scene

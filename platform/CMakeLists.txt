@@ -1,0 +1,1 @@
+# platform/: window, GL context and input per OS (filled in with the simulator work).

@@ -1,0 +1,47 @@
+#pragma once
+// What each rigging phase did and how long it took, for reports and status lines.
+
+#include <string>
+#include <vector>
+
+namespace posable::rigging {
+
+struct PreparationReport {
+  int input_vertices = 0;
+  int input_triangles = 0;
+  int welded_vertices = 0;
+  int triangles = 0;                 // after cleaning
+  int degenerate_triangles = 0;      // dropped: repeated index or zero area
+  int duplicate_triangles = 0;       // dropped: same three vertices as another
+  int unreferenced_vertices = 0;     // in no triangle; skinned like their nearest welded vertex
+  int non_manifold_edges = 0;        // edges with more than two triangles (kept)
+  int boundary_edges = 0;            // open edges (kept)
+  int parts = 0;                     // connected parts of the welded mesh
+  int bridges = 0;                   // candidate pairs joining different parts
+  int groups = 0;                    // parts still apart after bridging: the fewest handles
+  double scale = 1.0;                // model units per normalized unit
+  double preprocess_seconds = 0.0;   // preparation plus the collapse history
+};
+
+struct WeightStats {
+  double max_sum_error = 0.0;        // max |sum of weights - 1| before truncation
+  double min_weight = 0.0;           // most negative solver value before clamping
+  double max_dropped = 0.0;          // largest weight mass lost by keeping 4 per vertex
+  double mean_dropped = 0.0;
+  int vertices_with_more_than_4 = 0;
+  int unseen_vertices = 0;           // saw no bone from inside; took their nearest one
+  int unseen_parts = 0;
+};
+
+struct RigReport {
+  int requested_handles = 0;
+  int handles = 0;
+  int roots = 0;
+  double rig_seconds = 0.0;          // spheres from the history and the skeleton
+  double skin_seconds = 0.0;         // bone-heat weights
+  double post_seconds = 0.0;         // top-4 skin on the input vertices
+  WeightStats weights;
+  std::vector<std::string> notes;    // things a person should know (clamped counts, fallbacks)
+};
+
+}  // namespace posable::rigging

@@ -1,0 +1,83 @@
+#pragma once
+// The whole rigging pipeline for one model: preparation and the sphere-mesh collapse history are
+// built once (Rigger::create), then a rig at any handle count comes out of Rigger::rig quickly
+// enough to follow a slider. Inputs and outputs are in the model's own coordinates.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <rigging/progress.h>
+#include <rigging/report.h>
+
+namespace posable::rigging {
+
+/// Plain triangle soup or indexed mesh: 3 floats per vertex, 3 indices per triangle. Vertices
+/// of several meshes may be concatenated; seams and duplicates are welded.
+struct RigInput {
+  std::span<const float> positions;
+  std::span<const std::uint32_t> triangles;
+};
+
+/// A rig: a forest of joints (parents before children) and a 4-influence skin on every input
+/// vertex, in the input's coordinates.
+struct Rig {
+  std::vector<int> parent;                  // -1 for roots
+  std::vector<Eigen::Vector3d> position;    // joint rest positions (sphere centres)
+  std::vector<double> radius;               // sphere radii
+  std::vector<std::array<std::uint16_t, 4>> joints;  // per input vertex
+  std::vector<std::array<float, 4>> weights;         // per input vertex, sum 1, largest first
+  RigReport report;
+};
+
+struct RigResult {
+  Rig rig;
+  std::string error;  // empty on success
+  bool cancelled = false;
+  [[nodiscard]] bool ok() const { return error.empty() && !cancelled; }
+};
+
+class Rigger;
+
+struct RiggerResult {
+  std::unique_ptr<Rigger> rigger;  // null on failure
+  std::string error;
+  bool cancelled = false;
+  [[nodiscard]] bool ok() const { return rigger != nullptr; }
+};
+
+/// Per-model rigging state. Create on a worker thread; afterwards rig() may be called from one
+/// thread at a time (it reuses internal buffers).
+class Rigger {
+ public:
+  /// Prepares the mesh (normalize, weld, clean, find parts) and records the full collapse
+  /// history. Fails with a message on empty, degenerate or non-finite input.
+  static RiggerResult create(const RigInput& input, const Progress& progress = {});
+
+  ~Rigger();
+  Rigger(const Rigger&) = delete;
+  Rigger& operator=(const Rigger&) = delete;
+
+  /// Fewest handles possible (one per group of parts that cannot be joined).
+  [[nodiscard]] int min_handles() const;
+  /// Most handles possible (the number of welded vertices).
+  [[nodiscard]] int max_handles() const;
+  /// What preparation and the collapse history found, with their times.
+  [[nodiscard]] const PreparationReport& preparation() const;
+
+  /// Rigs at `handles` joints (clamped to [min_handles, max_handles], the report says so).
+  RigResult rig(int handles, const Progress& progress = {}) const;
+
+  struct State;
+
+ private:
+  explicit Rigger(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace posable::rigging

@@ -1,0 +1,23 @@
+# One test executable per module, mirroring the source tree; benchmarks under bench/.
+set(POSABLE_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(POSABLE_ASSETS ${PROJECT_SOURCE_DIR}/assets)
+
+# posable_add_test(NAME module SOURCES ... LIBS ...): one GoogleTest executable, run through CTest.
+function(posable_add_test name)
+  cmake_parse_arguments(arg "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LIBS} posable_warnings GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    POSABLE_TEST_DATA="${POSABLE_TEST_DATA}" POSABLE_ASSETS="${POSABLE_ASSETS}"
+    POSABLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+foreach(module rigging scene render ar posing editor app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
