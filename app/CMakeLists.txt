@@ -1,1 +1,2 @@
 # app/: posing math, the editing session, the posable-rig CLI and the simulator's entry point.
+add_subdirectory(posing)

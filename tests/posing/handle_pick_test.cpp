@@ -1,0 +1,108 @@
+#include <gtest/gtest.h>
+#include <posing/handle_pick.h>
+
+#include "posing_fixtures.h"
+
+namespace posable::posing {
+namespace {
+
+using testing::camera_at;
+using testing::Fit;
+
+std::vector<glm::mat4> rest_globals(const scene::Skeleton& s) {
+  return scene::global_transforms(s, scene::rest_pose(s));
+}
+
+// One joint, drawn 5 px wide at 1 m: its 9 mm target (27 px radius at 6 px/mm) is what a finger
+// must hit.
+TEST(HandlePick, SmallHandleGetsANineMillimetreTarget) {
+  scene::Skeleton s;
+  s.joints.push_back({"a", -1, {0.0f, 0.0f, 0.0f}, 0.005f});
+  const scene::Camera camera = camera_at({0.0f, 0.0f, 1.0f});
+  const auto globals = rest_globals(s);
+  const glm::vec2 centre(319.5f, 239.5f);
+  EXPECT_NEAR(projected_radius(camera, 0.005f, 1.0f), 2.5f, 1e-5f);
+
+  const Pick inside =
+      pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(26.5f, 0));
+  ASSERT_TRUE(inside.hit());
+  EXPECT_EQ(inside.joint, 0);
+  EXPECT_NEAR(inside.screen_distance, 26.5f, 1e-3f);
+  EXPECT_NEAR(inside.depth, 1.0f, 1e-6f);
+  EXPECT_FALSE(
+      pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(0, 27.5f)).hit());
+
+  // A denser screen makes the same 9 mm more pixels.
+  scene::Camera dense = camera;
+  dense.pixels_per_mm = 12.0f;
+  EXPECT_TRUE(pick_handle(s, globals, glm::mat4(1.0f), dense, centre + glm::vec2(0, 53.5f)).hit());
+  EXPECT_FALSE(pick_handle(s, globals, glm::mat4(1.0f), dense, centre + glm::vec2(0, 54.5f)).hit());
+}
+
+TEST(HandlePick, LargeHandleIsHitWhereverItIsDrawn) {
+  scene::Skeleton s;
+  s.joints.push_back({"a", -1, {0.0f, 0.0f, 0.0f}, 0.1f});  // 50 px radius at 1 m
+  const scene::Camera camera = camera_at({0.0f, 0.0f, 1.0f});
+  const auto globals = rest_globals(s);
+  const glm::vec2 centre(319.5f, 239.5f);
+  EXPECT_TRUE(pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(49.5f, 0)).hit());
+  EXPECT_FALSE(
+      pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(50.5f, 0)).hit());
+  // The model's scale scales the drawn sphere.
+  const glm::mat4 half = glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
+  EXPECT_TRUE(pick_handle(s, globals, half, camera, centre + glm::vec2(26.5f, 0)).hit());
+  EXPECT_FALSE(pick_handle(s, globals, half, camera, centre + glm::vec2(27.5f, 0)).hit());
+}
+
+TEST(HandlePick, OverlapsResolveByScreenDistanceThenDepth) {
+  scene::Skeleton s;
+  s.joints.push_back({"front", -1, {0.0f, 0.0f, 0.0f}, 0.005f});
+  s.joints.push_back({"behind", -1, {0.0f, 0.0f, -0.5f}, 0.005f});  // same pixel, further
+  s.joints.push_back({"beside", -1, {0.03f, 0.0f, 0.0f}, 0.005f});  // 15 px to the right
+  const scene::Camera camera = camera_at({0.0f, 0.0f, 1.0f});
+  const auto globals = rest_globals(s);
+  const glm::vec2 centre(319.5f, 239.5f);
+
+  // On the shared pixel of front and behind: the nearer one.
+  EXPECT_EQ(pick_handle(s, globals, glm::mat4(1.0f), camera, centre).joint, 0);
+  // Closer on screen to "beside" than to the other two: beside, though all three are in reach.
+  EXPECT_EQ(pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(9.0f, 0)).joint, 2);
+  // Closer on screen to the pair: the nearer of the pair.
+  EXPECT_EQ(pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(6.0f, 0)).joint, 0);
+  // Without the front one, the one behind is found along the same ray.
+  scene::Skeleton two = s;
+  two.joints.erase(two.joints.begin());
+  EXPECT_EQ(pick_handle(two, rest_globals(two), glm::mat4(1.0f), camera, centre).joint, 0);
+}
+
+TEST(HandlePick, IgnoresHandlesBehindTheCameraAndMismatchedInput) {
+  scene::Skeleton s;
+  s.joints.push_back({"behind", -1, {0.0f, 0.0f, 2.0f}, 0.005f});
+  const scene::Camera camera = camera_at({0.0f, 0.0f, 1.0f});
+  EXPECT_FALSE(pick_handle(s, rest_globals(s), glm::mat4(1.0f), camera, {319.5f, 239.5f}).hit());
+  EXPECT_FALSE(pick_handle(s, {}, glm::mat4(1.0f), camera, {319.5f, 239.5f}).hit());
+  scene::Camera no_view = camera;
+  no_view.view.size = {0, 0};
+  s.joints[0].rest_position.z = 0.0f;
+  EXPECT_FALSE(pick_handle(s, rest_globals(s), glm::mat4(1.0f), no_view, {319.5f, 239.5f}).hit());
+}
+
+// Aspect fill scales the image up, and a portrait view turns it: the target stays 9 mm in view
+// pixels, and the drawn radius follows the fill scale.
+TEST(HandlePick, RotatedAndCroppedViews) {
+  scene::Skeleton s;
+  s.joints.push_back({"a", -1, {0.05f, 0.02f, 0.0f}, 0.005f});
+  for (const Fit fit : {Fit::Crop, Fit::Portrait}) {
+    const scene::Camera camera = camera_at({0.0f, 0.0f, 1.0f}, fit);
+    const auto globals = rest_globals(s);
+    const glm::vec2 at(scene::project_to_view(camera, s.joints[0].rest_position));
+    EXPECT_TRUE(pick_handle(s, globals, glm::mat4(1.0f), camera, at + glm::vec2(0, 26.5f)).hit());
+    EXPECT_FALSE(pick_handle(s, globals, glm::mat4(1.0f), camera, at + glm::vec2(27.5f, 0)).hit());
+  }
+  // Crop fills 800x400 from 640x480: scale 1.25. Portrait fills 390x844 from 480x640: 1.31875.
+  EXPECT_NEAR(projected_radius(camera_at({}, Fit::Crop), 0.1f, 1.0f), 62.5f, 1e-3f);
+  EXPECT_NEAR(projected_radius(camera_at({}, Fit::Portrait), 0.1f, 1.0f), 65.9375f, 1e-3f);
+}
+
+}  // namespace
+}  // namespace posable::posing
