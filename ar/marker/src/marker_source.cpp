@@ -1,0 +1,381 @@
+#include <ar/marker_source.h>
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include <opencv2/aruco.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include <ar/conventions.h>
+#include <ar/pose_track.h>
+
+#include "image_convert.h"
+
+namespace posable::ar {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kNormalMaxError = 2.5;       // px RMS for Normal tracking
+constexpr double kMaxSpeed = 4.0;             // m/s beyond which motion counts as excessive
+constexpr double kMaxAngularSpeed = 4.0 * kPi;  // rad/s
+constexpr double kRelocalizeSeconds = 1.0;
+
+double smoothing_alpha(double cutoff_hz, double dt) {
+  const double tau = 1.0 / (2.0 * kPi * cutoff_hz);
+  return 1.0 / (1.0 + tau / dt);
+}
+
+// An adaptive low-pass on a rigid pose (the 1-euro filter of Casiez et al. on translation and on
+// rotation): the cutoff rises with speed, so jitter at rest is removed and motion is followed.
+class PoseSmoother {
+ public:
+  void reset() { have_ = false; }
+
+  glm::dmat4 filter(const glm::dmat4& raw, double dt) {
+    const glm::dvec3 p = translation_of(raw);
+    glm::dquat q = rotation_of(raw);
+    if (!have_ || dt <= 0.0) {
+      p_ = p;
+      q_ = q;
+      speed_ = 0.0;
+      angular_speed_ = 0.0;
+      have_ = true;
+      return raw;
+    }
+    if (glm::dot(q, q_) < 0.0) q = -q;
+    const double a_d = smoothing_alpha(kDerivativeCutoff, dt);
+    speed_ += a_d * (glm::length(p - p_) / dt - speed_);
+    const double angle = 2.0 * std::acos(std::min(1.0, std::abs(glm::dot(q, q_))));
+    angular_speed_ += a_d * (angle / dt - angular_speed_);
+
+    const double a_p = smoothing_alpha(kMinCutoff + kBetaTranslation * speed_, dt);
+    const double a_q = smoothing_alpha(kMinCutoff + kBetaRotation * angular_speed_, dt);
+    p_ = glm::mix(p_, p, a_p);
+    q_ = glm::normalize(glm::slerp(q_, q, a_q));
+    return pose_from(p_, q_);
+  }
+
+ private:
+  static constexpr double kMinCutoff = 3.0;         // Hz at rest
+  static constexpr double kDerivativeCutoff = 3.0;  // Hz for the speed estimate
+  static constexpr double kBetaTranslation = 80.0;  // Hz per m/s
+  static constexpr double kBetaRotation = 40.0;     // Hz per rad/s
+  bool have_ = false;
+  glm::dvec3 p_{0.0};
+  glm::dquat q_{1, 0, 0, 0};
+  double speed_ = 0.0;
+  double angular_speed_ = 0.0;
+};
+
+double rotation_angle(const glm::dmat4& a, const glm::dmat4& b) {
+  const double d = std::abs(glm::dot(rotation_of(a), rotation_of(b)));
+  return 2.0 * std::acos(std::min(1.0, d));
+}
+
+}  // namespace
+
+struct MarkerSource::Impl {
+  MarkerOptions options;
+  std::string name;
+  bool live = false;
+  cv::VideoCapture capture;
+  double fps = 30.0;
+  Clock::time_point opened = Clock::now();
+
+  cv::Ptr<cv::aruco::Dictionary> dictionary;
+  cv::Ptr<cv::aruco::Board> board;
+  cv::Ptr<cv::aruco::DetectorParameters> parameters;
+  cv::Matx33d camera;
+  cv::Mat distortion;
+  cv::Mat map1, map2;
+  glm::dmat4 board_to_world{1.0};
+
+  std::int64_t index = 0;
+  cv::Mat bgr, gray, undistorted;
+
+  // Pose state.
+  bool ever_tracked = false;
+  double last_seen = 0.0;
+  glm::dmat4 last_raw{1.0};
+  cv::Vec3d last_rvec, last_tvec;
+  bool have_guess = false;
+  glm::dmat4 last_output{1.0};
+  double last_time = 0.0;
+  PoseSmoother smoother;
+  int marker_count = 0;
+  double reprojection_error = 0.0;
+
+  Status init() {
+    const Calibration& c = options.calibration;
+    const Intrinsics& k = c.intrinsics;
+    if (k.fx <= 0.0f || k.fy <= 0.0f || k.width <= 0 || k.height <= 0) {
+      return Status::failure("marker source: the calibration has no valid intrinsics");
+    }
+    if (options.board.ids.empty() || options.board.ids.size() != options.board.corners.size()) {
+      return Status::failure("marker source: the marker board has no markers");
+    }
+    if (options.board.dictionary < 0 || options.board.dictionary > cv::aruco::DICT_APRILTAG_36h11) {
+      return Status::failure("marker source: unknown ArUco dictionary " +
+                             std::to_string(options.board.dictionary));
+    }
+    dictionary = cv::aruco::getPredefinedDictionary(options.board.dictionary);
+    std::vector<std::vector<cv::Point3f>> object_points;
+    for (const auto& marker : options.board.corners) {
+      std::vector<cv::Point3f> pts;
+      for (const glm::vec3& p : marker) pts.emplace_back(p.x, p.y, p.z);
+      object_points.push_back(pts);
+    }
+    board = cv::aruco::Board::create(object_points, dictionary, options.board.ids);
+    parameters = cv::aruco::DetectorParameters::create();
+    parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+    camera = cv::Matx33d(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+    distortion = cv::Mat(cv::Matx<double, 1, 5>(c.distortion.k1, c.distortion.k2,
+                                                c.distortion.p1, c.distortion.p2,
+                                                c.distortion.k3)).clone();
+    if (!c.distortion.is_zero()) {
+      cv::initUndistortRectifyMap(camera, distortion, cv::noArray(), camera,
+                                  cv::Size(k.width, k.height), CV_16SC2, map1, map2);
+    }
+    board_to_world = ar::board_to_world(options.board);
+    return {};
+  }
+
+  // Solves the board pose in the current frame; false when too little was seen.
+  bool solve(double time, glm::dmat4& camera_to_world) {
+    std::vector<int> ids;
+    std::vector<std::vector<cv::Point2f>> corners;
+    std::vector<std::vector<cv::Point2f>> rejected;
+    cv::aruco::detectMarkers(gray, dictionary, corners, ids, parameters, rejected);
+    if (!ids.empty() || !rejected.empty()) {
+      cv::aruco::refineDetectedMarkers(gray, board, corners, ids, rejected, camera, distortion);
+    }
+    marker_count = 0;
+    if (ids.empty()) return false;
+    cv::Mat object;
+    cv::Mat image;
+    cv::aruco::getBoardObjectAndImagePoints(board, corners, ids, object, image);
+    marker_count = object.rows / 4;
+    if (marker_count < 1) return false;
+
+    // Planar PnP has two minima; IPPE gives both, the previous pose breaks near-ties.
+    std::vector<cv::Mat> rvecs;
+    std::vector<cv::Mat> tvecs;
+    std::vector<double> errors;
+    cv::solvePnPGeneric(object, image, camera, distortion, rvecs, tvecs, false, cv::SOLVEPNP_IPPE,
+                        cv::noArray(), cv::noArray(), errors);
+    if (rvecs.empty()) return false;
+    const bool recent = have_guess && time - last_seen < 0.5;
+    std::size_t best = 0;
+    double best_score = 1e300;
+    for (std::size_t i = 0; i < rvecs.size(); ++i) {
+      cv::Vec3d r(rvecs[i]);
+      double score = errors.size() > i ? errors[i] : 0.0;
+      if (recent) {
+        const glm::dmat4 pose = pose_from_opencv_extrinsics({r[0], r[1], r[2]}, {0, 0, 0});
+        const glm::dmat4 prev =
+            pose_from_opencv_extrinsics({last_rvec[0], last_rvec[1], last_rvec[2]}, {0, 0, 0});
+        score += 2.0 * rotation_angle(pose, prev);  // radians weighed against pixels
+      }
+      if (score < best_score) {
+        best_score = score;
+        best = i;
+      }
+    }
+    cv::Mat rvec = rvecs[best];
+    cv::Mat tvec = tvecs[best];
+    cv::solvePnPRefineLM(object, image, camera, distortion, rvec, tvec);
+    std::vector<cv::Point2f> projected;
+    cv::projectPoints(object, rvec, tvec, camera, distortion, projected);
+    double sum = 0.0;
+    for (int i = 0; i < image.rows; ++i) {
+      const cv::Point2f d = projected[static_cast<std::size_t>(i)] - image.at<cv::Point2f>(i);
+      sum += static_cast<double>(d.dot(d));
+    }
+    reprojection_error = std::sqrt(sum / std::max(1, image.rows));
+    last_rvec = cv::Vec3d(rvec);
+    last_tvec = cv::Vec3d(tvec);
+    have_guess = true;
+    camera_to_world = board_to_world * pose_from_opencv_extrinsics(
+                                           {last_rvec[0], last_rvec[1], last_rvec[2]},
+                                           {last_tvec[0], last_tvec[1], last_tvec[2]});
+    return true;
+  }
+
+  void track(double time, CameraFrame& frame) {
+    glm::dmat4 raw(1.0);
+    const bool seen = solve(time, raw);
+    if (seen) {
+      TrackingReason reason = TrackingReason::None;
+      const double dt = time - last_time;
+      bool jump = false;
+      if (ever_tracked && dt > 0.0 && time - last_seen < 0.2) {
+        const double speed = glm::length(translation_of(raw) - translation_of(last_raw)) / dt;
+        const double turn = rotation_angle(raw, last_raw) / dt;
+        jump = speed > kMaxSpeed || turn > kMaxAngularSpeed;
+      }
+      if (jump) {
+        reason = TrackingReason::ExcessiveMotion;
+      } else if (marker_count < 2 || reprojection_error > kNormalMaxError) {
+        reason = TrackingReason::InsufficientFeatures;
+      }
+      if (jump || time - last_seen > 0.2) smoother.reset();
+      const glm::dmat4 out = options.smoothing ? smoother.filter(raw, dt) : raw;
+      frame.camera_to_world = glm::mat4(out);
+      frame.tracking = {reason == TrackingReason::None ? TrackingState::Normal
+                                                       : TrackingState::Limited,
+                        reason};
+      last_raw = raw;
+      last_output = out;
+      last_seen = time;
+      ever_tracked = true;
+    } else if (!ever_tracked) {
+      frame.camera_to_world = glm::mat4(1.0f);
+      frame.tracking = {TrackingState::Limited, TrackingReason::Initializing};
+    } else if (time - last_seen <= kRelocalizeSeconds) {
+      frame.camera_to_world = glm::mat4(last_output);
+      frame.tracking = {TrackingState::Limited, TrackingReason::Relocalizing};
+    } else {
+      frame.camera_to_world = glm::mat4(last_output);
+      frame.tracking = {TrackingState::NotAvailable, TrackingReason::None};
+    }
+    last_time = time;
+  }
+
+  void fill_light(CameraFrame& frame) const {
+    // The image's mean colour: 0.5 mean luma reads as neutral light (intensity 1).
+    const cv::Scalar mean = cv::mean(bgr);
+    const double b = mean[0] / 255.0;
+    const double g = mean[1] / 255.0;
+    const double r = mean[2] / 255.0;
+    const double luma = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+    const double top = std::max({r, g, b, 1e-6});
+    frame.light.valid = true;
+    frame.light.ambient_intensity = static_cast<float>(luma / 0.5);
+    frame.light.color = glm::vec3(static_cast<float>(r / top), static_cast<float>(g / top),
+                                  static_cast<float>(b / top));
+  }
+};
+
+Result<std::unique_ptr<MarkerSource>> MarkerSource::open_video(const fs::path& video,
+                                                               const MarkerOptions& options) {
+  using R = Result<std::unique_ptr<MarkerSource>>;
+  try {
+    auto impl = std::make_unique<Impl>();
+    impl->options = options;
+    impl->name = video.filename().string();
+    if (Status s = impl->init(); !s) return R::failure(s.message());
+    std::error_code ec;
+    if (!fs::is_regular_file(video, ec)) return R::failure(video.string() + ": video not found");
+    if (!impl->capture.open(video.string(), cv::CAP_ANY) || !impl->capture.isOpened()) {
+      return R::failure(video.string() + ": cannot be opened as a video");
+    }
+    const double fps = impl->capture.get(cv::CAP_PROP_FPS);
+    impl->fps = fps > 0.0 && fps < 1000.0 ? fps : 30.0;
+    const int w = static_cast<int>(impl->capture.get(cv::CAP_PROP_FRAME_WIDTH));
+    const int h = static_cast<int>(impl->capture.get(cv::CAP_PROP_FRAME_HEIGHT));
+    const Intrinsics& k = options.calibration.intrinsics;
+    if (w > 0 && h > 0 && (w != k.width || h != k.height)) {
+      return R::failure(video.string() + ": frames are " + std::to_string(w) + "x" +
+                        std::to_string(h) + " but the calibration is for " +
+                        std::to_string(k.width) + "x" + std::to_string(k.height));
+    }
+    return std::unique_ptr<MarkerSource>(new MarkerSource(std::move(impl)));
+  } catch (const cv::Exception& e) {
+    return R::failure(video.string() + ": " + e.msg);
+  }
+}
+
+Result<std::unique_ptr<MarkerSource>> MarkerSource::open_camera(int index,
+                                                                const MarkerOptions& options) {
+  using R = Result<std::unique_ptr<MarkerSource>>;
+  const std::string name = "camera " + std::to_string(index);
+  try {
+    auto impl = std::make_unique<Impl>();
+    impl->options = options;
+    impl->name = name;
+    impl->live = true;
+    if (Status s = impl->init(); !s) return R::failure(s.message());
+    if (!impl->capture.open(index) || !impl->capture.isOpened()) {
+      return R::failure(name + ": cannot be opened (not connected, or in use)");
+    }
+    const Intrinsics& k = options.calibration.intrinsics;
+    impl->capture.set(cv::CAP_PROP_FRAME_WIDTH, k.width);
+    impl->capture.set(cv::CAP_PROP_FRAME_HEIGHT, k.height);
+    return std::unique_ptr<MarkerSource>(new MarkerSource(std::move(impl)));
+  } catch (const cv::Exception& e) {
+    return R::failure(name + ": " + e.msg);
+  }
+}
+
+MarkerSource::MarkerSource(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+MarkerSource::~MarkerSource() = default;
+
+SourceInfo MarkerSource::info() const {
+  return {impl_->name, impl_->options.calibration.intrinsics, impl_->fps, impl_->live};
+}
+
+Update MarkerSource::update(CameraFrame& frame) {
+  Impl& m = *impl_;
+  try {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - m.opened).count();
+    if (!m.live && m.options.real_time &&
+        elapsed < static_cast<double>(m.index) / m.fps) {
+      return {FrameStatus::Waiting, {}};
+    }
+    if (!m.capture.read(m.bgr) || m.bgr.empty()) {
+      if (m.live) return {FrameStatus::Failed, m.name + ": no frame from the camera"};
+      if (!m.options.loop || m.index == 0) return {FrameStatus::Ended, {}};
+      m.capture.set(cv::CAP_PROP_POS_FRAMES, 0);
+      m.index = 0;
+      m.opened = Clock::now();
+      m.ever_tracked = false;
+      m.have_guess = false;
+      m.smoother.reset();
+      if (!m.capture.read(m.bgr) || m.bgr.empty()) return {FrameStatus::Ended, {}};
+    }
+    const Intrinsics& k = m.options.calibration.intrinsics;
+    if (m.bgr.cols != k.width || m.bgr.rows != k.height || m.bgr.type() != CV_8UC3) {
+      ++m.index;
+      return {FrameStatus::Failed, m.name + ": frame is " + std::to_string(m.bgr.cols) + "x" +
+                                       std::to_string(m.bgr.rows) +
+                                       " but the calibration is for " + std::to_string(k.width) +
+                                       "x" + std::to_string(k.height)};
+    }
+    const double time = m.live ? elapsed : static_cast<double>(m.index) / m.fps;
+    cv::cvtColor(m.bgr, m.gray, cv::COLOR_BGR2GRAY);
+    frame.index = m.index;
+    frame.timestamp = time;
+    m.track(time, frame);
+    if (!m.map1.empty()) {
+      cv::remap(m.bgr, m.undistorted, m.map1, m.map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+      frame.image = to_cpu_image(m.undistorted, m.options.format);
+    } else {
+      frame.image = to_cpu_image(m.bgr, m.options.format);
+    }
+    frame.intrinsics = k;
+    m.fill_light(frame);
+    Plane ground;
+    ground.id = 0;
+    ground.extent = glm::vec2(m.options.plane_extent);
+    frame.planes = {ground};
+    ++m.index;
+    return {FrameStatus::NewFrame, {}};
+  } catch (const cv::Exception& e) {
+    ++m.index;
+    return {FrameStatus::Failed, m.name + ": " + e.msg};
+  }
+}
+
+int MarkerSource::last_marker_count() const { return impl_->marker_count; }
+double MarkerSource::last_reprojection_error() const { return impl_->reprojection_error; }
+
+}  // namespace posable::ar

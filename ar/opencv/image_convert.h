@@ -1,0 +1,16 @@
+#pragma once
+// BGR OpenCV images <-> the module's CPU images.
+
+#include <opencv2/core.hpp>
+
+#include <ar/frame.h>
+
+namespace posable::ar {
+
+/// Copies a BGR (CV_8UC3) image into a new RGB8 or RGBA8 CPU image with tight rows.
+CpuImage to_cpu_image(const cv::Mat& bgr, PixelFormat format);
+
+/// A BGR copy of a CPU image.
+cv::Mat to_bgr(const CpuImage& image);
+
+}  // namespace posable::ar
