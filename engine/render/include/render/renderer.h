@@ -1,0 +1,141 @@
+#pragma once
+// The renderer: the camera image as background, a soft ground shadow, the model (GPU-skinned,
+// textured and lit, or a weight view), and the posing handles with their links. One code path
+// serves OpenGL ES 3.0 and desktop GL 3.3 core, from the GLSL ES 3.00 sources in shaders/.
+//
+// Threads: every member function must be called on the thread where the GL context given to
+// create() is current (the GL thread), with that context current. Nothing here is thread-safe.
+// FrameParams and the data passed in are plain values that another thread may build.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include <scene/camera.h>
+#include <scene/model.h>
+#include <scene/skinning.h>
+
+namespace posable::render {
+
+/// CPU pixels for the background: tightly packed rows, row 0 at the top (as cameras deliver
+/// them), 3 (RGB8) or 4 (RGBA8) channels. The renderer copies them during draw(); the pointer
+/// need only live until draw() returns.
+struct ImageView {
+  const std::uint8_t* pixels = nullptr;
+  int width = 0;
+  int height = 0;
+  int channels = 4;
+};
+
+/// The frame's light estimate (ARKit/ARCore style): intensity 1 is neutral, colour is a white
+/// balance tint. The directional part comes from `direction` (world, towards the light).
+struct Light {
+  float intensity = 1.0f;
+  glm::vec3 color{1.0f};
+  glm::vec3 direction{0.35f, 1.0f, 0.45f};
+  float ambient = 0.35f;  // share of the light that arrives from everywhere
+};
+
+/// The plane the model stands on (world).
+struct GroundPlane {
+  glm::vec3 point{0.0f};
+  glm::vec3 normal{0.0f, 1.0f, 0.0f};
+};
+
+enum class ShadeMode {
+  Lit,           // base colour x texture x vertex colour, Lambert + ambient
+  Segmentation,  // every bone's colour blended by its weights
+  BoneHeat,      // the weight of `heat_joint` as a heat map (blue 0 .. red 1)
+};
+
+struct FrameParams {
+  scene::Camera camera;                 // view size = viewport size in pixels
+  glm::mat4 model_to_world{1.0f};       // placement of the model (may scale uniformly)
+  std::optional<ImageView> background;  // none: clear to clear_color
+  glm::vec4 clear_color{0.12f, 0.12f, 0.14f, 1.0f};
+  Light light;
+  ShadeMode shade = ShadeMode::Lit;
+  scene::SkinningMethod skinning = scene::SkinningMethod::Linear;
+  int heat_joint = 0;
+  bool draw_model = true;
+  bool pose_mode = false;  // model semi-transparent (depth pre-pass) so the handles inside show
+  float pose_mode_opacity = 0.45f;
+  bool draw_handles = false;
+  int selected_handle = -1;
+  float handle_min_radius_mm = 2.5f;  // on-screen minimum, via camera.pixels_per_mm
+  float handle_shrink = 0.6f;         // sphere radius factor, so neighbours do not overlap
+  /// Ground shadow: one soft blob per handle (or one for an unrigged model) on this plane,
+  /// darkening what is behind by up to `shadow_strength`, fading with height above the plane.
+  std::optional<GroundPlane> plane;
+  float shadow_strength = 0.55f;
+};
+
+/// Statistics of the last draw(), for tests and the benchmark.
+struct DrawStats {
+  int draw_calls = 0;
+  int triangles = 0;
+  int handles = 0;
+};
+
+class Renderer {
+ public:
+  using GetProcAddress = void* (*)(const char*);
+
+  /// Loads GL through `get_proc` from the current context (GLES 3.0+ or GL 3.3+ core), compiles
+  /// the shaders and creates the shared resources. Returns null and sets `error` on failure
+  /// (missing entry point, too old a context, shader compile or link log).
+  static std::unique_ptr<Renderer> create(GetProcAddress get_proc, std::string& error);
+
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Uploads a model's meshes, textures and skeleton, replacing what was there; the palette is
+  /// reset to the rest pose. Returns an error (empty on success) for a model the GPU cannot hold
+  /// (more joints than the palette texture height allows, joint indices out of range).
+  std::string upload(const scene::Model& model);
+
+  /// Sets the joint palette (one matrix per joint of the uploaded skeleton, as from
+  /// scene::skinning_palette). Also derives the handles' positions. Cheap: one texture update.
+  /// Returns an error when the size does not match the skeleton.
+  std::string set_palette(const std::vector<glm::mat4>& palette);
+
+  /// Draws one frame into the currently bound framebuffer (0 or the caller's FBO), viewport
+  /// (0, 0, camera.view.size). The framebuffer needs a depth buffer. Never blocks on the GPU.
+  void draw(const FrameParams& params);
+
+  /// Skins mesh `mesh` of the uploaded model on the GPU with the current palette and reads the
+  /// result back (transform feedback). For tests and tools; stalls the pipeline.
+  std::string read_skinned(int mesh, scene::SkinningMethod method,
+                           scene::SkinnedVertices& out);
+
+  /// Draws a frame into an internal offscreen target of the view's size and reads it back as
+  /// RGBA8, row 0 at the top. Restores the previously bound framebuffer.
+  std::string draw_to_image(const FrameParams& params, std::vector<std::uint8_t>& rgba);
+
+  /// The first GL error since the last call ("" when none), naming where it happened.
+  std::string take_gl_error();
+
+  [[nodiscard]] bool is_gles() const;
+  [[nodiscard]] int max_joints() const;
+  [[nodiscard]] const DrawStats& last_stats() const;
+
+  /// Model-space bounding box of the uploaded model at rest (min, max).
+  [[nodiscard]] std::pair<glm::vec3, glm::vec3> model_bounds() const;
+
+ private:
+  Renderer();
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Writes RGBA8 pixels (row 0 at the top) as a PNG, atomically (temporary file, then rename).
+/// Returns an error naming the path on failure.
+std::string write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, int width,
+                      int height);
+
+}  // namespace posable::render

@@ -1,0 +1,51 @@
+// The model's colour: base colour x texture x vertex colour, Lambert plus ambient from the
+// frame's light estimate; or a weight view (bone segmentation colours, one bone's heat map).
+
+in vec3 v_world;
+in vec3 v_normal;
+in vec2 v_uv;
+in vec4 v_color;
+in vec3 v_bone_color;
+in float v_heat;
+
+uniform int u_shade;  // 0 lit, 1 bone segmentation, 2 one bone's heat, 3 depth only
+uniform vec4 u_base_color;
+uniform int u_has_texture;
+uniform sampler2D u_base_texture;
+uniform float u_alpha_cutoff;  // negative: no alpha test
+uniform vec3 u_light_dir;      // unit, world, towards the light
+uniform vec3 u_light_color;    // colour x intensity
+uniform float u_ambient;       // share of the light that is ambient
+uniform float u_opacity;
+
+layout(location = 0) out vec4 o_color;
+
+// Blue (no influence) through cyan, green and yellow to red (full influence).
+vec3 heat_ramp(float t) {
+  t = clamp(t, 0.0, 1.0);
+  vec3 c = vec3(clamp(1.5 - abs(4.0 * t - 3.0), 0.0, 1.0), clamp(1.5 - abs(4.0 * t - 2.0), 0.0, 1.0),
+                clamp(1.5 - abs(4.0 * t - 1.0), 0.0, 1.0));
+  return c;
+}
+
+void main() {
+  if (u_shade == 3) {
+    o_color = vec4(0.0);
+    return;
+  }
+  vec3 n = normalize(v_normal);
+  if (!gl_FrontFacing) n = -n;
+  float diffuse = max(dot(n, u_light_dir), 0.0);
+  vec4 albedo = u_base_color * v_color;
+  if (u_has_texture != 0) albedo *= texture(u_base_texture, v_uv);
+  if (u_alpha_cutoff >= 0.0 && albedo.a < u_alpha_cutoff) discard;
+  vec3 rgb;
+  if (u_shade == 1) {
+    rgb = v_bone_color * (0.55 + 0.45 * diffuse);
+  } else if (u_shade == 2) {
+    rgb = heat_ramp(v_heat) * (0.55 + 0.45 * diffuse);
+  } else {
+    rgb = albedo.rgb * u_light_color * (u_ambient + (1.0 - u_ambient) * diffuse);
+  }
+  o_color = vec4(clamp(rgb, 0.0, 1.0), albedo.a * u_opacity);
+}

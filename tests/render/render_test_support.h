@@ -1,0 +1,53 @@
+#pragma once
+// Shared helpers of the render tests: a skinned test mesh built in code, an offscreen renderer
+// per GL API, and image comparison.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include <render/offscreen.h>
+#include <render/renderer.h>
+#include <scene/model.h>
+#include <scene/pose.h>
+
+namespace posable::render::testing {
+
+/// A tube of `rings` x `segments` vertices along +Y from 0 to 2 (radius 0.3) with a smooth
+/// 3-joint chain skin (joints at y = 0, 1, 2), normals, UVs, vertex colours and an 8x8 checker
+/// texture.
+scene::Model make_tube_model(int rings = 24, int segments = 24);
+
+/// A pose of the tube's skeleton: the root moved and turned, the middle joint bent by
+/// `bend_degrees` about Z, the tip twisted about its own axis.
+scene::Pose bent_pose(const scene::Skeleton& skeleton, float bend_degrees = 70.0f);
+
+/// A context and a renderer on it, both made for one API.
+struct Gpu {
+  std::unique_ptr<OffscreenContext> context;
+  std::unique_ptr<Renderer> renderer;
+  std::string error;
+};
+Gpu make_gpu(ContextApi api);
+
+/// A camera at `eye` looking at `target` with +Y up, with the given intrinsics and view.
+scene::Camera look_at_camera(const glm::vec3& eye, const glm::vec3& target,
+                             const scene::Intrinsics& intrinsics, const scene::ViewFit& view);
+
+/// A horizontal gradient with a few coloured bars, RGB8, as a camera image.
+std::vector<std::uint8_t> make_background(int width, int height);
+
+struct ImageDiff {
+  int max_channel_difference = 0;
+  double bad_fraction = 0.0;  // pixels with a channel off by more than the tolerance
+};
+ImageDiff compare_images(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b,
+                         int tolerance);
+
+/// Reads a PNG as RGBA8; false when it cannot.
+bool read_png(const std::string& path, std::vector<std::uint8_t>& rgba, int& width, int& height);
+
+}  // namespace posable::render::testing
