@@ -1,5 +1,6 @@
-#include <gtest/gtest.h>
 #include <posing/handle_pick.h>
+
+#include <gtest/gtest.h>
 
 #include "posing_fixtures.h"
 

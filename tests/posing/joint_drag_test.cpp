@@ -1,7 +1,7 @@
-#include <gtest/gtest.h>
 #include <posing/joint_drag.h>
 
 #include <glm/gtc/quaternion.hpp>
+#include <gtest/gtest.h>
 
 #include "posing_fixtures.h"
 

@@ -1,9 +1,10 @@
-#include <gtest/gtest.h>
 #include <posing/pose_editor.h>
 
 #include <bit>
 #include <cstdint>
+
 #include <glm/gtc/quaternion.hpp>
+#include <gtest/gtest.h>
 
 #include "posing_fixtures.h"
 

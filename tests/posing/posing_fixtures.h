@@ -3,16 +3,17 @@
 // by a pinhole camera whose view either shows the image 1:1, crops it by aspect fill, or shows it
 // rotated for a phone held in portrait.
 
+#include <cmath>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <posing/joint_drag.h>
 #include <posing/pose_editor.h>
 #include <scene/camera.h>
 #include <scene/model.h>
 #include <scene/pose.h>
-
-#include <cmath>
-#include <glm/glm.hpp>
-#include <glm/gtc/matrix_transform.hpp>
-#include <vector>
 
 namespace posable::posing::testing {
 

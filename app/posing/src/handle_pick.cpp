@@ -1,7 +1,8 @@
 #include <posing/handle_pick.h>
-#include <posing/joint_drag.h>
 
 #include <cmath>
+
+#include <posing/joint_drag.h>
 
 namespace posable::posing {
 

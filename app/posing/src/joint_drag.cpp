@@ -2,8 +2,9 @@
 
 #include <cassert>
 #include <cmath>
-#include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace posable::posing {
 

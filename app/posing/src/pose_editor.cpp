@@ -1,10 +1,11 @@
-#include <posing/joint_drag.h>
 #include <posing/pose_editor.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <utility>
+
+#include <posing/joint_drag.h>
 
 namespace posable::posing {
 namespace {

@@ -4,11 +4,12 @@
 // fixed diameter in millimetres on screen, however small the sphere is drawn, so small or distant
 // handles stay easy to hit. Thread-safe: pure functions.
 
-#include <scene/camera.h>
-#include <scene/model.h>
+#include <vector>
 
 #include <glm/glm.hpp>
-#include <vector>
+
+#include <scene/camera.h>
+#include <scene/model.h>
 
 namespace posable::posing {
 

@@ -13,12 +13,13 @@
 // by the camera: a right-handed turn about the axis pointing from the scene towards the camera.
 // In both, the joint's subtree follows rigidly and nothing else moves.
 
+#include <vector>
+
+#include <glm/glm.hpp>
+
 #include <scene/camera.h>
 #include <scene/model.h>
 #include <scene/pose.h>
-
-#include <glm/glm.hpp>
-#include <vector>
 
 namespace posable::posing {
 

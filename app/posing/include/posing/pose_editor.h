@@ -19,17 +19,18 @@
 // - While tracking is not normal, drags pause (the pose holds still and status() says why);
 //   when tracking recovers the drag picks up from where the handle is, without a jump.
 
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
 #include <posing/handle_pick.h>
 #include <posing/pose_history.h>
 #include <posing/touch.h>
 #include <scene/camera.h>
 #include <scene/model.h>
 #include <scene/pose.h>
-
-#include <cstdint>
-#include <glm/glm.hpp>
-#include <string>
-#include <vector>
 
 namespace posable::posing {
 

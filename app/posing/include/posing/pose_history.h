@@ -3,10 +3,10 @@
 // back exactly (bit for bit) what was there. Poses are small (32 bytes a joint), so snapshots are
 // simpler and safer than inverse operations. Not thread-safe: owned by one thread.
 
-#include <scene/pose.h>
-
 #include <cstddef>
 #include <vector>
+
+#include <scene/pose.h>
 
 namespace posable::posing {
 

@@ -4,6 +4,7 @@
 // targets can be sized in millimetres through scene::Camera::pixels_per_mm.
 
 #include <cstdint>
+
 #include <glm/glm.hpp>
 
 namespace posable::posing {
