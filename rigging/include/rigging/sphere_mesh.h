@@ -1,0 +1,64 @@
+#pragma once
+// Sphere-mesh approximation by edge collapse under the spherical quadric error metric (Thiery,
+// Guy and Boubekeur 2013). The full collapse history is recorded once per model, so the spheres
+// and their adjacency at any count come out of it without collapsing again.
+
+#include <array>
+#include <vector>
+
+#include <rigging/prepare.h>
+#include <rigging/progress.h>
+#include <rigging/sphere_quadric.h>
+
+namespace posable::rigging {
+
+struct SphereMeshOptions {
+  /// Weight of each vertex's pull towards the medial point under it (the middle of the inner
+  /// chord along its normal), relative to the plane terms of its area. Keeps flat and singular
+  /// patches well posed and scale-free.
+  double regularization = 1e-2;
+  /// Vertices of different parts closer than this (relative to the bounding-box diagonal) become
+  /// collapse candidates, so touching or nearly touching pieces join into one rig.
+  double bridge_distance = 0.02;
+  /// Stop once this many spheres remain (1 records the whole history).
+  int stop_at = 1;
+};
+
+/// One collapse: sphere `removed` merges into sphere `kept`, which becomes `sphere`.
+struct CollapseStep {
+  int kept = 0;
+  int removed = 0;
+  Sphere sphere;
+  double cost = 0.0;
+};
+
+struct CollapseHistory {
+  std::vector<Sphere> initial;                // one per welded vertex
+  std::vector<std::array<int, 2>> candidates;  // mesh edges and bridges, welded vertex pairs
+  std::vector<CollapseStep> steps;            // in order
+  int bridges = 0;
+  bool cancelled = false;
+
+  [[nodiscard]] int max_count() const { return static_cast<int>(initial.size()); }
+  /// Spheres left after the last step: one per group of parts that no candidate joins.
+  [[nodiscard]] int min_count() const { return max_count() - static_cast<int>(steps.size()); }
+};
+
+/// Spheres at one level of the history and their adjacency.
+struct SphereMesh {
+  std::vector<Sphere> spheres;
+  std::vector<std::array<int, 2>> edges;  // sphere pairs, each once, smaller index first
+  std::vector<int> sphere_of;             // welded vertex -> sphere
+};
+
+/// Records the collapse history of a prepared mesh. Any thread; reports progress and can be
+/// cancelled (the history is then marked cancelled and incomplete).
+CollapseHistory build_collapse_history(const PreparedMesh& mesh,
+                                       const SphereMeshOptions& options = {},
+                                       const Progress& progress = {});
+
+/// The sphere mesh with `count` spheres, clamped to [min_count, max_count]. Linear in the size
+/// of the history; any thread.
+SphereMesh sphere_mesh_at(const CollapseHistory& history, int count);
+
+}  // namespace posable::rigging

@@ -1,0 +1,195 @@
+#include <rigging/heat_weights.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numeric>
+
+#include <Eigen/Geometry>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include "ray_scene.h"
+
+namespace posable::rigging {
+namespace {
+
+// Cotangent stiffness matrix: positive semi-definite, rows sum to zero.
+Eigen::SparseMatrix<double> cotangent_stiffness(const Eigen::MatrixX3d& v,
+                                                const Eigen::MatrixX3i& f) {
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(12 * f.rows() + v.rows()));
+  for (Eigen::Index t = 0; t < f.rows(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const int i = f(t, (k + 1) % 3);
+      const int j = f(t, (k + 2) % 3);
+      const Eigen::Vector3d a = v.row(i) - v.row(f(t, k));
+      const Eigen::Vector3d b = v.row(j) - v.row(f(t, k));
+      const double sine = a.cross(b).norm();
+      // Slivers would put huge entries into the matrix; their cotangent is capped.
+      const double cot = std::clamp(a.dot(b) / std::max(sine, 1e-300), -1e4, 1e4);
+      const double w = 0.5 * cot;
+      entries.emplace_back(i, j, -w);
+      entries.emplace_back(j, i, -w);
+      entries.emplace_back(i, i, w);
+      entries.emplace_back(j, j, w);
+    }
+  }
+  for (Eigen::Index i = 0; i < v.rows(); ++i) entries.emplace_back(i, i, 0.0);
+  Eigen::SparseMatrix<double> stiffness(v.rows(), v.rows());
+  stiffness.setFromTriplets(entries.begin(), entries.end());
+  return stiffness;
+}
+
+}  // namespace
+
+struct HeatSolver::Impl {
+  const PreparedMesh& mesh;
+  HeatOptions options;
+  Eigen::SparseMatrix<double> stiffness;
+  Eigen::SparseMatrix<double> system;  // stiffness + M H, same pattern
+  std::vector<Eigen::Index> diagonal;  // position of each diagonal entry in system's values
+  Eigen::VectorXd areas;
+  RayScene rays;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+
+  Impl(const PreparedMesh& m, const HeatOptions& o)
+      : mesh(m), options(o), rays(m.positions, m.triangles) {
+    Eigen::MatrixX3d normals;
+    vertex_normals_and_areas(m.positions, m.triangles, normals, areas);
+    stiffness = cotangent_stiffness(m.positions, m.triangles);
+    system = stiffness;
+    system.makeCompressed();
+    diagonal.resize(static_cast<std::size_t>(system.rows()));
+    for (Eigen::Index c = 0; c < system.outerSize(); ++c) {
+      for (Eigen::Index p = system.outerIndexPtr()[c]; p < system.outerIndexPtr()[c + 1]; ++p) {
+        if (system.innerIndexPtr()[p] == c) diagonal[c] = p;
+      }
+    }
+    solver.analyzePattern(system);
+  }
+};
+
+HeatSolver::HeatSolver(const PreparedMesh& mesh, const HeatOptions& options)
+    : impl_(std::make_unique<Impl>(mesh, options)) {}
+
+HeatSolver::~HeatSolver() = default;
+
+HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const Progress& progress) {
+  Impl& s = *impl_;
+  HeatWeights out;
+  const Eigen::MatrixX3d& v = s.mesh.positions;
+  const auto n = static_cast<int>(v.rows());
+  const auto b = static_cast<int>(bones.size());
+  if (b == 0) {
+    out.error = "no bones to weight";
+    return out;
+  }
+
+  // Nearest visible bone of every vertex; ties share the vertex equally.
+  const int tests = std::min(b, std::max(s.options.max_visibility_tests, 1));
+  std::vector<int> order(static_cast<std::size_t>(b));
+  std::vector<double> gap(static_cast<std::size_t>(b));
+  std::vector<std::array<int, 4>> nearest(static_cast<std::size_t>(n));  // up to 4 tied bones
+  std::vector<int> tied(static_cast<std::size_t>(n), 0);
+  Eigen::VectorXd heat(n);
+  std::vector<char> seen_vertex(static_cast<std::size_t>(n), 0);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d p = v.row(i);
+    for (int j = 0; j < b; ++j) gap[j] = (bones[j].center - p).norm() - bones[j].radius;
+    std::iota(order.begin(), order.end(), 0);
+    std::partial_sort(order.begin(), order.begin() + tests, order.end(),
+                      [&](int x, int y) { return gap[x] < gap[y] || (gap[x] == gap[y] && x < y); });
+    int count = 0;
+    double found_gap = 0.0;
+    for (int k = 0; k < tests; ++k) {
+      const int j = order[k];
+      if (count > 0 && gap[j] > found_gap + 1e-9) break;
+      const Eigen::Vector3d to = bones[j].center - p;
+      const double length = to.norm();
+      const bool visible =
+          length <= 1e-9 || !s.rays.occluded(p, to / length, 1e-5, length * (1.0 - 1e-6));
+      if (!visible) continue;
+      if (count == 0) found_gap = gap[j];
+      if (count < 4) nearest[i][count++] = j;
+    }
+    if (count == 0) {
+      nearest[i][0] = order[0];
+      count = 1;
+      ++out.stats.unseen_vertices;
+    } else {
+      seen_vertex[i] = 1;
+    }
+    tied[i] = count;
+    const double d = std::max((bones[nearest[i][0]].center - p).norm(), s.options.min_distance);
+    heat(i) = 1.0 / (d * d);
+  }
+  if (out.stats.unseen_vertices > 0) {
+    std::vector<char> part_seen(static_cast<std::size_t>(s.mesh.part_count), 0);
+    for (int i = 0; i < n; ++i) {
+      if (seen_vertex[i]) part_seen[s.mesh.part_of[i]] = 1;
+    }
+    out.stats.unseen_parts =
+        static_cast<int>(std::count(part_seen.begin(), part_seen.end(), char{0}));
+  }
+  if (progress && !progress(0.1)) {
+    out.cancelled = true;
+    return out;
+  }
+
+  // One factorization of L + M H serves every bone.
+  const Eigen::VectorXd mh = s.areas.cwiseProduct(heat);
+  double* values = s.system.valuePtr();
+  const double* base = s.stiffness.valuePtr();
+  std::copy(base, base + s.stiffness.nonZeros(), values);
+  for (int i = 0; i < n; ++i) values[s.diagonal[i]] += mh(i);
+  s.solver.factorize(s.system);
+  if (s.solver.info() != Eigen::Success) {
+    out.error = "the heat equation could not be factored (the mesh is too degenerate)";
+    return out;
+  }
+
+  out.weights.resize(n, b);
+  Eigen::VectorXd rhs(n);
+  Eigen::VectorXd w(n);
+  for (int j = 0; j < b; ++j) {
+    rhs.setZero();
+    for (int i = 0; i < n; ++i) {
+      for (int k = 0; k < tied[i]; ++k) {
+        if (nearest[i][k] == j) rhs(i) = mh(i) / tied[i];
+      }
+    }
+    w = s.solver.solve(rhs);
+    out.weights.col(j) = w.cast<float>();
+    out.stats.min_weight = std::min(out.stats.min_weight, w.minCoeff());
+    if (progress && !progress(0.1 + 0.9 * (j + 1) / b)) {
+      out.cancelled = true;
+      return out;
+    }
+  }
+
+  // Clamp the small negative values cotangent weights allow on obtuse triangles, then make every
+  // row a partition of unity again.
+  for (int i = 0; i < n; ++i) {
+    double sum = 0.0;
+    double clamped = 0.0;
+    for (int j = 0; j < b; ++j) {
+      const double x = out.weights(i, j);
+      sum += x;
+      clamped += std::max(x, 0.0);
+    }
+    out.stats.max_sum_error = std::max(out.stats.max_sum_error, std::abs(sum - 1.0));
+    if (!(clamped > 0.0)) {  // cannot happen for an SPD solve, but never divide by zero
+      out.weights.row(i).setZero();
+      out.weights(i, nearest[i][0]) = 1.0f;
+      continue;
+    }
+    for (int j = 0; j < b; ++j) {
+      out.weights(i, j) = static_cast<float>(std::max<double>(out.weights(i, j), 0.0) / clamped);
+    }
+  }
+  return out;
+}
+
+}  // namespace posable::rigging

@@ -1,0 +1,74 @@
+#include "point_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace posable::rigging {
+
+PointGrid::PointGrid(const Eigen::MatrixX3d& points, double cell) : points_(points), cell_(cell) {
+  min_ = {std::numeric_limits<std::int64_t>::max(), std::numeric_limits<std::int64_t>::max(),
+          std::numeric_limits<std::int64_t>::max()};
+  max_ = {std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::min(),
+          std::numeric_limits<std::int64_t>::min()};
+  cells_.reserve(static_cast<std::size_t>(points.rows()));
+  for (int i = 0; i < points.rows(); ++i) {
+    const Key k = key_of(points.row(i).transpose());
+    cells_[pack(k)].push_back(i);
+    min_ = {std::min(min_.x, k.x), std::min(min_.y, k.y), std::min(min_.z, k.z)};
+    max_ = {std::max(max_.x, k.x), std::max(max_.y, k.y), std::max(max_.z, k.z)};
+  }
+}
+
+PointGrid::Key PointGrid::key_of(const Eigen::Vector3d& p) const {
+  return {static_cast<std::int64_t>(std::floor(p.x() / cell_)),
+          static_cast<std::int64_t>(std::floor(p.y() / cell_)),
+          static_cast<std::int64_t>(std::floor(p.z() / cell_))};
+}
+
+std::uint64_t PointGrid::pack(const Key& k) {
+  // 21 bits per axis: normalized meshes span a few thousand cells at most.
+  const auto m = [](std::int64_t v) { return static_cast<std::uint64_t>(v) & 0x1FFFFFu; };
+  return m(k.x) | (m(k.y) << 21) | (m(k.z) << 42);
+}
+
+int PointGrid::nearest(const Eigen::Vector3d& p) const {
+  if (points_.rows() == 0) return -1;
+  const Key k = key_of(p);
+  const std::int64_t span =
+      std::max({max_.x - min_.x, max_.y - min_.y, max_.z - min_.z, std::int64_t{0}}) + 2;
+  int best = -1;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (std::int64_t ring = 0; ring <= span; ++ring) {
+    if (ring > 8) {  // far from everything: a linear scan is cheaper than more rings
+      for (int i = 0; i < points_.rows(); ++i) {
+        const double d2 = (points_.row(i).transpose() - p).squaredNorm();
+        if (d2 < best_d2) {
+          best_d2 = d2;
+          best = i;
+        }
+      }
+      break;
+    }
+    for (std::int64_t dx = -ring; dx <= ring; ++dx)
+      for (std::int64_t dy = -ring; dy <= ring; ++dy)
+        for (std::int64_t dz = -ring; dz <= ring; ++dz) {
+          if (std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) != ring) continue;
+          auto it = cells_.find(pack({k.x + dx, k.y + dy, k.z + dz}));
+          if (it == cells_.end()) continue;
+          for (int i : it->second) {
+            const double d2 = (points_.row(i).transpose() - p).squaredNorm();
+            if (d2 < best_d2 || (d2 == best_d2 && i < best)) {
+              best_d2 = d2;
+              best = i;
+            }
+          }
+        }
+    // Everything in later rings is at least ring * cell away.
+    const double reach = static_cast<double>(ring) * cell_;
+    if (best >= 0 && best_d2 <= reach * reach) break;
+  }
+  return best;
+}
+
+}  // namespace posable::rigging

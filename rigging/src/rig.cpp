@@ -1,0 +1,121 @@
+#include <rigging/rig.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include <rigging/heat_weights.h>
+#include <rigging/prepare.h>
+#include <rigging/skeleton.h>
+#include <rigging/skin.h>
+#include <rigging/sphere_mesh.h>
+
+namespace posable::rigging {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Maps a phase's progress into its share [from, to] of the whole.
+Progress sub_progress(const Progress& progress, double from, double to) {
+  if (!progress) return {};
+  return [progress, from, to](double f) { return progress(from + (to - from) * f); };
+}
+
+}  // namespace
+
+struct Rigger::State {
+  PreparedMesh mesh;
+  CollapseHistory history;
+  std::unique_ptr<HeatSolver> heat;
+};
+
+Rigger::Rigger(std::unique_ptr<State> state) : state_(std::move(state)) {}
+Rigger::~Rigger() = default;
+
+RiggerResult Rigger::create(const RigInput& input, const Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  RiggerResult result;
+  PrepareResult prepared = prepare_mesh(input.positions, input.triangles);
+  if (!prepared.ok()) {
+    result.error = prepared.error;
+    return result;
+  }
+  auto state = std::make_unique<State>();
+  state->mesh = std::move(prepared.mesh);
+  if (progress && !progress(0.05)) {
+    result.cancelled = true;
+    return result;
+  }
+  state->history = build_collapse_history(state->mesh, {}, sub_progress(progress, 0.05, 0.9));
+  if (state->history.cancelled) {
+    result.cancelled = true;
+    return result;
+  }
+  state->heat = std::make_unique<HeatSolver>(state->mesh);
+  PreparationReport& report = state->mesh.report;
+  report.bridges = state->history.bridges;
+  report.groups = state->history.min_count();
+  report.preprocess_seconds = seconds_since(start);
+  if (progress) progress(1.0);
+  result.rigger.reset(new Rigger(std::move(state)));
+  return result;
+}
+
+int Rigger::min_handles() const { return state_->history.min_count(); }
+int Rigger::max_handles() const { return state_->history.max_count(); }
+const PreparationReport& Rigger::preparation() const { return state_->mesh.report; }
+
+RigResult Rigger::rig(int handles, const Progress& progress) const {
+  RigResult result;
+  RigReport& report = result.rig.report;
+  report.requested_handles = handles;
+  const int count = std::clamp(handles, min_handles(), max_handles());
+  if (count != handles) {
+    report.notes.push_back("asked for " + std::to_string(handles) + " handles; this mesh allows " +
+                           std::to_string(min_handles()) + " to " + std::to_string(max_handles()) +
+                           ", so it has " + std::to_string(count));
+  }
+
+  auto start = std::chrono::steady_clock::now();
+  const SphereMesh spheres = sphere_mesh_at(state_->history, count);
+  const Skeleton skeleton = build_skeleton(spheres);
+  report.handles = static_cast<int>(skeleton.joints.size());
+  report.roots = skeleton.roots;
+  report.rig_seconds = seconds_since(start);
+
+  start = std::chrono::steady_clock::now();
+  HeatWeights heat = state_->heat->solve(skeleton.joints, progress);
+  report.skin_seconds = seconds_since(start);
+  if (heat.cancelled) {
+    result.cancelled = true;
+    return result;
+  }
+  if (!heat.ok()) {
+    result.error = heat.error;
+    return result;
+  }
+  report.weights = heat.stats;
+  if (heat.stats.unseen_vertices > 0) {
+    report.notes.push_back(std::to_string(heat.stats.unseen_vertices) + " vertices (" +
+                           std::to_string(heat.stats.unseen_parts) +
+                           " whole parts) see no bone from inside the mesh and follow their "
+                           "nearest bone");
+  }
+
+  start = std::chrono::steady_clock::now();
+  const PreparedMesh& mesh = state_->mesh;
+  Skin4 skin = top_four_skin(heat.weights, mesh.welded_of, report.weights);
+  Rig& rig = result.rig;
+  rig.joints = std::move(skin.joints);
+  rig.weights = std::move(skin.weights);
+  rig.parent = skeleton.parent;
+  for (const Sphere& s : skeleton.joints) {
+    rig.position.push_back(mesh.to_input(s.center));
+    rig.radius.push_back(s.radius * mesh.scale);
+  }
+  report.post_seconds = seconds_since(start);
+  return result;
+}
+
+}  // namespace posable::rigging

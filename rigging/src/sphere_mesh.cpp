@@ -1,0 +1,282 @@
+#include <rigging/sphere_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include <Eigen/Geometry>
+
+#include "point_grid.h"
+#include "ray_scene.h"
+
+namespace posable::rigging {
+namespace {
+
+// A sphere being collapsed: the quadric of every surface cell merged into it so far.
+struct Node {
+  SphereQuadric quadric;
+  Sphere sphere;
+  double max_radius = 0.0;
+  unsigned version = 0;
+  bool alive = true;
+  std::vector<int> neighbors;
+};
+
+struct Candidate {
+  double cost;
+  int a, b;  // a < b
+  unsigned version_a, version_b;
+  Sphere sphere;
+};
+
+struct LaterFirst {
+  bool operator()(const Candidate& x, const Candidate& y) const {
+    if (x.cost != y.cost) return x.cost > y.cost;
+    if (x.a != y.a) return x.a > y.a;
+    return x.b > y.b;
+  }
+};
+
+// Half the distance through the solid along the inward normal, or +inf where the ray leaves an
+// open surface: no sphere at this vertex should be wider than the shape is thick, and the middle of
+// that chord is where a sphere touching the surface here would sit.
+std::vector<double> local_half_widths(const PreparedMesh& mesh, const Eigen::MatrixX3d& normals) {
+  const RayScene rays(mesh.positions, mesh.triangles);
+  std::vector<double> widths(static_cast<std::size_t>(mesh.positions.rows()));
+  for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v) {
+    const Eigen::Vector3d n = normals.row(v);
+    const double hit = n.squaredNorm() > 0.0
+                           ? rays.first_hit(mesh.positions.row(v).transpose(), -n, 1e-6,
+                                            std::numeric_limits<double>::infinity())
+                           : std::numeric_limits<double>::infinity();
+    widths[v] = 0.5 * hit;
+  }
+  return widths;
+}
+
+// Half the bounding-box diagonal of each vertex's part.
+std::vector<double> part_half_diagonals(const PreparedMesh& mesh) {
+  std::vector<Eigen::Vector3d> lo(static_cast<std::size_t>(mesh.part_count),
+                                  Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()));
+  std::vector<Eigen::Vector3d> hi(lo.size(), -lo[0]);
+  for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v) {
+    const int p = mesh.part_of[v];
+    lo[p] = lo[p].cwiseMin(mesh.positions.row(v).transpose());
+    hi[p] = hi[p].cwiseMax(mesh.positions.row(v).transpose());
+  }
+  std::vector<double> out(static_cast<std::size_t>(mesh.positions.rows()));
+  for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v) {
+    const int p = mesh.part_of[v];
+    out[v] = 0.5 * (hi[p] - lo[p]).norm();
+  }
+  return out;
+}
+
+// Mesh edges plus, for every vertex, its nearest vertex in another part within `distance`.
+std::vector<std::array<int, 2>> candidate_pairs(const PreparedMesh& mesh, double distance,
+                                                int& bridges) {
+  std::vector<std::array<int, 2>> pairs;
+  pairs.reserve(static_cast<std::size_t>(3 * mesh.triangles.rows()));
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = mesh.triangles(t, k);
+      const int b = mesh.triangles(t, (k + 1) % 3);
+      pairs.push_back({std::min(a, b), std::max(a, b)});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  bridges = 0;
+  if (mesh.part_count < 2 || distance <= 0.0) return pairs;
+
+  const PointGrid grid(mesh.positions, distance);
+  std::vector<std::array<int, 2>> extra;
+  for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v) {
+    int best = -1;
+    double best_d2 = std::numeric_limits<double>::infinity();
+    const int part = mesh.part_of[v];
+    grid.for_each_near(mesh.positions.row(v).transpose(), distance, [&](int u, double d2) {
+      if (mesh.part_of[u] != part && (d2 < best_d2 || (d2 == best_d2 && u < best))) {
+        best = u;
+        best_d2 = d2;
+      }
+    });
+    if (best >= 0) extra.push_back({std::min<int>(static_cast<int>(v), best),
+                                    std::max<int>(static_cast<int>(v), best)});
+  }
+  std::sort(extra.begin(), extra.end());
+  extra.erase(std::unique(extra.begin(), extra.end()), extra.end());
+  bridges = static_cast<int>(extra.size());
+  pairs.insert(pairs.end(), extra.begin(), extra.end());
+  return pairs;
+}
+
+class Collapser {
+ public:
+  explicit Collapser(std::vector<Node> nodes) : nodes_(std::move(nodes)) {}
+
+  void push(int a, int b) {
+    if (a > b) std::swap(a, b);
+    const Node& na = nodes_[a];
+    const Node& nb = nodes_[b];
+    SphereQuadric q = na.quadric;
+    q += nb.quadric;
+    const Sphere s = optimal_sphere(q, std::max(na.max_radius, nb.max_radius));
+    const double cost = q.evaluate(s);
+    if (!std::isfinite(cost) || !s.center.allFinite() || !std::isfinite(s.radius)) return;
+    queue_.push({std::max(cost, 0.0), a, b, na.version, nb.version, s});
+  }
+
+  // Pops the cheapest valid candidate and applies it; false when none is left.
+  bool collapse_next(CollapseStep& step) {
+    while (!queue_.empty()) {
+      const Candidate c = queue_.top();
+      queue_.pop();
+      Node& a = nodes_[c.a];
+      Node& b = nodes_[c.b];
+      if (!a.alive || !b.alive || a.version != c.version_a || b.version != c.version_b) continue;
+      merge(c.a, c.b, c.sphere);
+      step = {c.a, c.b, c.sphere, c.cost};
+      for (int k : nodes_[c.a].neighbors) push(c.a, k);
+      return true;
+    }
+    return false;
+  }
+
+  [[nodiscard]] std::vector<Node>& nodes() { return nodes_; }
+
+ private:
+  void merge(int keep, int gone, const Sphere& s) {
+    Node& a = nodes_[keep];
+    Node& b = nodes_[gone];
+    a.quadric += b.quadric;
+    a.max_radius = std::max(a.max_radius, b.max_radius);
+    a.sphere = s;
+    ++a.version;
+    b.alive = false;
+    std::erase(a.neighbors, gone);
+    for (int k : b.neighbors) {
+      if (k == keep) continue;
+      auto& nk = nodes_[k].neighbors;
+      std::erase(nk, gone);
+      if (std::find(nk.begin(), nk.end(), keep) == nk.end()) nk.push_back(keep);
+      if (std::find(a.neighbors.begin(), a.neighbors.end(), k) == a.neighbors.end()) {
+        a.neighbors.push_back(k);
+      }
+    }
+    b.neighbors.clear();
+    b.neighbors.shrink_to_fit();
+  }
+
+  std::vector<Node> nodes_;
+  std::priority_queue<Candidate, std::vector<Candidate>, LaterFirst> queue_;
+};
+
+}  // namespace
+
+CollapseHistory build_collapse_history(const PreparedMesh& mesh, const SphereMeshOptions& options,
+                                       const Progress& progress) {
+  CollapseHistory history;
+  const auto n = static_cast<int>(mesh.positions.rows());
+  Eigen::MatrixX3d normals;
+  Eigen::VectorXd areas;
+  vertex_normals_and_areas(mesh.positions, mesh.triangles, normals, areas);
+
+  // Each vertex's quadric: a third of every incident triangle's plane quadric, area-weighted.
+  std::vector<Node> nodes(static_cast<std::size_t>(n));
+  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+    const Eigen::Vector3d a = mesh.positions.row(mesh.triangles(t, 0));
+    const Eigen::Vector3d b = mesh.positions.row(mesh.triangles(t, 1));
+    const Eigen::Vector3d c = mesh.positions.row(mesh.triangles(t, 2));
+    const Eigen::Vector3d cross = (b - a).cross(c - a);
+    const double area = 0.5 * cross.norm();
+    if (!(area > 0.0)) continue;
+    const SphereQuadric q = SphereQuadric::plane(a, cross.normalized(), area / 3.0);
+    for (int k = 0; k < 3; ++k) nodes[mesh.triangles(t, k)].quadric += q;
+  }
+  // Each vertex also pulls its sphere gently towards the middle of its inner chord (the medial
+  // point below it), weighted by its area: the planes alone leave a sphere free to slide along a
+  // cylinder or to shrink onto a strip of surface, and the pull settles that the way a medial
+  // axis would. Open surfaces pull towards the surface itself.
+  const std::vector<double> widths = local_half_widths(mesh, normals);
+  const std::vector<double> part_size = part_half_diagonals(mesh);
+  history.initial.resize(static_cast<std::size_t>(n));
+  for (int v = 0; v < n; ++v) {
+    Node& node = nodes[v];
+    const Eigen::Vector3d p = mesh.positions.row(v);
+    const bool closed = std::isfinite(widths[v]);
+    const double depth = closed ? widths[v] : 0.0;
+    const Sphere medial{p - depth * normals.row(v).transpose(), depth};
+    node.quadric += SphereQuadric::pull(medial, options.regularization * areas(v));
+    node.sphere = {p, 0.0};
+    node.max_radius = closed ? widths[v] : part_size[v];
+    history.initial[v] = node.sphere;
+  }
+  history.candidates = candidate_pairs(mesh, options.bridge_distance, history.bridges);
+  for (const auto& [a, b] : history.candidates) {
+    nodes[a].neighbors.push_back(b);
+    nodes[b].neighbors.push_back(a);
+  }
+
+  Collapser collapser(std::move(nodes));
+  for (const auto& [a, b] : history.candidates) collapser.push(a, b);
+  const int target = std::max(options.stop_at, 1);
+  history.steps.reserve(static_cast<std::size_t>(std::max(n - target, 0)));
+  CollapseStep step;
+  for (int alive = n; alive > target && collapser.collapse_next(step); --alive) {
+    history.steps.push_back(step);
+    if (progress && (history.steps.size() & 1023u) == 0 &&
+        !progress(static_cast<double>(history.steps.size()) / std::max(n - target, 1))) {
+      history.cancelled = true;
+      break;
+    }
+  }
+  return history;
+}
+
+SphereMesh sphere_mesh_at(const CollapseHistory& history, int count) {
+  const int n = history.max_count();
+  count = std::clamp(count, history.min_count(), n);
+  const auto applied = static_cast<std::size_t>(n - count);
+  std::vector<Sphere> spheres = history.initial;
+  std::vector<char> removed(static_cast<std::size_t>(n), 0);
+  std::vector<int> into(static_cast<std::size_t>(n), -1);
+  for (std::size_t s = 0; s < applied; ++s) {
+    const CollapseStep& step = history.steps[s];
+    spheres[step.kept] = step.sphere;
+    removed[step.removed] = 1;
+    into[step.removed] = step.kept;
+  }
+  // Resolve each vertex to the sphere that survives at this level.
+  std::vector<int> survivor(static_cast<std::size_t>(n));
+  for (int v = 0; v < n; ++v) {
+    int s = v;
+    while (removed[s]) s = into[s];
+    for (int u = v; removed[u] && u != s;) {  // compress the chain
+      const int next = into[u];
+      into[u] = s;
+      u = next;
+    }
+    survivor[v] = s;
+  }
+  SphereMesh out;
+  std::vector<int> compact(static_cast<std::size_t>(n), -1);
+  for (int v = 0; v < n; ++v) {
+    if (removed[v]) continue;
+    compact[v] = static_cast<int>(out.spheres.size());
+    out.spheres.push_back(spheres[v]);
+  }
+  out.sphere_of.resize(static_cast<std::size_t>(n));
+  for (int v = 0; v < n; ++v) out.sphere_of[v] = compact[survivor[v]];
+  for (const auto& [a, b] : history.candidates) {
+    const int sa = out.sphere_of[a];
+    const int sb = out.sphere_of[b];
+    if (sa != sb) out.edges.push_back({std::min(sa, sb), std::max(sa, sb)});
+  }
+  std::sort(out.edges.begin(), out.edges.end());
+  out.edges.erase(std::unique(out.edges.begin(), out.edges.end()), out.edges.end());
+  return out;
+}
+
+}  // namespace posable::rigging

@@ -1,0 +1,4 @@
+posable_add_test(rigging_tests
+  SOURCES prepare_test.cpp sphere_quadric_test.cpp sphere_mesh_test.cpp skeleton_test.cpp
+          heat_weights_test.cpp rig_test.cpp shapes.cpp
+  LIBS posable::rigging)

@@ -1,0 +1,123 @@
+#include <rigging/heat_weights.h>
+
+#include <gtest/gtest.h>
+
+#include <rigging/skeleton.h>
+
+#include "shapes.h"
+
+namespace posable::rigging {
+namespace {
+
+void expect_partition_of_unity(const HeatWeights& h) {
+  ASSERT_TRUE(h.ok()) << h.error;
+  for (Eigen::Index i = 0; i < h.weights.rows(); ++i) {
+    EXPECT_GE(h.weights.row(i).minCoeff(), 0.0f);
+    EXPECT_NEAR(h.weights.row(i).cast<double>().sum(), 1.0, 1e-6) << i;
+  }
+}
+
+// Bones at the spheres of the sphere mesh with `count` spheres.
+std::vector<Sphere> bones_at(const PreparedMesh& mesh, int count) {
+  const SphereMesh m = sphere_mesh_at(build_collapse_history(mesh), count);
+  return build_skeleton(m).joints;
+}
+
+TEST(HeatWeights, PartitionOfUnityOnShapes) {
+  test::Shape parts = test::split_box({0, 0, 0}, {1, 1, 1});
+  parts.append(test::split_box({1, 0, 0}, {2, 1, 1}));
+  parts.append(test::uv_sphere({6, 0.5, 0.5}, 0.5, 10, 20));
+  for (const test::Shape& s : {test::uv_sphere({0, 0, 0}, 1, 16, 32),
+                               test::capsule({0, 0, 0}, 0.3, 2.0, 8, 24),
+                               test::bent_tube(0.2, 1.0, 10, 16), parts}) {
+    PrepareResult p = prepare_mesh(s.positions, s.triangles);
+    ASSERT_TRUE(p.ok());
+    HeatSolver solver(p.mesh);
+    for (int count : {2, 5, 12}) {
+      SCOPED_TRACE(count);
+      expect_partition_of_unity(solver.solve(bones_at(p.mesh, count)));
+    }
+  }
+}
+
+TEST(HeatWeights, VertexNextToABoneIsDominatedByIt) {
+  const test::Shape s = test::capsule({0, 0, 0}, 0.2, 3.0, 8, 24);
+  PrepareResult p = prepare_mesh(s.positions, s.triangles);
+  ASSERT_TRUE(p.ok());
+  const std::vector<Sphere> bones = bones_at(p.mesh, 6);
+  HeatSolver solver(p.mesh);
+  const HeatWeights h = solver.solve(bones);
+  expect_partition_of_unity(h);
+  for (std::size_t j = 0; j < bones.size(); ++j) {
+    // The vertex closest to the bone's surface.
+    Eigen::Index best = 0;
+    double gap = 1e300;
+    for (Eigen::Index i = 0; i < p.mesh.positions.rows(); ++i) {
+      const double g = std::abs(
+          (p.mesh.positions.row(i).transpose() - bones[j].center).norm() - bones[j].radius);
+      if (g < gap) {
+        gap = g;
+        best = i;
+      }
+    }
+    Eigen::Index argmax = 0;
+    h.weights.row(best).maxCoeff(&argmax);
+    EXPECT_EQ(argmax, static_cast<Eigen::Index>(j));
+    EXPECT_GT(h.weights(best, static_cast<Eigen::Index>(j)), 0.5f);
+  }
+}
+
+TEST(HeatWeights, HalvesOfABentLimbFollowTheirOwnBone) {
+  const double leg = 1.0;
+  const test::Shape s = test::bent_tube(0.15, leg, 16, 16);
+  PrepareResult p = prepare_mesh(s.positions, s.triangles);
+  ASSERT_TRUE(p.ok());
+  const PreparedMesh& m = p.mesh;
+  // One bone in the middle of each leg, in normalized coordinates.
+  const auto normalized = [&](const Eigen::Vector3d& x) { return ((x - m.center) / m.scale).eval(); };
+  const std::vector<Sphere> bones = {{normalized({0.5 * leg, 0, 0}), 0.15 / m.scale},
+                                     {normalized({leg, 0.5 * leg, 0}), 0.15 / m.scale}};
+  HeatSolver solver(m);
+  const HeatWeights h = solver.solve(bones);
+  expect_partition_of_unity(h);
+  int checked = 0;
+  for (Eigen::Index i = 0; i < m.positions.rows(); ++i) {
+    const Eigen::Vector3d x = m.to_input(m.positions.row(i));
+    if (x.x() < 0.6 * leg && x.y() < 0.3) {
+      EXPECT_GT(h.weights(i, 0), 0.9f) << x.transpose();
+      ++checked;
+    } else if (x.y() > 0.4 * leg && x.x() > 0.7) {
+      EXPECT_GT(h.weights(i, 1), 0.9f) << x.transpose();
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(HeatWeights, PartThatSeesNoBoneFallsBackToTheNearest) {
+  // A box with one bone inside, plus a sphere whose inside holds no bone.
+  test::Shape s = test::split_box({0, 0, 0}, {1, 1, 1});
+  s.append(test::uv_sphere({3, 0.5, 0.5}, 0.5, 10, 20));
+  PrepareResult p = prepare_mesh(s.positions, s.triangles);
+  ASSERT_TRUE(p.ok());
+  const Eigen::Vector3d inside = (Eigen::Vector3d(0.5, 0.5, 0.5) - p.mesh.center) / p.mesh.scale;
+  HeatSolver solver(p.mesh);
+  const HeatWeights h = solver.solve({{inside, 0.1}});
+  expect_partition_of_unity(h);
+  EXPECT_GT(h.stats.unseen_vertices, 0);
+  EXPECT_EQ(h.stats.unseen_parts, 1);
+}
+
+TEST(HeatWeights, SolverIsReusableAcrossBoneSets) {
+  const test::Shape s = test::capsule({0, 0, 0}, 0.3, 2.0, 8, 24);
+  PrepareResult p = prepare_mesh(s.positions, s.triangles);
+  HeatSolver reused(p.mesh);
+  reused.solve(bones_at(p.mesh, 7));
+  const HeatWeights again = reused.solve(bones_at(p.mesh, 4));
+  HeatSolver fresh(p.mesh);
+  const HeatWeights once = fresh.solve(bones_at(p.mesh, 4));
+  EXPECT_EQ(again.weights, once.weights);
+}
+
+}  // namespace
+}  // namespace posable::rigging
