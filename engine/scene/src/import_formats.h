@@ -1,0 +1,21 @@
+#pragma once
+// The readers behind load_model, one per family of formats. Each gets the whole file in memory
+// and fills `out.model` or sets `out.error` (a message without the file name; load_model adds it).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <scene/import.h>
+
+namespace posable::scene::detail {
+
+using Bytes = std::vector<std::uint8_t>;
+
+/// glTF 2.0, JSON (`binary` false) or GLB. `path` locates the folder external URIs resolve in.
+void read_gltf(const std::string& path, const Bytes& bytes, bool binary, LoadResult& out);
+
+/// OBJ, PLY, OFF or STL (`format` is the lower-case extension without the dot) through OpenMesh.
+void read_polygon_mesh(const Bytes& bytes, const std::string& format, LoadResult& out);
+
+}  // namespace posable::scene::detail
