@@ -727,6 +727,32 @@ struct Renderer::Impl {
     stats.handles = static_cast<int>(sphere_data.size());
   }
 
+  // Binds the internal offscreen framebuffer (RGBA8 + depth/stencil), resized to `size`.
+  std::string bind_target(glm::ivec2 size) {
+    if (fbo == 0) {
+      gl.GenFramebuffers(1, &fbo);
+      gl.GenRenderbuffers(1, &fbo_color);
+      gl.GenRenderbuffers(1, &fbo_depth);
+    }
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    if (fbo_size != size) {
+      gl.BindRenderbuffer(GL_RENDERBUFFER, fbo_color);
+      gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, size.x, size.y);
+      gl.BindRenderbuffer(GL_RENDERBUFFER, fbo_depth);
+      gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, size.x, size.y);
+      gl.BindRenderbuffer(GL_RENDERBUFFER, 0);
+      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                 fbo_color);
+      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                                 fbo_depth);
+      fbo_size = size;
+    }
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      return "the offscreen framebuffer is incomplete";
+    }
+    return {};
+  }
+
   void draw(const FrameParams& params) {
     stats = DrawStats{};
     const glm::ivec2 size = params.camera.view.size;
@@ -918,6 +944,14 @@ std::string Renderer::read_skinned(int mesh, scene::SkinningMethod method,
   }
   const GpuMesh& m = s.meshes[static_cast<std::size_t>(mesh)];
   const auto bytes = static_cast<GLsizeiptr>(m.vertex_count) * 6 * sizeof(float);
+  // A context without a default framebuffer (surfaceless) refuses draws on framebuffer 0 even
+  // with rasterisation off, so the capture runs with the offscreen target bound.
+  GLint previous = 0;
+  gl.GetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+  if (std::string e = s.bind_target(s.fbo_size.x > 0 ? s.fbo_size : glm::ivec2(1)); !e.empty()) {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+    return e;
+  }
   gl.BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, s.capture_buffer);
   gl.BufferData(GL_TRANSFORM_FEEDBACK_BUFFER, bytes, nullptr, GL_STREAM_READ);
   Program& p = s.capture_program;
@@ -937,6 +971,7 @@ std::string Renderer::read_skinned(int mesh, scene::SkinningMethod method,
   const void* mapped = gl.MapBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, bytes, GL_MAP_READ_BIT);
   if (mapped == nullptr) {
     gl.BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, 0);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
     return "cannot map the transform feedback buffer: " + s.take_error("reading skinning back");
   }
   const auto* data = static_cast<const float*>(mapped);
@@ -948,6 +983,7 @@ std::string Renderer::read_skinned(int mesh, scene::SkinningMethod method,
   }
   gl.UnmapBuffer(GL_TRANSFORM_FEEDBACK_BUFFER);
   gl.BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, 0);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
   gl.BindVertexArray(0);
   gl.UseProgram(0);
   return s.take_error("reading skinning back");
@@ -964,27 +1000,9 @@ std::string Renderer::draw_to_image(const FrameParams& params, std::vector<std::
   }
   GLint previous = 0;
   gl.GetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
-  if (s.fbo == 0) {
-    gl.GenFramebuffers(1, &s.fbo);
-    gl.GenRenderbuffers(1, &s.fbo_color);
-    gl.GenRenderbuffers(1, &s.fbo_depth);
-  }
-  gl.BindFramebuffer(GL_FRAMEBUFFER, s.fbo);
-  if (s.fbo_size != size) {
-    gl.BindRenderbuffer(GL_RENDERBUFFER, s.fbo_color);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, size.x, size.y);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, s.fbo_depth);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, size.x, size.y);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, 0);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                               s.fbo_color);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                               s.fbo_depth);
-    s.fbo_size = size;
-  }
-  if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+  if (std::string e = s.bind_target(size); !e.empty()) {
     gl.BindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
-    return "the offscreen framebuffer is incomplete";
+    return e;
   }
   s.draw(params);
   const auto w = static_cast<std::size_t>(size.x);
