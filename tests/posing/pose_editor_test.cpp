@@ -279,6 +279,45 @@ TEST(PoseEditor, CounterClockwiseOnScreenIsCounterClockwiseAsSeen) {
   }
 }
 
+TEST(PoseEditor, TwistTurnsAnEarlierSelectionWithBothFingersOffIt) {
+  PoseEditor editor = rest_editor();
+  const GestureView v = view_of(camera_at({0.0f, 0.0f, 1.0f}));
+  const auto before = editor.globals();
+  editor.select(2);
+  const glm::vec2 centre(100.0f, 400.0f);  // far from every handle
+  editor.touch(touch_event(1, kBegan, on_circle(centre, 60.0f, 0.0f)), v);
+  editor.touch(touch_event(2, kBegan, on_circle(centre, 60.0f, radians(180.0f))), v);
+  for (int i = 1; i <= 4; ++i) {
+    const float a = radians(-5.0f * i);  // both fingers turn clockwise by 20 degrees
+    editor.touch(touch_event(1, kMoved, on_circle(centre, 60.0f, a)), v);
+    editor.touch(touch_event(2, kMoved, on_circle(centre, 60.0f, radians(180.0f) + a)), v);
+  }
+  editor.touch(touch_event(1, kEnded, on_circle(centre, 60.0f, radians(-20.0f))), v);
+  editor.touch(touch_event(2, kEnded, on_circle(centre, 60.0f, radians(160.0f))), v);
+  EXPECT_EQ(editor.selected(), 2);
+  const glm::vec3 pivot = world_of(editor, v.model_to_world, 1);
+  const glm::vec3 want = pivot + glm::angleAxis(radians(-20.0f), towards_camera(v.camera)) *
+                                     (joint_world_position(before, v.model_to_world, 2) - pivot);
+  EXPECT_NEAR(glm::distance(world_of(editor, v.model_to_world, 2), want), 0.0f, 1e-5f);
+  EXPECT_EQ(editor.history().undo_count(), 1u);
+}
+
+TEST(PoseEditor, SelectingDuringADragEndsTheDrag) {
+  PoseEditor editor = rest_editor();
+  const GestureView v = view_of(camera_at({0.0f, 0.0f, 1.0f}));
+  const glm::vec2 a = screen_of(editor, v, 2);
+  editor.touch(touch_event(1, kBegan, a), v);
+  editor.touch(touch_event(1, kMoved, a + glm::vec2(30.0f, 0.0f)), v);
+  const scene::Pose dragged = editor.pose();
+  editor.select(3);
+  EXPECT_FALSE(editor.dragging());
+  editor.touch(touch_event(1, kMoved, a + glm::vec2(60.0f, 0.0f)), v);
+  EXPECT_TRUE(bits_equal(editor.pose(), dragged));
+  editor.touch(touch_event(1, kEnded, a + glm::vec2(60.0f, 0.0f)), v);
+  EXPECT_EQ(editor.selected(), 3);
+  EXPECT_EQ(editor.history().undo_count(), 1u);
+}
+
 TEST(PoseEditor, TapOnNothingDeselects) {
   PoseEditor editor = rest_editor();
   const GestureView v = view_of(camera_at({0.0f, 0.0f, 1.0f}));

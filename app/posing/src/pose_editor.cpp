@@ -105,6 +105,13 @@ std::string PoseEditor::set_pose(const scene::Pose& pose) {
 }
 
 void PoseEditor::select(int joint) {
+  if (state_ == State::Translate || state_ == State::Rotate || state_ == State::Twist) {
+    // The drag belongs to the old selection; moving another joint from its anchor would jump.
+    commit_gesture();
+    state_ = State::Inert;
+    paused_ = false;
+    status_.clear();
+  }
   selected_ = joint >= 0 && joint < static_cast<int>(skeleton_.joints.size()) ? joint : -1;
 }
 

@@ -83,7 +83,9 @@ class PoseEditor {
   /// Back to the rest pose, as one undo step (none when already there).
   void reset_pose();
 
-  void select(int joint);  // -1 deselects; out-of-range indices deselect
+  /// Selects a handle (-1 or an out-of-range index deselects). A drag in progress ends, its edit
+  /// kept as its own step, and its fingers do nothing more until they lift.
+  void select(int joint);
   [[nodiscard]] int selected() const { return selected_; }
 
   [[nodiscard]] const scene::Skeleton& skeleton() const { return skeleton_; }
