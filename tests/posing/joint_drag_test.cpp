@@ -12,14 +12,14 @@ using testing::camera_at;
 using testing::chain_rig;
 using testing::radians;
 
-constexpr float kHalfPi = 1.57079632679f;
+constexpr float half_pi = 1.57079632679f;
 
 TEST(JointDrag, SweptAngleIsCounterClockwiseOnScreen) {
   const glm::vec2 pivot(100.0f, 100.0f);
   // Right of the pivot to above it (smaller y is up on screen): a quarter turn counter-clockwise.
-  EXPECT_NEAR(swept_angle(pivot, {110.0f, 100.0f}, {100.0f, 90.0f}), kHalfPi, 1e-6f);
-  EXPECT_NEAR(swept_angle(pivot, {110.0f, 100.0f}, {100.0f, 110.0f}), -kHalfPi, 1e-6f);
-  EXPECT_NEAR(swept_angle(pivot, {110.0f, 100.0f}, {90.0f, 100.0f}), 2.0f * kHalfPi, 1e-6f);
+  EXPECT_NEAR(swept_angle(pivot, {110.0f, 100.0f}, {100.0f, 90.0f}), half_pi, 1e-6f);
+  EXPECT_NEAR(swept_angle(pivot, {110.0f, 100.0f}, {100.0f, 110.0f}), -half_pi, 1e-6f);
+  EXPECT_NEAR(swept_angle(pivot, {110.0f, 100.0f}, {90.0f, 100.0f}), 2.0f * half_pi, 1e-6f);
   EXPECT_EQ(swept_angle(pivot, pivot, {90.0f, 100.0f}), 0.0f);
 }
 
@@ -28,7 +28,7 @@ TEST(JointDrag, ViewAxesFollowTheCamera) {
   EXPECT_EQ(towards_camera(camera), glm::vec3(0.0f, 0.0f, 1.0f));
   EXPECT_EQ(view_direction(camera), glm::vec3(0.0f, 0.0f, -1.0f));
   camera.camera_to_world =
-      glm::rotate(glm::mat4(1.0f), kHalfPi, glm::vec3(0.0f, 1.0f, 0.0f)) * camera.camera_to_world;
+      glm::rotate(glm::mat4(1.0f), half_pi, glm::vec3(0.0f, 1.0f, 0.0f)) * camera.camera_to_world;
   const glm::vec3 v = view_direction(camera);
   EXPECT_NEAR(v.x, -1.0f, 1e-6f);
   EXPECT_NEAR(v.z, 0.0f, 1e-6f);

@@ -22,9 +22,9 @@ using testing::touch_event;
 using testing::view_of;
 using testing::world_of;
 
-constexpr TouchPhase kBegan = TouchPhase::Began;
-constexpr TouchPhase kMoved = TouchPhase::Moved;
-constexpr TouchPhase kEnded = TouchPhase::Ended;
+constexpr TouchPhase began = TouchPhase::Began;
+constexpr TouchPhase moved = TouchPhase::Moved;
+constexpr TouchPhase ended = TouchPhase::Ended;
 
 PoseEditor rest_editor() {
   PoseEditor editor;
@@ -81,11 +81,11 @@ TEST_P(Gestures, TranslateKeepsTheHandleUnderTheFingerAtItsLockedDepth) {
       world_of(editor, v.model_to_world, 2) - world_of(editor, v.model_to_world, 1);
   const glm::vec3 root = world_of(editor, v.model_to_world, 0);
 
-  editor.touch(touch_event(1, kBegan, start), v);
+  editor.touch(touch_event(1, began, start), v);
   ASSERT_EQ(editor.selected(), 1);
   for (int i = 1; i <= 10; ++i) {
     const glm::vec2 finger = start + glm::vec2(7.3f * i, -4.1f * i * (i % 3 == 0 ? -1.0f : 1.0f));
-    editor.touch(touch_event(1, kMoved, finger, 0.016 * i), v);
+    editor.touch(touch_event(1, moved, finger, 0.016 * i), v);
     EXPECT_TRUE(editor.dragging());
     const glm::vec2 at = screen_of(editor, v, 1);
     EXPECT_LE(glm::distance(at, finger), 0.5f) << "move " << i;
@@ -97,7 +97,7 @@ TEST_P(Gestures, TranslateKeepsTheHandleUnderTheFingerAtItsLockedDepth) {
     EXPECT_NEAR(glm::distance(offset, tip_offset), 0.0f, 1e-5f);
     EXPECT_EQ(world_of(editor, v.model_to_world, 0), root);
   }
-  editor.touch(touch_event(1, kEnded, start + glm::vec2(73.0f, -41.0f), 0.2), v);
+  editor.touch(touch_event(1, ended, start + glm::vec2(73.0f, -41.0f), 0.2), v);
   EXPECT_FALSE(editor.gesture_active());
   EXPECT_EQ(editor.history().undo_count(), 1u);
   EXPECT_EQ(editor.selected(), 1);
@@ -108,10 +108,10 @@ TEST_P(Gestures, TranslateKeepsTheGrabOffset) {
   const GestureView v = view();
   const glm::vec2 offset(-12.0f, 8.0f);  // inside the 27 px target, off the centre
   const glm::vec2 start = screen_of(editor, v, 2) - offset;
-  editor.touch(touch_event(1, kBegan, start), v);
+  editor.touch(touch_event(1, began, start), v);
   ASSERT_EQ(editor.selected(), 2);
   const glm::vec2 finger = start + glm::vec2(-60.0f, 35.0f);
-  editor.touch(touch_event(1, kMoved, finger), v);
+  editor.touch(touch_event(1, moved, finger), v);
   EXPECT_LE(glm::distance(screen_of(editor, v, 2), finger + offset), 0.5f);
 }
 
@@ -123,18 +123,18 @@ TEST_P(Gestures, MovingTheDeviceWhileHoldingPushesAndPulls) {
                              glm::rotate(glm::mat4(1.0f), 0.2f, glm::vec3(0.0f, 1.0f, 0.0f)) *
                              glm::rotate(glm::mat4(1.0f), -0.1f, glm::vec3(1.0f, 0.0f, 0.0f));
   const glm::vec2 finger = screen_of(editor, v, 1);
-  editor.touch(touch_event(1, kBegan, finger), v);
+  editor.touch(touch_event(1, began, finger), v);
   ASSERT_EQ(editor.selected(), 1);
   const glm::vec3 before = world_of(editor, v.model_to_world, 1);
   const glm::vec3 forward = view_direction(v.camera);
   for (const float d : {0.25f, -0.4f, 0.1f}) {
-    GestureView moved = v;
-    moved.camera.camera_to_world =
+    GestureView shifted = v;
+    shifted.camera.camera_to_world =
         glm::translate(glm::mat4(1.0f), d * forward) * v.camera.camera_to_world;
-    editor.frame(moved);
+    editor.frame(shifted);
     const glm::vec3 after = world_of(editor, v.model_to_world, 1);
     EXPECT_NEAR(glm::distance(after, before + d * forward), 0.0f, 2e-5f) << "d = " << d;
-    EXPECT_LE(glm::distance(screen_of(editor, moved, 1), finger), 0.5f);
+    EXPECT_LE(glm::distance(screen_of(editor, shifted, 1), finger), 0.5f);
   }
 }
 
@@ -148,12 +148,12 @@ void sweep_rotate(PoseEditor& editor, const GestureView& v, int joint, float swe
   const glm::vec2 arm = start - centre;
   const float radius = glm::length(arm);
   const float a0 = std::atan2(-arm.y, arm.x);
-  editor.touch(touch_event(7, kBegan, start), v);
+  editor.touch(touch_event(7, began, start), v);
   ASSERT_EQ(editor.selected(), joint);
   for (int i = 1; i <= steps; ++i) {
-    editor.touch(touch_event(7, kMoved, on_circle(centre, radius, a0 + sweep * i / steps)), v);
+    editor.touch(touch_event(7, moved, on_circle(centre, radius, a0 + sweep * i / steps)), v);
   }
-  editor.touch(touch_event(7, kEnded, on_circle(centre, radius, a0 + sweep)), v);
+  editor.touch(touch_event(7, ended, on_circle(centre, radius, a0 + sweep)), v);
 }
 
 // The world rotation that took joint j from `before` to `after` (model-to-world rotation part
@@ -226,19 +226,19 @@ TEST_P(Gestures, TwoFingerTwistRotatesTheSelectedHandleInEitherMode) {
     const auto before = editor.globals();
     // First finger on the tip, second 80 px away; the second swings 30 degrees about the first.
     const glm::vec2 a = screen_of(editor, v, 2);
-    editor.touch(touch_event(1, kBegan, a), v);
+    editor.touch(touch_event(1, began, a), v);
     ASSERT_EQ(editor.selected(), 2);
     const float a0 = radians(-100.0f);
-    editor.touch(touch_event(2, kBegan, on_circle(a, 80.0f, a0)), v);
+    editor.touch(touch_event(2, began, on_circle(a, 80.0f, a0)), v);
     for (int i = 1; i <= 6; ++i) {
-      editor.touch(touch_event(2, kMoved, on_circle(a, 80.0f, a0 + radians(5.0f * i))), v);
+      editor.touch(touch_event(2, moved, on_circle(a, 80.0f, a0 + radians(5.0f * i))), v);
     }
-    editor.touch(touch_event(2, kEnded, on_circle(a, 80.0f, a0 + radians(30.0f))), v);
+    editor.touch(touch_event(2, ended, on_circle(a, 80.0f, a0 + radians(30.0f))), v);
     // The finger left behind does nothing more.
     const scene::Pose twisted = editor.pose();
-    editor.touch(touch_event(1, kMoved, a + glm::vec2(40.0f, 0.0f)), v);
+    editor.touch(touch_event(1, moved, a + glm::vec2(40.0f, 0.0f)), v);
     EXPECT_TRUE(bits_equal(editor.pose(), twisted));
-    editor.touch(touch_event(1, kEnded, a + glm::vec2(40.0f, 0.0f)), v);
+    editor.touch(touch_event(1, ended, a + glm::vec2(40.0f, 0.0f)), v);
 
     const glm::vec3 pivot = world_of(editor, v.model_to_world, 1);
     const glm::quat expected = glm::angleAxis(radians(30.0f), towards_camera(v.camera));
@@ -252,8 +252,8 @@ TEST_P(Gestures, TwoFingerTwistRotatesTheSelectedHandleInEitherMode) {
 }
 
 std::string setup_name(const ::testing::TestParamInfo<Setup>& param) {
-  static constexpr const char* kFits[] = {"Identity", "Crop", "Portrait"};
-  return std::string(kFits[static_cast<int>(param.param.fit)]) +
+  static constexpr const char* fits[] = {"Identity", "Crop", "Portrait"};
+  return std::string(fits[static_cast<int>(param.param.fit)]) +
          (param.param.placement != 0 ? "Placed" : "");
 }
 
@@ -285,15 +285,15 @@ TEST(PoseEditor, TwistTurnsAnEarlierSelectionWithBothFingersOffIt) {
   const auto before = editor.globals();
   editor.select(2);
   const glm::vec2 centre(100.0f, 400.0f);  // far from every handle
-  editor.touch(touch_event(1, kBegan, on_circle(centre, 60.0f, 0.0f)), v);
-  editor.touch(touch_event(2, kBegan, on_circle(centre, 60.0f, radians(180.0f))), v);
+  editor.touch(touch_event(1, began, on_circle(centre, 60.0f, 0.0f)), v);
+  editor.touch(touch_event(2, began, on_circle(centre, 60.0f, radians(180.0f))), v);
   for (int i = 1; i <= 4; ++i) {
     const float a = radians(-5.0f * i);  // both fingers turn clockwise by 20 degrees
-    editor.touch(touch_event(1, kMoved, on_circle(centre, 60.0f, a)), v);
-    editor.touch(touch_event(2, kMoved, on_circle(centre, 60.0f, radians(180.0f) + a)), v);
+    editor.touch(touch_event(1, moved, on_circle(centre, 60.0f, a)), v);
+    editor.touch(touch_event(2, moved, on_circle(centre, 60.0f, radians(180.0f) + a)), v);
   }
-  editor.touch(touch_event(1, kEnded, on_circle(centre, 60.0f, radians(-20.0f))), v);
-  editor.touch(touch_event(2, kEnded, on_circle(centre, 60.0f, radians(160.0f))), v);
+  editor.touch(touch_event(1, ended, on_circle(centre, 60.0f, radians(-20.0f))), v);
+  editor.touch(touch_event(2, ended, on_circle(centre, 60.0f, radians(160.0f))), v);
   EXPECT_EQ(editor.selected(), 2);
   const glm::vec3 pivot = world_of(editor, v.model_to_world, 1);
   const glm::vec3 want = pivot + glm::angleAxis(radians(-20.0f), towards_camera(v.camera)) *
@@ -306,14 +306,14 @@ TEST(PoseEditor, SelectingDuringADragEndsTheDrag) {
   PoseEditor editor = rest_editor();
   const GestureView v = view_of(camera_at({0.0f, 0.0f, 1.0f}));
   const glm::vec2 a = screen_of(editor, v, 2);
-  editor.touch(touch_event(1, kBegan, a), v);
-  editor.touch(touch_event(1, kMoved, a + glm::vec2(30.0f, 0.0f)), v);
+  editor.touch(touch_event(1, began, a), v);
+  editor.touch(touch_event(1, moved, a + glm::vec2(30.0f, 0.0f)), v);
   const scene::Pose dragged = editor.pose();
   editor.select(3);
   EXPECT_FALSE(editor.dragging());
-  editor.touch(touch_event(1, kMoved, a + glm::vec2(60.0f, 0.0f)), v);
+  editor.touch(touch_event(1, moved, a + glm::vec2(60.0f, 0.0f)), v);
   EXPECT_TRUE(bits_equal(editor.pose(), dragged));
-  editor.touch(touch_event(1, kEnded, a + glm::vec2(60.0f, 0.0f)), v);
+  editor.touch(touch_event(1, ended, a + glm::vec2(60.0f, 0.0f)), v);
   EXPECT_EQ(editor.selected(), 3);
   EXPECT_EQ(editor.history().undo_count(), 1u);
 }
@@ -322,22 +322,22 @@ TEST(PoseEditor, TapOnNothingDeselects) {
   PoseEditor editor = rest_editor();
   const GestureView v = view_of(camera_at({0.0f, 0.0f, 1.0f}));
   const glm::vec2 handle = screen_of(editor, v, 3);
-  editor.touch(touch_event(1, kBegan, handle), v);
-  editor.touch(touch_event(1, kEnded, handle), v);
+  editor.touch(touch_event(1, began, handle), v);
+  editor.touch(touch_event(1, ended, handle), v);
   EXPECT_EQ(editor.selected(), 3);
   EXPECT_EQ(editor.history().undo_count(), 0u);  // selecting is no edit
 
   // A drag across empty space keeps the selection.
   const glm::vec2 empty(40.0f, 420.0f);
-  editor.touch(touch_event(2, kBegan, empty), v);
-  editor.touch(touch_event(2, kMoved, empty + glm::vec2(60.0f, 0.0f)), v);
-  editor.touch(touch_event(2, kEnded, empty + glm::vec2(60.0f, 0.0f)), v);
+  editor.touch(touch_event(2, began, empty), v);
+  editor.touch(touch_event(2, moved, empty + glm::vec2(60.0f, 0.0f)), v);
+  editor.touch(touch_event(2, ended, empty + glm::vec2(60.0f, 0.0f)), v);
   EXPECT_EQ(editor.selected(), 3);
 
   // A tap that wobbles less than the slop (3 mm = 18 px) deselects.
-  editor.touch(touch_event(3, kBegan, empty), v);
-  editor.touch(touch_event(3, kMoved, empty + glm::vec2(10.0f, 5.0f)), v);
-  editor.touch(touch_event(3, kEnded, empty + glm::vec2(10.0f, 5.0f)), v);
+  editor.touch(touch_event(3, began, empty), v);
+  editor.touch(touch_event(3, moved, empty + glm::vec2(10.0f, 5.0f)), v);
+  editor.touch(touch_event(3, ended, empty + glm::vec2(10.0f, 5.0f)), v);
   EXPECT_EQ(editor.selected(), -1);
   EXPECT_TRUE(bits_equal(editor.pose(), scene::rest_pose(editor.skeleton())));
 }
@@ -348,10 +348,10 @@ TEST(PoseEditor, UndoRestoresBitForBitAndRedoReapplies) {
   const scene::Pose rest = editor.pose();
 
   const glm::vec2 a = screen_of(editor, v, 1);
-  editor.touch(touch_event(1, kBegan, a), v);
-  editor.touch(touch_event(1, kMoved, a + glm::vec2(33.3f, 12.1f)), v);
-  editor.touch(touch_event(1, kMoved, a + glm::vec2(51.7f, -20.9f)), v);
-  editor.touch(touch_event(1, kEnded, a + glm::vec2(51.7f, -20.9f)), v);
+  editor.touch(touch_event(1, began, a), v);
+  editor.touch(touch_event(1, moved, a + glm::vec2(33.3f, 12.1f)), v);
+  editor.touch(touch_event(1, moved, a + glm::vec2(51.7f, -20.9f)), v);
+  editor.touch(touch_event(1, ended, a + glm::vec2(51.7f, -20.9f)), v);
   const scene::Pose first = editor.pose();
 
   editor.set_mode(DragMode::Rotate);
@@ -391,12 +391,12 @@ TEST(PoseEditor, UndoDuringADragEndsItAsItsOwnStep) {
   PoseEditor editor = rest_editor();
   const GestureView v = view_of(camera_at({0.0f, 0.0f, 1.0f}));
   const glm::vec2 a = screen_of(editor, v, 2);
-  editor.touch(touch_event(1, kBegan, a), v);
-  editor.touch(touch_event(1, kMoved, a + glm::vec2(30.0f, 0.0f)), v);
+  editor.touch(touch_event(1, began, a), v);
+  editor.touch(touch_event(1, moved, a + glm::vec2(30.0f, 0.0f)), v);
   ASSERT_TRUE(editor.undo());
   EXPECT_TRUE(bits_equal(editor.pose(), scene::rest_pose(editor.skeleton())));
-  editor.touch(touch_event(1, kMoved, a + glm::vec2(60.0f, 0.0f)), v);
-  editor.touch(touch_event(1, kEnded, a + glm::vec2(60.0f, 0.0f)), v);
+  editor.touch(touch_event(1, moved, a + glm::vec2(60.0f, 0.0f)), v);
+  editor.touch(touch_event(1, ended, a + glm::vec2(60.0f, 0.0f)), v);
   EXPECT_TRUE(bits_equal(editor.pose(), scene::rest_pose(editor.skeleton())));
   EXPECT_EQ(editor.history().undo_count(), 0u);
   EXPECT_EQ(editor.history().redo_count(), 1u);
@@ -406,8 +406,8 @@ TEST(PoseEditor, CancelPutsThePoseBack) {
   PoseEditor editor = rest_editor();
   const GestureView v = view_of(camera_at({0.0f, 0.0f, 1.0f}));
   const glm::vec2 a = screen_of(editor, v, 2);
-  editor.touch(touch_event(1, kBegan, a), v);
-  editor.touch(touch_event(1, kMoved, a + glm::vec2(30.0f, 10.0f)), v);
+  editor.touch(touch_event(1, began, a), v);
+  editor.touch(touch_event(1, moved, a + glm::vec2(30.0f, 10.0f)), v);
   editor.touch(touch_event(1, TouchPhase::Cancelled, a + glm::vec2(30.0f, 10.0f)), v);
   EXPECT_TRUE(bits_equal(editor.pose(), scene::rest_pose(editor.skeleton())));
   EXPECT_FALSE(editor.gesture_active());
@@ -418,15 +418,15 @@ TEST(PoseEditor, LimitedTrackingPausesTheDragAndResumesWithoutAJump) {
   PoseEditor editor = rest_editor();
   const GestureView good = view_of(camera_at({0.0f, 0.0f, 1.0f}));
   const glm::vec2 a = screen_of(editor, good, 2);
-  editor.touch(touch_event(1, kBegan, a), good);
-  editor.touch(touch_event(1, kMoved, a + glm::vec2(20.0f, 0.0f)), good);
+  editor.touch(touch_event(1, began, a), good);
+  editor.touch(touch_event(1, moved, a + glm::vec2(20.0f, 0.0f)), good);
   const scene::Pose held = editor.pose();
   EXPECT_TRUE(editor.status().empty());
 
   // The camera pose jumps while tracking is limited; the finger keeps moving.
   GestureView limited = view_of(camera_at({0.3f, 0.1f, 0.7f}), glm::mat4(1.0f), false);
   editor.frame(limited);
-  editor.touch(touch_event(1, kMoved, a + glm::vec2(50.0f, 30.0f)), limited);
+  editor.touch(touch_event(1, moved, a + glm::vec2(50.0f, 30.0f)), limited);
   EXPECT_TRUE(editor.paused());
   EXPECT_FALSE(editor.dragging());
   EXPECT_FALSE(editor.status().empty());
@@ -441,38 +441,38 @@ TEST(PoseEditor, LimitedTrackingPausesTheDragAndResumesWithoutAJump) {
   EXPECT_TRUE(bits_equal(editor.pose(), held));
   // ...and from there follows the finger's further moves.
   const glm::vec2 grabbed = screen_of(editor, back, 2);
-  editor.touch(touch_event(1, kMoved, finger + glm::vec2(-25.0f, 15.0f)), back);
+  editor.touch(touch_event(1, moved, finger + glm::vec2(-25.0f, 15.0f)), back);
   EXPECT_LE(glm::distance(screen_of(editor, back, 2), grabbed + glm::vec2(-25.0f, 15.0f)), 0.5f);
-  editor.touch(touch_event(1, kEnded, finger + glm::vec2(-25.0f, 15.0f)), back);
+  editor.touch(touch_event(1, ended, finger + glm::vec2(-25.0f, 15.0f)), back);
   EXPECT_EQ(editor.history().undo_count(), 1u);
 
   // A drag that begins while tracking is limited waits for tracking too.
-  editor.touch(touch_event(2, kBegan, screen_of(editor, good, 1)),
+  editor.touch(touch_event(2, began, screen_of(editor, good, 1)),
                view_of(good.camera, glm::mat4(1.0f), false));
   EXPECT_TRUE(editor.paused());
   EXPECT_FALSE(editor.status().empty());
-  editor.touch(touch_event(2, kEnded, screen_of(editor, good, 1)), good);
+  editor.touch(touch_event(2, ended, screen_of(editor, good, 1)), good);
   EXPECT_TRUE(editor.status().empty());
 }
 
 TEST(PoseEditor, IgnoresStrayAndExtraTouches) {
   PoseEditor editor = rest_editor();
   const GestureView v = view_of(camera_at({0.0f, 0.0f, 1.0f}));
-  editor.touch(touch_event(9, kMoved, {100.0f, 100.0f}), v);
-  editor.touch(touch_event(9, kEnded, {100.0f, 100.0f}), v);
-  editor.touch(touch_event(1, kBegan, {NAN, 3.0f}), v);
+  editor.touch(touch_event(9, moved, {100.0f, 100.0f}), v);
+  editor.touch(touch_event(9, ended, {100.0f, 100.0f}), v);
+  editor.touch(touch_event(1, began, {NAN, 3.0f}), v);
   EXPECT_FALSE(editor.gesture_active());
 
   const glm::vec2 a = screen_of(editor, v, 2);
-  editor.touch(touch_event(1, kBegan, a), v);
-  editor.touch(touch_event(2, kBegan, a + glm::vec2(100.0f, 0.0f)), v);
-  editor.touch(touch_event(3, kBegan, a + glm::vec2(0.0f, 100.0f)), v);
+  editor.touch(touch_event(1, began, a), v);
+  editor.touch(touch_event(2, began, a + glm::vec2(100.0f, 0.0f)), v);
+  editor.touch(touch_event(3, began, a + glm::vec2(0.0f, 100.0f)), v);
   const scene::Pose before = editor.pose();
-  editor.touch(touch_event(3, kMoved, a + glm::vec2(50.0f, 150.0f)), v);  // untracked
+  editor.touch(touch_event(3, moved, a + glm::vec2(50.0f, 150.0f)), v);  // untracked
   EXPECT_TRUE(bits_equal(editor.pose(), before));
-  editor.touch(touch_event(1, kMoved, {INFINITY, 0.0f}), v);
+  editor.touch(touch_event(1, moved, {INFINITY, 0.0f}), v);
   EXPECT_TRUE(bits_equal(editor.pose(), before));
-  for (const int id : {1, 2, 3}) editor.touch(touch_event(id, kEnded, a), v);
+  for (const int id : {1, 2, 3}) editor.touch(touch_event(id, ended, a), v);
   EXPECT_FALSE(editor.gesture_active());
 }
 

@@ -10,8 +10,8 @@
 namespace posable::posing {
 namespace {
 
-constexpr float kPi = std::numbers::pi_v<float>;
-constexpr const char* kPausedMessage =
+constexpr float pi = std::numbers::pi_v<float>;
+constexpr const char* paused_message =
     "Tracking is limited, so dragging is paused. Hold the device steady over a textured surface; "
     "the drag continues when tracking recovers.";
 
@@ -19,8 +19,8 @@ constexpr const char* kPausedMessage =
 float screen_angle(const glm::vec2& v) { return std::atan2(-v.y, v.x); }
 
 float wrap_angle(float angle) {
-  while (angle > kPi) angle -= 2.0f * kPi;
-  while (angle <= -kPi) angle += 2.0f * kPi;
+  while (angle > pi) angle -= 2.0f * pi;
+  while (angle <= -pi) angle += 2.0f * pi;
   return angle;
 }
 
@@ -63,7 +63,7 @@ std::string check_pose(const scene::Skeleton& skeleton, const scene::Pose& pose)
 PoseEditor::PoseEditor(PoseEditorOptions options)
     : options_(options), history_(options.history_capacity) {}
 
-std::string PoseEditor::set_rig(scene::Skeleton skeleton, scene::Pose pose) {
+std::string PoseEditor::set_rig(scene::Skeleton skeleton, const scene::Pose& pose) {
   for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
     const scene::Joint& joint = skeleton.joints[j];
     if (joint.parent < -1 || joint.parent >= static_cast<int>(j)) {
@@ -242,7 +242,7 @@ void PoseEditor::anchor(const GestureView& view) {
   if (!view.tracking_normal) {
     // The camera may be wrong now; measure from the first good frame instead.
     paused_ = true;
-    status_ = kPausedMessage;
+    status_ = paused_message;
     return;
   }
   paused_ = false;
@@ -269,7 +269,7 @@ void PoseEditor::apply(const GestureView& view) {
   if (state_ != State::Translate && state_ != State::Rotate && state_ != State::Twist) return;
   if (!view.tracking_normal) {
     paused_ = true;
-    status_ = kPausedMessage;
+    status_ = paused_message;
     return;
   }
   if (paused_) {

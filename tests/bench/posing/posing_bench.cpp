@@ -62,19 +62,19 @@ struct Row {
 };
 
 using Clock = std::chrono::steady_clock;
-constexpr int kRuns = 31;
-constexpr int kMovesPerRun = 400;
+constexpr int runs = 31;
+constexpr int moves_per_run = 400;
 
-// Calls move(i) kMovesPerRun times per run; each sample is one run's mean time per move, and
+// Calls move(i) moves_per_run times per run; each sample is one run's mean time per move, and
 // the row reports the median and the best of the runs.
 template <typename Move>
 Row time_moves(const std::string& name, Move&& move) {
   std::vector<double> samples;
-  for (int run = 0; run < kRuns; ++run) {
+  for (int run = 0; run < runs; ++run) {
     const auto t0 = Clock::now();
-    for (int i = 0; i < kMovesPerRun; ++i) move(i);
+    for (int i = 0; i < moves_per_run; ++i) move(i);
     const auto t1 = Clock::now();
-    samples.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count() / kMovesPerRun);
+    samples.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count() / moves_per_run);
   }
   return {name, median(samples), *std::min_element(samples.begin(), samples.end())};
 }
@@ -150,7 +150,7 @@ int main() {
   }
 
   std::printf("posing: touch move to joint palette, %zu joints, %d runs x %d moves\n\n",
-              rig.joints.size(), kRuns, kMovesPerRun);
+              rig.joints.size(), runs, moves_per_run);
   std::printf("| %-36s | %10s | %10s | %9s |\n", "case", "median us", "best us", "<= 100 us");
   std::printf("|%s|%s|%s|%s|\n", std::string(38, '-').c_str(), std::string(12, '-').c_str(),
               std::string(12, '-').c_str(), std::string(11, '-').c_str());

@@ -61,7 +61,7 @@ class PoseEditor {
   /// Replaces the rig and its pose, clears selection, gesture and history. Returns why the input
   /// was refused (parents not before children, pose size not the joint count, a non-finite
   /// transform), or an empty string when accepted; a refused rig leaves the editor unchanged.
-  [[nodiscard]] std::string set_rig(scene::Skeleton skeleton, scene::Pose pose);
+  [[nodiscard]] std::string set_rig(scene::Skeleton skeleton, const scene::Pose& pose);
 
   /// Sets the pose as one undo step (a loaded session, a pose from elsewhere). Returns why it was
   /// refused, or an empty string. Ends any gesture first.
