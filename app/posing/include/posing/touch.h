@@ -20,7 +20,7 @@ struct TouchEvent {
   std::int64_t id = 0;  // stable for one finger from Began to Ended/Cancelled
   TouchPhase phase = TouchPhase::Began;
   glm::vec2 position{0.0f};  // view pixels
-  double time = 0.0;         // seconds, monotonic
+  double time = 0.0;         // seconds, monotonic; kept for the caller, posing orders by arrival
 };
 
 }  // namespace posable::posing
