@@ -7,7 +7,7 @@
 #include <numeric>
 
 #include <Eigen/Geometry>
-#include <Eigen/SparseCholesky>
+#include <Eigen/CholmodSupport>
 #include <Eigen/SparseCore>
 
 #include "ray_scene.h"
@@ -52,7 +52,7 @@ struct HeatSolver::Impl {
   std::vector<Eigen::Index> diagonal;  // position of each diagonal entry in system's values
   Eigen::VectorXd areas;
   RayScene rays;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
 
   Impl(const PreparedMesh& m, const HeatOptions& o)
       : mesh(m), options(o), rays(m.positions, m.triangles) {
@@ -150,20 +150,24 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const Progress& 
     return out;
   }
 
+  // Right-hand sides in blocks: the factor is traversed once per block rather than per bone, and
+  // the dense block stays small next to the mesh.
   out.weights.resize(n, b);
-  Eigen::VectorXd rhs(n);
-  Eigen::VectorXd w(n);
-  for (int j = 0; j < b; ++j) {
+  constexpr int kBlock = 16;
+  Eigen::MatrixXd rhs(n, kBlock);
+  for (int first = 0; first < b; first += kBlock) {
+    const int width = std::min(kBlock, b - first);
     rhs.setZero();
     for (int i = 0; i < n; ++i) {
       for (int k = 0; k < tied[i]; ++k) {
-        if (nearest[i][k] == j) rhs(i) = mh(i) / tied[i];
+        const int j = nearest[i][k] - first;
+        if (j >= 0 && j < width) rhs(i, j) = mh(i) / tied[i];
       }
     }
-    w = s.solver.solve(rhs);
-    out.weights.col(j) = w.cast<float>();
+    const Eigen::MatrixXd w = s.solver.solve(rhs.leftCols(width));
+    out.weights.middleCols(first, width) = w.cast<float>();
     out.stats.min_weight = std::min(out.stats.min_weight, w.minCoeff());
-    if (progress && !progress(0.1 + 0.9 * (j + 1) / b)) {
+    if (progress && !progress(0.1 + 0.9 * (first + width) / b)) {
       out.cancelled = true;
       return out;
     }
