@@ -14,6 +14,7 @@ namespace posable::scene {
 struct JointTransform {
   glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
   glm::vec3 translation{0.0f};
+  bool operator==(const JointTransform&) const = default;
 };
 
 /// One local transform per joint, in the skeleton's order.
