@@ -1,0 +1,83 @@
+#include "rig_report.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+namespace posable::cli {
+
+nlohmann::json rig_report(const std::string& input, const scene::Model& model,
+                          const rigging::PreparationReport& p, const rigging::RigReport& r,
+                          const PhaseTimes& times, const std::vector<std::string>& warnings) {
+  nlohmann::json joints = nlohmann::json::array();
+  for (const scene::Joint& j : model.skeleton.joints) {
+    joints.push_back({{"name", j.name},
+                      {"parent", j.parent},
+                      {"position", {j.rest_position.x, j.rest_position.y, j.rest_position.z}},
+                      {"radius", j.radius}});
+  }
+  return {
+      {"input", input},
+      {"counts",
+       {{"meshes", model.meshes.size()},
+        {"vertices", model.vertex_count()},
+        {"triangles", model.triangle_count()},
+        {"requested_handles", r.requested_handles},
+        {"handles", r.handles},
+        {"roots", r.roots}}},
+      {"preparation",
+       {{"welded_vertices", p.welded_vertices},
+        {"triangles", p.triangles},
+        {"degenerate_triangles_dropped", p.degenerate_triangles},
+        {"duplicate_triangles_dropped", p.duplicate_triangles},
+        {"unreferenced_vertices", p.unreferenced_vertices},
+        {"non_manifold_edges", p.non_manifold_edges},
+        {"boundary_edges", p.boundary_edges},
+        {"parts", p.parts},
+        {"bridges", p.bridges},
+        {"groups", p.groups},
+        {"scale", p.scale}}},
+      {"joints", joints},
+      {"seconds",
+       {{"preprocessing", times.preprocessing},
+        {"rig_generation", times.rig_generation},
+        {"skinning", times.skinning},
+        {"post_processing", times.post_processing},
+        {"total", times.preprocessing + times.rig_generation + times.skinning +
+                      times.post_processing}}},
+      {"weights",
+       {{"max_sum_error_before_normalizing", r.weights.max_sum_error},
+        {"most_negative_before_clamping", r.weights.min_weight},
+        {"max_dropped_by_top4", r.weights.max_dropped},
+        {"mean_dropped_by_top4", r.weights.mean_dropped},
+        {"vertices_with_more_than_4", r.weights.vertices_with_more_than_4},
+        {"unseen_vertices", r.weights.unseen_vertices},
+        {"unseen_parts", r.weights.unseen_parts}}},
+      {"notes", r.notes},
+      {"import_warnings", warnings},
+  };
+}
+
+std::string write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string temp = path + ".tmp";
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (!out) return "cannot write " + temp;
+    out << text;
+    out.close();
+    if (!out) {
+      std::remove(temp.c_str());
+      return "cannot write " + temp + " (disk full?)";
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::remove(temp.c_str());
+    return "cannot move " + temp + " to " + path + ": " + ec.message();
+  }
+  return {};
+}
+
+}  // namespace posable::cli
