@@ -1,5 +1,6 @@
 #include <ar/marker_source.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kNormalMaxError = 2.5;       // px RMS for Normal tracking
+constexpr double kNormalMaxError = 3.0;       // px RMS for Normal tracking
 constexpr double kMaxSpeed = 4.0;             // m/s beyond which motion counts as excessive
 constexpr double kMaxAngularSpeed = 4.0 * kPi;  // rad/s
 constexpr double kRelocalizeSeconds = 1.0;
@@ -137,6 +138,7 @@ struct MarkerSource::Impl {
     board = cv::aruco::Board::create(object_points, dictionary, options.board.ids);
     parameters = cv::aruco::DetectorParameters::create();
     parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+    parameters->cornerRefinementWinSize = 3;  // stays inside the one-bit black border
     camera = cv::Matx33d(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
     distortion = cv::Mat(cv::Matx<double, 1, 5>(c.distortion.k1, c.distortion.k2,
                                                 c.distortion.p1, c.distortion.p2,
@@ -147,6 +149,23 @@ struct MarkerSource::Impl {
     }
     board_to_world = ar::board_to_world(options.board);
     return {};
+  }
+
+  // RMS reprojection error of each marker (4 consecutive points) for a pose.
+  std::vector<double> reprojection_errors(const cv::Mat& object, const cv::Mat& image,
+                                          const cv::Mat& rvec, const cv::Mat& tvec) const {
+    std::vector<cv::Point2f> projected;
+    cv::projectPoints(object, rvec, tvec, camera, distortion, projected);
+    std::vector<double> errors;
+    for (int m = 0; m + 3 < image.rows; m += 4) {
+      double sum = 0.0;
+      for (int i = m; i < m + 4; ++i) {
+        const cv::Point2f d = projected[static_cast<std::size_t>(i)] - image.at<cv::Point2f>(i);
+        sum += static_cast<double>(d.dot(d));
+      }
+      errors.push_back(std::sqrt(sum / 4.0));
+    }
+    return errors;
   }
 
   // Solves the board pose in the current frame; false when too little was seen.
@@ -193,14 +212,32 @@ struct MarkerSource::Impl {
     cv::Mat rvec = rvecs[best];
     cv::Mat tvec = tvecs[best];
     cv::solvePnPRefineLM(object, image, camera, distortion, rvec, tvec);
-    std::vector<cv::Point2f> projected;
-    cv::projectPoints(object, rvec, tvec, camera, distortion, projected);
-    double sum = 0.0;
-    for (int i = 0; i < image.rows; ++i) {
-      const cv::Point2f d = projected[static_cast<std::size_t>(i)] - image.at<cv::Point2f>(i);
-      sum += static_cast<double>(d.dot(d));
+
+    // A misread marker (wrong id or corner order) shows as one marker far off the others' fit:
+    // drop such markers and solve again from the rest.
+    for (int round = 0; round < 2; ++round) {
+      std::vector<double> marker_error = reprojection_errors(object, image, rvec, tvec);
+      std::vector<double> sorted = marker_error;
+      std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
+                       sorted.end());
+      const double limit = std::max(4.0, 4.0 * sorted[sorted.size() / 2]);
+      cv::Mat kept_object;
+      cv::Mat kept_image;
+      for (std::size_t i = 0; i < marker_error.size(); ++i) {
+        if (marker_error[i] <= limit) {
+          kept_object.push_back(object.rowRange(static_cast<int>(4 * i), static_cast<int>(4 * i + 4)));
+          kept_image.push_back(image.rowRange(static_cast<int>(4 * i), static_cast<int>(4 * i + 4)));
+        }
+      }
+      if (kept_object.rows == object.rows || kept_object.rows < 4) break;
+      object = kept_object;
+      image = kept_image;
+      cv::solvePnPRefineLM(object, image, camera, distortion, rvec, tvec);
     }
-    reprojection_error = std::sqrt(sum / std::max(1, image.rows));
+    marker_count = object.rows / 4;
+    double sum = 0.0;
+    for (const double e : reprojection_errors(object, image, rvec, tvec)) sum += e * e;
+    reprojection_error = std::sqrt(sum / std::max(1, marker_count));
     last_rvec = cv::Vec3d(rvec);
     last_tvec = cv::Vec3d(tvec);
     have_guess = true;

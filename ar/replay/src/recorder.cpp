@@ -86,7 +86,7 @@ Result<RecordSummary> record_session(PoseSource& source, const fs::path& folder,
         d.start_time = frame.timestamp;
         const int fourcc = mpeg4 ? cv::VideoWriter::fourcc('m', 'p', '4', 'v')
                                  : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
-        const int api = mpeg4 ? cv::CAP_FFMPEG : cv::CAP_OPENCV_MJPEG;
+        const int api = cv::CAP_FFMPEG;
         writer.open((temp / video_name).string(), api, fourcc, fps,
                     cv::Size(frame.image.width, frame.image.height));
         if (!writer.isOpened()) {
