@@ -1,3 +1,4 @@
+#include <ar/marker_source.h>
 #include <ar/replay_source.h>
 
 #include <chrono>
@@ -7,7 +8,9 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <opencv2/aruco.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "session_generator.h"
@@ -262,6 +265,65 @@ TEST(Replay, MalformedSessionsGiveClearErrors) {
     std::printf("  %-26s %s\n", name.c_str(), error.c_str());
   }
   EXPECT_GE(folders, 25);
+}
+
+}  // namespace
+}  // namespace posable::ar
+
+namespace posable::ar {
+namespace {
+
+TEST(Replay, BundledSessionOverlaysTheBoardOnItsVideo) {
+  // The default session's poses put the board's corners where the markers are in its frames.
+  const fs::path session = fs::path(POSABLE_ASSETS) / "sessions" / "aruco_chessboard";
+  const fs::path original = fs::path(POSABLE_TEST_DATA) / "sessions" / "aruco_chessboard";
+  auto board = read_marker_board(original / "chessboardinfo_meters.yml",
+                                 dictionary_from_name("DICT_ARUCO_ORIGINAL"));
+  ASSERT_TRUE(board) << board.message();
+  auto source = open_stepping(session);
+  ASSERT_TRUE(source);
+  const glm::dmat4 to_world = board_to_world(board.value());
+  auto dictionary = cv::aruco::getPredefinedDictionary(board.value().dictionary);
+  CameraFrame frame;
+  int frames = 0;
+  int with_pose = 0;
+  std::vector<double> errors;
+  while (source->update(frame).status == FrameStatus::NewFrame) {
+    ++frames;
+    if (frame.tracking.state != TrackingState::Normal) continue;
+    ++with_pose;
+    if (frame.index % 10 != 0) continue;
+    const cv::Mat rgba(frame.image.height, frame.image.width, CV_8UC4,
+                       const_cast<std::uint8_t*>(frame.image.data()));
+    cv::Mat gray;
+    cv::cvtColor(rgba, gray, cv::COLOR_RGBA2GRAY);
+    std::vector<int> ids;
+    std::vector<std::vector<cv::Point2f>> found;
+    auto parameters = cv::aruco::DetectorParameters::create();
+    parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+    cv::aruco::detectMarkers(gray, dictionary, found, ids, parameters);
+    const glm::dmat4 world_to_camera = glm::inverse(glm::dmat4(frame.camera_to_world));
+    for (std::size_t m = 0; m < ids.size(); ++m) {
+      const auto it = std::find(board.value().ids.begin(), board.value().ids.end(), ids[m]);
+      if (it == board.value().ids.end()) continue;
+      const auto& corners = board.value().corners[static_cast<std::size_t>(it - board.value().ids.begin())];
+      for (std::size_t c = 0; c < 4; ++c) {
+        const glm::dvec4 world = to_world * glm::dvec4(glm::dvec3(corners[c]), 1.0);
+        const glm::vec2 p = project(frame.intrinsics, glm::vec3(world_to_camera * world));
+        errors.push_back(std::hypot(found[m][c].x - p.x, found[m][c].y - p.y));
+      }
+    }
+  }
+  ASSERT_FALSE(errors.empty());
+  std::sort(errors.begin(), errors.end());
+  const double median = errors[errors.size() / 2];
+  const double p95 = errors[errors.size() * 95 / 100];
+  std::printf("  %d/%d frames with a pose; corner overlay error median %.2f px, 95%% %.2f px\n",
+              with_pose, frames, median, p95);
+  EXPECT_EQ(frames, 149);
+  EXPECT_GE(with_pose, 142);
+  EXPECT_LT(median, 1.0);
+  EXPECT_LT(p95, 3.0);
 }
 
 }  // namespace
