@@ -4,11 +4,13 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <tuple>
 
 #include <Eigen/Geometry>
 
 #include "point_grid.h"
 #include "ray_scene.h"
+#include "union_find.h"
 
 namespace posable::rigging {
 namespace {
@@ -17,7 +19,8 @@ namespace {
 struct Node {
   SphereQuadric quadric;
   Sphere sphere;
-  double max_radius = 0.0;
+  double area = 0.0;
+  double width_area = 0.0;  // sum of area * local half width over the merged vertices
   unsigned version = 0;
   bool alive = true;
   std::vector<int> neighbors;
@@ -55,6 +58,10 @@ std::vector<double> local_half_widths(const PreparedMesh& mesh, const Eigen::Mat
   return widths;
 }
 
+// Where a width ray leaves an open surface, the sheet is taken to be this thick (relative to the
+// bounding-box diagonal), or as thick as its part where the part is smaller.
+constexpr double kOpenHalfWidth = 0.02;
+
 // Half the bounding-box diagonal of each vertex's part.
 std::vector<double> part_half_diagonals(const PreparedMesh& mesh) {
   std::vector<Eigen::Vector3d> lo(static_cast<std::size_t>(mesh.part_count),
@@ -71,6 +78,82 @@ std::vector<double> part_half_diagonals(const PreparedMesh& mesh) {
     out[v] = 0.5 * (hi[p] - lo[p]).norm();
   }
   return out;
+}
+
+// Groups of parts still apart after the vertex bridges join where the gap between them is small
+// next to the smaller group (a hand floating beside an arm, a wheel under a body), nearest gaps
+// first; groups far apart for their size (two separate objects) stay apart. Gaps are measured on
+// at most kSamples vertices per group.
+void join_near_groups(const PreparedMesh& mesh, std::vector<std::array<int, 2>>& pairs,
+                      std::vector<std::array<int, 2>>& bridges) {
+  constexpr double kRelativeGap = 0.5;
+  constexpr std::size_t kSamples = 1500;
+  const auto n = static_cast<int>(mesh.positions.rows());
+  UnionFind groups(n);
+  for (const auto& [a, b] : pairs) groups.unite(a, b);
+  std::vector<int> id(static_cast<std::size_t>(n), -1);
+  std::vector<std::vector<int>> members;
+  for (int v = 0; v < n; ++v) {
+    const int root = groups.find(v);
+    if (id[root] < 0) {
+      id[root] = static_cast<int>(members.size());
+      members.emplace_back();
+    }
+    members[id[root]].push_back(v);
+  }
+  if (members.size() < 2) return;
+
+  struct Group {
+    std::vector<int> samples;
+    Eigen::Vector3d lo, hi;
+    double size;
+  };
+  std::vector<Group> info;
+  for (const std::vector<int>& m : members) {
+    Group g;
+    const std::size_t stride = std::max<std::size_t>(1, m.size() / kSamples);
+    for (std::size_t i = 0; i < m.size(); i += stride) g.samples.push_back(m[i]);
+    g.lo = g.hi = mesh.positions.row(m[0]).transpose();
+    for (int v : m) {
+      g.lo = g.lo.cwiseMin(mesh.positions.row(v).transpose());
+      g.hi = g.hi.cwiseMax(mesh.positions.row(v).transpose());
+    }
+    g.size = (g.hi - g.lo).norm();
+    info.push_back(std::move(g));
+  }
+  struct Gap {
+    double distance;
+    int a, b;  // vertices
+    int ga, gb;
+  };
+  std::vector<Gap> gaps;
+  for (std::size_t i = 0; i < info.size(); ++i) {
+    for (std::size_t j = i + 1; j < info.size(); ++j) {
+      const double limit = kRelativeGap * std::min(info[i].size, info[j].size);
+      const Eigen::Vector3d box_gap =
+          (info[i].lo - info[j].hi).cwiseMax(info[j].lo - info[i].hi).cwiseMax(0.0);
+      if (box_gap.norm() > limit) continue;
+      Gap best{std::numeric_limits<double>::infinity(), -1, -1, static_cast<int>(i),
+               static_cast<int>(j)};
+      for (int a : info[i].samples) {
+        for (int b : info[j].samples) {
+          const double d = (mesh.positions.row(a) - mesh.positions.row(b)).norm();
+          if (d < best.distance) best = {d, a, b, best.ga, best.gb};
+        }
+      }
+      if (best.distance <= limit) gaps.push_back(best);
+    }
+  }
+  std::sort(gaps.begin(), gaps.end(), [](const Gap& x, const Gap& y) {
+    return std::tie(x.distance, x.ga, x.gb) < std::tie(y.distance, y.ga, y.gb);
+  });
+  UnionFind joined(static_cast<int>(info.size()));
+  for (const Gap& g : gaps) {
+    if (!joined.unite(g.ga, g.gb)) continue;
+    const std::array<int, 2> e{std::min(g.a, g.b), std::max(g.a, g.b)};
+    pairs.push_back(e);
+    bridges.push_back(e);
+  }
 }
 
 // Mesh edges plus, for every vertex, its nearest vertex in another part within `distance`.
@@ -105,10 +188,13 @@ std::vector<std::array<int, 2>> candidate_pairs(const PreparedMesh& mesh, double
     if (best >= 0) extra.push_back({std::min<int>(static_cast<int>(v), best),
                                     std::max<int>(static_cast<int>(v), best)});
   }
+  pairs.insert(pairs.end(), extra.begin(), extra.end());
+  join_near_groups(mesh, pairs, extra);
   std::sort(extra.begin(), extra.end());
   extra.erase(std::unique(extra.begin(), extra.end()), extra.end());
   bridges = static_cast<int>(extra.size());
-  pairs.insert(pairs.end(), extra.begin(), extra.end());
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   return pairs;
 }
 
@@ -122,7 +208,9 @@ class Collapser {
     const Node& nb = nodes_[b];
     SphereQuadric q = na.quadric;
     q += nb.quadric;
-    const Sphere s = optimal_sphere(q, std::max(na.max_radius, nb.max_radius));
+    // The radius is bounded by the merged patch's mean local half width.
+    const double bound = (na.width_area + nb.width_area) / (na.area + nb.area);
+    const Sphere s = optimal_sphere(q, bound);
     const double cost = q.evaluate(s);
     if (!std::isfinite(cost) || !s.center.allFinite() || !std::isfinite(s.radius)) return;
     queue_.push({std::max(cost, 0.0), a, b, na.version, nb.version, s});
@@ -151,7 +239,8 @@ class Collapser {
     Node& a = nodes_[keep];
     Node& b = nodes_[gone];
     a.quadric += b.quadric;
-    a.max_radius = std::max(a.max_radius, b.max_radius);
+    a.area += b.area;
+    a.width_area += b.width_area;
     a.sphere = s;
     ++a.version;
     b.alive = false;
@@ -210,7 +299,8 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const SphereMes
     const Sphere medial{p - depth * normals.row(v).transpose(), depth};
     node.quadric += SphereQuadric::pull(medial, options.regularization * areas(v));
     node.sphere = {p, 0.0};
-    node.max_radius = closed ? widths[v] : part_size[v];
+    node.area = areas(v);
+    node.width_area = areas(v) * (closed ? widths[v] : std::min(part_size[v], kOpenHalfWidth));
     history.initial[v] = node.sphere;
   }
   history.candidates = candidate_pairs(mesh, options.bridge_distance, history.bridges);
