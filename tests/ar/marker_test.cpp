@@ -201,3 +201,43 @@ TEST(Marker, BadFilesGiveClearErrors) {
 
 }  // namespace
 }  // namespace posable::ar
+
+namespace posable::ar {
+namespace {
+
+TEST(Marker, RecoversPosesInLargeFramesSearchedAtHalfSize) {
+  testing::GeneratorOptions o;
+  o.width = 1280;
+  o.height = 720;
+  o.focal = 1000.0f;
+  o.frames = 45;
+  auto g = testing::generate_session(testing::fresh_temp_folder("hd"),
+                                     fs::path(POSABLE_TEST_DATA) / "wood_table_worn_diff_1k.jpg", o);
+  ASSERT_TRUE(g) << g.message();
+  MarkerOptions mo = options_for(g.value().folder / "calibration.yml",
+                                 g.value().folder / "board.yml", g.value().board.dictionary);
+  auto source = MarkerSource::open_video(g.value().folder / "video.avi", mo);
+  ASSERT_TRUE(source) << source.message();
+  CameraFrame frame;
+  int normal = 0;
+  double worst_position = 0.0;
+  double worst_angle = 0.0;
+  while (source.value()->update(frame).status == FrameStatus::NewFrame) {
+    if (frame.tracking.state != TrackingState::Normal) continue;
+    ++normal;
+    const glm::dmat4& truth = g.value().poses[static_cast<std::size_t>(frame.index)].camera_to_world;
+    const glm::dvec3 p = translation_of(truth);
+    worst_position = std::max(
+        worst_position, glm::length(translation_of(glm::dmat4(frame.camera_to_world)) - p) /
+                            glm::length(p));
+    worst_angle = std::max(worst_angle, angle_between(glm::dmat4(frame.camera_to_world), truth));
+  }
+  std::printf("  720p: %d/45 frames normal, worst position %.3f%% of distance, worst angle %.3f deg\n",
+              normal, 100.0 * worst_position, worst_angle);
+  EXPECT_EQ(normal, 45);
+  EXPECT_LT(worst_position, 0.01);
+  EXPECT_LT(worst_angle, 1.0);
+}
+
+}  // namespace
+}  // namespace posable::ar

@@ -29,6 +29,7 @@ constexpr double kNormalMaxError = 3.0;       // px RMS for Normal tracking
 constexpr double kMaxSpeed = 4.0;             // m/s beyond which motion counts as excessive
 constexpr double kMaxAngularSpeed = 4.0 * kPi;  // rad/s
 constexpr double kRelocalizeSeconds = 1.0;
+constexpr int kFullResolutionWidth = 960;  // wider frames are searched at half size
 
 double smoothing_alpha(double cutoff_hz, double dt) {
   const double tau = 1.0 / (2.0 * kPi * cutoff_hz);
@@ -95,7 +96,10 @@ struct MarkerSource::Impl {
   cv::Ptr<cv::aruco::Dictionary> dictionary;
   cv::Ptr<cv::aruco::Board> board;
   cv::Ptr<cv::aruco::DetectorParameters> parameters;
+  cv::Ptr<cv::aruco::DetectorParameters> half_parameters;
   cv::Matx33d camera;
+  cv::Matx33d half_camera;
+  cv::Mat half;
   cv::Mat distortion;
   cv::Mat map1, map2;
   glm::dmat4 board_to_world{1.0};
@@ -139,7 +143,11 @@ struct MarkerSource::Impl {
     parameters = cv::aruco::DetectorParameters::create();
     parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
     parameters->cornerRefinementWinSize = 3;  // stays inside the one-bit black border
+    half_parameters = cv::aruco::DetectorParameters::create();
+    half_parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_NONE;
     camera = cv::Matx33d(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+    half_camera = cv::Matx33d(0.5 * k.fx, 0, 0.5 * (k.cx + 0.5) - 0.5, 0, 0.5 * k.fy,
+                              0.5 * (k.cy + 0.5) - 0.5, 0, 0, 1);
     distortion = cv::Mat(cv::Matx<double, 1, 5>(c.distortion.k1, c.distortion.k2,
                                                 c.distortion.p1, c.distortion.p2,
                                                 c.distortion.k3)).clone();
@@ -173,9 +181,35 @@ struct MarkerSource::Impl {
     std::vector<int> ids;
     std::vector<std::vector<cv::Point2f>> corners;
     std::vector<std::vector<cv::Point2f>> rejected;
-    cv::aruco::detectMarkers(gray, dictionary, corners, ids, parameters, rejected);
-    if (!ids.empty() || !rejected.empty()) {
-      cv::aruco::refineDetectedMarkers(gray, board, corners, ids, rejected, camera, distortion);
+    if (gray.cols > kFullResolutionWidth) {
+      // Large frames: find the markers at half size, where they are still tens of pixels wide,
+      // then place their corners to sub-pixel accuracy in the full image.
+      cv::pyrDown(gray, half);
+      cv::aruco::detectMarkers(half, dictionary, corners, ids, half_parameters, rejected);
+      if (!rejected.empty() && ids.size() < options.board.ids.size()) {
+        cv::aruco::refineDetectedMarkers(half, board, corners, ids, rejected, half_camera,
+                                         distortion);
+      }
+      std::vector<cv::Point2f> all;
+      for (auto& marker : corners) {
+        for (cv::Point2f& c : marker) {
+          c = c * 2.0f + cv::Point2f(0.5f, 0.5f);  // half-size pixel centres to full size
+          all.push_back(c);
+        }
+      }
+      if (!all.empty()) {
+        cv::cornerSubPix(gray, all, cv::Size(3, 3), cv::Size(-1, -1),
+                         cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01));
+        std::size_t k = 0;
+        for (auto& marker : corners) {
+          for (cv::Point2f& c : marker) c = all[k++];
+        }
+      }
+    } else {
+      cv::aruco::detectMarkers(gray, dictionary, corners, ids, parameters, rejected);
+      if (!rejected.empty() && ids.size() < options.board.ids.size()) {
+        cv::aruco::refineDetectedMarkers(gray, board, corners, ids, rejected, camera, distortion);
+      }
     }
     marker_count = 0;
     if (ids.empty()) return false;
