@@ -23,9 +23,7 @@ layout(location = 0) out vec4 o_color;
 // Blue (no influence) through cyan, green and yellow to red (full influence).
 vec3 heat_ramp(float t) {
   t = clamp(t, 0.0, 1.0);
-  vec3 c = vec3(clamp(1.5 - abs(4.0 * t - 3.0), 0.0, 1.0), clamp(1.5 - abs(4.0 * t - 2.0), 0.0, 1.0),
-                clamp(1.5 - abs(4.0 * t - 1.0), 0.0, 1.0));
-  return c;
+  return clamp(vec3(1.5) - abs(vec3(4.0 * t) - vec3(3.0, 2.0, 1.0)), 0.0, 1.0);
 }
 
 void main() {

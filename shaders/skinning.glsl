@@ -3,6 +3,7 @@
 //
 // The palette texture is RGBA32F, 5 texels per joint on row `joint`: texels 0-2 are the rows of
 // the 3x4 skinning matrix, texel 3 the rotation quaternion (x, y, z, w), texel 4 the dual part.
+// Influences with zero weight are skipped (no fetches), as in the CPU reference.
 
 uniform highp sampler2D u_palette;
 uniform int u_skin_mode;  // 0 none, 1 linear blend, 2 dual quaternion
@@ -22,7 +23,7 @@ void skin(vec3 p, vec3 n, uvec4 joints, vec4 weights, out vec3 skinned_p, out ve
     vec4 r2 = vec4(0.0);
     for (int i = 0; i < 4; ++i) {
       int j = int(joints[i]);
-      if (j >= u_joint_count) continue;
+      if (j >= u_joint_count || weights[i] == 0.0) continue;
       r0 += weights[i] * texelFetch(u_palette, ivec2(0, j), 0);
       r1 += weights[i] * texelFetch(u_palette, ivec2(1, j), 0);
       r2 += weights[i] * texelFetch(u_palette, ivec2(2, j), 0);
@@ -42,7 +43,7 @@ void skin(vec3 p, vec3 n, uvec4 joints, vec4 weights, out vec3 skinned_p, out ve
     bool have_first = false;
     for (int i = 0; i < 4; ++i) {
       int j = int(joints[i]);
-      if (j >= u_joint_count) continue;
+      if (j >= u_joint_count || weights[i] == 0.0) continue;
       vec4 qr = texelFetch(u_palette, ivec2(3, j), 0);
       vec4 qd = texelFetch(u_palette, ivec2(4, j), 0);
       if (!have_first) {

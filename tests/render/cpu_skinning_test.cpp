@@ -1,12 +1,11 @@
 // The CPU reference skinning (scene::skin_mesh): basic properties of LBS and DQS.
 
 #include <gtest/gtest.h>
+#include <scene/pose.h>
+#include <scene/skinning.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
-
-#include <scene/pose.h>
-#include <scene/skinning.h>
 
 #include "render_test_support.h"
 
@@ -36,8 +35,7 @@ TEST(CpuSkinning, IdentityPaletteLeavesTheMeshUnchanged) {
 
 TEST(CpuSkinning, RestPosePaletteLeavesTheMeshUnchanged) {
   const scene::Model model = render::testing::make_tube_model();
-  const auto palette =
-      scene::skinning_palette(model.skeleton, scene::rest_pose(model.skeleton));
+  const auto palette = scene::skinning_palette(model.skeleton, scene::rest_pose(model.skeleton));
   for (SkinningMethod method : kMethods) {
     const scene::SkinnedVertices out = scene::skin_mesh(model.meshes[0], palette, method);
     EXPECT_LT(max_distance(out.positions, model.meshes[0].positions), 1e-6f);

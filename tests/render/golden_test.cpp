@@ -2,17 +2,17 @@
 // differing pixels (rasterisation may differ along edges between Mesa versions). Regenerate with
 // POSABLE_UPDATE_GOLDEN=1 after an intended visual change, then look at the PNGs before committing.
 
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "golden_scenes.h"
 
 namespace posable::render {
 namespace {
 
-constexpr int kTolerance = 12;         // per channel, of 255
+constexpr int kTolerance = 12;  // per channel, of 255
 constexpr double kMaxBadFraction = 0.01;
 
 std::string golden_path(const std::string& name) {
@@ -45,7 +45,8 @@ TEST(Golden, ScenesMatchTheirImages) {
     ASSERT_EQ(golden_width, width);
     ASSERT_EQ(golden_height, height);
     const testing::ImageDiff diff = testing::compare_images(rgba, golden, kTolerance);
-    EXPECT_LE(diff.bad_fraction, kMaxBadFraction) << "max difference " << diff.max_channel_difference;
+    EXPECT_LE(diff.bad_fraction, kMaxBadFraction)
+        << "max difference " << diff.max_channel_difference;
     if (diff.bad_fraction > kMaxBadFraction) {
       write_png(std::string(::testing::TempDir()) + scene.name + "_actual.png", rgba, width,
                 height);

@@ -2,11 +2,10 @@
 // reference scene::skin_mesh, on both GL APIs.
 
 #include <gtest/gtest.h>
-
-#include <glm/gtc/quaternion.hpp>
-
 #include <scene/pose.h>
 #include <scene/skinning.h>
+
+#include <glm/gtc/quaternion.hpp>
 
 #include "render_test_support.h"
 
@@ -32,8 +31,8 @@ float model_size(const scene::Mesh& mesh) {
   return glm::length(hi - lo);
 }
 
-void expect_gpu_matches_cpu(Renderer& renderer, const scene::Model& model,
-                            const scene::Pose& pose, SkinningMethod method) {
+void expect_gpu_matches_cpu(Renderer& renderer, const scene::Model& model, const scene::Pose& pose,
+                            SkinningMethod method) {
   ASSERT_EQ(renderer.upload(model), "");
   const auto palette = scene::skinning_palette(model.skeleton, pose);
   ASSERT_EQ(renderer.set_palette(palette), "");

@@ -1,10 +1,9 @@
 // render_rig_preview: the one call behind `posable-rig --render OUT.png`.
 
-#include <filesystem>
-
 #include <gtest/gtest.h>
-
 #include <render/preview.h>
+
+#include <filesystem>
 
 #include "render_test_support.h"
 
@@ -24,7 +23,9 @@ TEST(RigPreview, WritesAPngWithModelAndWeightView) {
   EXPECT_EQ(height, 160);
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
   // The model is framed: both halves differ from the clear colour near their centres.
-  auto pixel = [&](int x, int y) { return rgba.data() + (static_cast<std::size_t>(y) * width + x) * 4; };
+  auto pixel = [&](int x, int y) {
+    return rgba.data() + (static_cast<std::size_t>(y) * width + x) * 4;
+  };
   const std::uint8_t* corner = pixel(0, 0);
   int left_covered = 0;
   int right_covered = 0;

@@ -1,9 +1,9 @@
 // Points drawn through the renderer land where OpenCV's projectPoints puts them (same
 // intrinsics, same pose), after an aspect-fill crop and rotation written out independently here.
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <opencv2/calib3d.hpp>
 
 #include "render_test_support.h"
@@ -24,10 +24,19 @@ cv::Point2d image_to_view_independent(cv::Point2d p, int w, int h, const ViewCas
   double rw = w;
   double rh = h;
   switch (view.rotation) {
-    case 90: std::tie(x, y) = std::pair(h - y, x); std::swap(rw, rh); break;
-    case 180: std::tie(x, y) = std::pair(w - x, h - y); break;
-    case 270: std::tie(x, y) = std::pair(y, w - x); std::swap(rw, rh); break;
-    default: break;
+    case 90:
+      std::tie(x, y) = std::pair(h - y, x);
+      std::swap(rw, rh);
+      break;
+    case 180:
+      std::tie(x, y) = std::pair(w - x, h - y);
+      break;
+    case 270:
+      std::tie(x, y) = std::pair(y, w - x);
+      std::swap(rw, rh);
+      break;
+    default:
+      break;
   }
   const double s = std::max(view.size.x / rw, view.size.y / rh);
   x = x * s + 0.5 * (view.size.x - s * rw);
@@ -49,8 +58,8 @@ TEST_P(Projection, HandleCentresMatchOpenCvProjectPoints) {
   k.fy = 305.0f;
   k.cx = 163.3f;
   k.cy = 117.8f;
-  const scene::Camera camera = testing::look_at_camera({0.7f, 1.4f, 3.0f}, {0.1f, 0.8f, -0.5f},
-                                                       k, {view.size, view.rotation});
+  const scene::Camera camera = testing::look_at_camera({0.7f, 1.4f, 3.0f}, {0.1f, 0.8f, -0.5f}, k,
+                                                       {view.size, view.rotation});
   // World points spread over the image at several depths (OpenCV camera: +Z forward, +Y down).
   std::vector<glm::vec3> world;
   for (double u = 30.0; u < 300.0; u += 52.0) {

@@ -1,9 +1,9 @@
 #include "render_test_support.h"
 
-#include <cmath>
-
-#include <glm/gtc/quaternion.hpp>
 #include <stb/stb_image.h>
+
+#include <cmath>
+#include <glm/gtc/quaternion.hpp>
 
 namespace posable::render::testing {
 
@@ -101,8 +101,8 @@ scene::Camera look_at_camera(const glm::vec3& eye, const glm::vec3& target,
   const glm::vec3 z = glm::normalize(eye - target);
   const glm::vec3 x = glm::normalize(glm::cross(glm::vec3(0.0f, 1.0f, 0.0f), z));
   const glm::vec3 y = glm::cross(z, x);
-  camera.camera_to_world = glm::mat4(glm::vec4(x, 0.0f), glm::vec4(y, 0.0f), glm::vec4(z, 0.0f),
-                                     glm::vec4(eye, 1.0f));
+  camera.camera_to_world =
+      glm::mat4(glm::vec4(x, 0.0f), glm::vec4(y, 0.0f), glm::vec4(z, 0.0f), glm::vec4(eye, 1.0f));
   camera.intrinsics = intrinsics;
   camera.view = view;
   camera.near_plane = 0.05f;

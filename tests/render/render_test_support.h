@@ -2,17 +2,16 @@
 // Shared helpers of the render tests: a skinned test mesh built in code, an offscreen renderer
 // per GL API, and image comparison.
 
-#include <cstdint>
-#include <memory>
-#include <string>
-#include <vector>
-
-#include <glm/glm.hpp>
-
 #include <render/offscreen.h>
 #include <render/renderer.h>
 #include <scene/model.h>
 #include <scene/pose.h>
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace posable::render::testing {
 

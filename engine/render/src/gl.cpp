@@ -6,13 +6,13 @@ namespace posable::render::detail {
 
 std::string Gl::load(void* (*get_proc)(const char*)) {
   if (get_proc == nullptr) return "no GL proc-address function given";
-  // Function pointers are loaded as untyped addresses; the cast through a union-free memcpy keeps
-  // -Wold-style-cast and -Wcast-function-type quiet and is well defined on every GL platform.
-#define POSABLE_GL_LOAD(fn, type)                         \
-  {                                                        \
-    void* address = get_proc("gl" #fn);                    \
+    // Function pointers are loaded as untyped addresses; the cast through a union-free memcpy keeps
+    // -Wold-style-cast and -Wcast-function-type quiet and is well defined on every GL platform.
+#define POSABLE_GL_LOAD(fn, type)                                         \
+  {                                                                       \
+    void* address = get_proc("gl" #fn);                                   \
     if (address == nullptr) return "GL entry point gl" #fn " is missing"; \
-    std::memcpy(&fn, &address, sizeof(fn));                \
+    std::memcpy(&fn, &address, sizeof(fn));                               \
   }
   POSABLE_GL_FUNCTIONS(POSABLE_GL_LOAD)
 #undef POSABLE_GL_LOAD
@@ -24,13 +24,20 @@ std::string Gl::load(void* (*get_proc)(const char*)) {
 
 const char* gl_error_name(GLenum error) {
   switch (error) {
-    case GL_NO_ERROR: return "GL_NO_ERROR";
-    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
-    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
-    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
-    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
-    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
-    default: return "unknown GL error";
+    case GL_NO_ERROR:
+      return "GL_NO_ERROR";
+    case GL_INVALID_ENUM:
+      return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE:
+      return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION:
+      return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION:
+      return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY:
+      return "GL_OUT_OF_MEMORY";
+    default:
+      return "unknown GL error";
   }
 }
 

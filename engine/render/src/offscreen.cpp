@@ -1,11 +1,10 @@
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
 #include <render/offscreen.h>
 
 #include <cstdio>
 #include <cstring>
 #include <vector>
-
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
 
 namespace posable::render {
 
@@ -68,11 +67,19 @@ std::unique_ptr<OffscreenContext> OffscreenContext::create(ContextApi api, std::
   }
   const bool surfaceless =
       has_extension(eglQueryString(e.display, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context");
-  const EGLint config_attribs[] = {
-      EGL_SURFACE_TYPE, surfaceless ? 0 : EGL_PBUFFER_BIT,
-      EGL_RENDERABLE_TYPE, gles ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT,
-      EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
-      EGL_NONE};
+  const EGLint config_attribs[] = {EGL_SURFACE_TYPE,
+                                   surfaceless ? 0 : EGL_PBUFFER_BIT,
+                                   EGL_RENDERABLE_TYPE,
+                                   gles ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT,
+                                   EGL_RED_SIZE,
+                                   8,
+                                   EGL_GREEN_SIZE,
+                                   8,
+                                   EGL_BLUE_SIZE,
+                                   8,
+                                   EGL_ALPHA_SIZE,
+                                   8,
+                                   EGL_NONE};
   EGLConfig config = nullptr;
   EGLint count = 0;
   if (eglChooseConfig(e.display, config_attribs, &config, 1, &count) != EGL_TRUE || count < 1) {
@@ -82,8 +89,8 @@ std::unique_ptr<OffscreenContext> OffscreenContext::create(ContextApi api, std::
   std::vector<EGLint> context_attribs = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION,
                                          gles ? 0 : 3};
   if (!gles) {
-    context_attribs.insert(context_attribs.end(), {EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                                   EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT});
+    context_attribs.insert(context_attribs.end(),
+                           {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT});
   }
   context_attribs.push_back(EGL_NONE);
   e.context = eglCreateContext(e.display, config, EGL_NO_CONTEXT, context_attribs.data());

@@ -1,11 +1,10 @@
 #include <render/renderer.h>
+#include <stb/stb_image_write.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
-
-#include <stb/stb_image_write.h>
 
 namespace posable::render {
 namespace {

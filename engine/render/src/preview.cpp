@@ -1,16 +1,15 @@
+#include <render/offscreen.h>
 #include <render/preview.h>
+#include <render/renderer.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
-#include <render/offscreen.h>
-#include <render/renderer.h>
-
 namespace posable::render {
 
-scene::Camera framing_camera(const glm::vec3& box_min, const glm::vec3& box_max,
-                             glm::ivec2 size, float yaw_degrees, float pitch_degrees) {
+scene::Camera framing_camera(const glm::vec3& box_min, const glm::vec3& box_max, glm::ivec2 size,
+                             float yaw_degrees, float pitch_degrees) {
   scene::Camera camera;
   camera.intrinsics.width = size.x;
   camera.intrinsics.height = size.y;
@@ -33,8 +32,8 @@ scene::Camera framing_camera(const glm::vec3& box_min, const glm::vec3& box_max,
   const glm::vec3 z = back;  // the camera looks down -Z
   const glm::vec3 x = glm::normalize(glm::cross(glm::vec3(0.0f, 1.0f, 0.0f), z));
   const glm::vec3 y = glm::cross(z, x);
-  camera.camera_to_world = glm::mat4(glm::vec4(x, 0.0f), glm::vec4(y, 0.0f), glm::vec4(z, 0.0f),
-                                     glm::vec4(eye, 1.0f));
+  camera.camera_to_world =
+      glm::mat4(glm::vec4(x, 0.0f), glm::vec4(y, 0.0f), glm::vec4(z, 0.0f), glm::vec4(eye, 1.0f));
   camera.near_plane = std::max(distance - 2.0f * radius, distance * 0.01f);
   camera.far_plane = distance + 4.0f * radius;
   return camera;
@@ -54,7 +53,8 @@ std::string render_rig_preview(const scene::Model& model, const std::string& png
   if (!context) return "cannot render " + png_path + ": " + error;
   std::unique_ptr<Renderer> renderer = Renderer::create(&OffscreenContext::get_proc_address, error);
   if (!renderer) return "cannot render " + png_path + ": " + error;
-  if (error = renderer->upload(model); !error.empty()) return "cannot render " + png_path + ": " + error;
+  if (error = renderer->upload(model); !error.empty())
+    return "cannot render " + png_path + ": " + error;
   const bool rigged = !model.skeleton.empty();
   if (rigged && options.pose != nullptr) {
     if (options.pose->local.size() != model.skeleton.joints.size()) {

@@ -1,15 +1,13 @@
 #include <render/renderer.h>
+#include <scene/pose.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstddef>
+#include <cstdio>
 #include <cstring>
-#include <limits>
-
 #include <glm/gtc/type_ptr.hpp>
-
-#include <scene/pose.h>
+#include <limits>
 
 #include "gl.h"
 #include "render_shaders.h"
@@ -69,8 +67,8 @@ std::vector<glm::vec3> compute_normals(const scene::Mesh& mesh) {
     const std::uint32_t b = mesh.indices[t + 1];
     const std::uint32_t c = mesh.indices[t + 2];
     if (a >= normals.size() || b >= normals.size() || c >= normals.size()) continue;
-    const glm::vec3 n = glm::cross(mesh.positions[b] - mesh.positions[a],
-                                   mesh.positions[c] - mesh.positions[a]);
+    const glm::vec3 n =
+        glm::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
     normals[a] += n;
     normals[b] += n;
     normals[c] += n;
@@ -103,9 +101,9 @@ void make_sphere(int slices, int stacks, std::vector<glm::vec3>& vertices,
     for (int j = 0; j < slices; ++j) {
       const auto a = static_cast<std::uint16_t>(i * row + j);
       const auto b = static_cast<std::uint16_t>(a + row);
-      indices.insert(indices.end(), {a, b, static_cast<std::uint16_t>(a + 1),
-                                     static_cast<std::uint16_t>(a + 1), b,
-                                     static_cast<std::uint16_t>(b + 1)});
+      indices.insert(indices.end(),
+                     {a, b, static_cast<std::uint16_t>(a + 1), static_cast<std::uint16_t>(a + 1), b,
+                      static_cast<std::uint16_t>(b + 1)});
     }
   }
 }
@@ -121,11 +119,10 @@ void make_cylinder(int slices, std::vector<glm::vec3>& vertices,
   }
   for (int j = 0; j < slices; ++j) {
     const auto a = static_cast<std::uint16_t>(2 * j);
-    indices.insert(indices.end(), {a, static_cast<std::uint16_t>(a + 1),
-                                   static_cast<std::uint16_t>(a + 2),
-                                   static_cast<std::uint16_t>(a + 2),
-                                   static_cast<std::uint16_t>(a + 1),
-                                   static_cast<std::uint16_t>(a + 3)});
+    indices.insert(indices.end(),
+                   {a, static_cast<std::uint16_t>(a + 1), static_cast<std::uint16_t>(a + 2),
+                    static_cast<std::uint16_t>(a + 2), static_cast<std::uint16_t>(a + 1),
+                    static_cast<std::uint16_t>(a + 3)});
   }
 }
 
@@ -317,8 +314,8 @@ struct Renderer::Impl {
         !e.empty()) {
       return e;
     }
-    if (e = link(darken_program, shaders::fullscreen_vert, "fullscreen.vert",
-                 shaders::darken_frag, "darken.frag");
+    if (e = link(darken_program, shaders::fullscreen_vert, "fullscreen.vert", shaders::darken_frag,
+                 "darken.frag");
         !e.empty()) {
       return e;
     }
@@ -336,7 +333,7 @@ struct Renderer::Impl {
     gl.GenVertexArrays(1, &empty_vao);
     std::vector<glm::vec3> vertices;
     std::vector<std::uint16_t> indices;
-    make_sphere(20, 14, vertices, indices);
+    make_sphere(16, 10, vertices, indices);
     make_primitive(sphere, vertices, indices);
     vertices.clear();
     indices.clear();
@@ -485,13 +482,13 @@ struct Renderer::Impl {
     const glm::mat3 view_to_image = glm::inverse(scene::image_to_view(k, params.camera.view));
     const auto vw = static_cast<float>(params.camera.view.size.x);
     const auto vh = static_cast<float>(params.camera.view.size.y);
-    const glm::vec2 corners[4] = {{-0.5f, vh - 0.5f}, {vw - 0.5f, vh - 0.5f}, {-0.5f, -0.5f},
-                                  {vw - 0.5f, -0.5f}};
+    const glm::vec2 corners[4] = {
+        {-0.5f, vh - 0.5f}, {vw - 0.5f, vh - 0.5f}, {-0.5f, -0.5f}, {vw - 0.5f, -0.5f}};
     glm::vec2 uv[4];
     for (int i = 0; i < 4; ++i) {
       const glm::vec3 p = view_to_image * glm::vec3(corners[i], 1.0f);
-      uv[i] = (glm::vec2(p) + 0.5f) / glm::vec2(static_cast<float>(image.width),
-                                                  static_cast<float>(image.height));
+      uv[i] = (glm::vec2(p) + 0.5f) /
+              glm::vec2(static_cast<float>(image.width), static_cast<float>(image.height));
     }
     Program& p = background_program;
     gl.UseProgram(p.id);
@@ -548,8 +545,8 @@ struct Renderer::Impl {
       add_blob(glm::vec3(params.model_to_world * glm::vec4(c, 1.0f)), 0.35f * size);
     } else {
       for (std::size_t j = 0; j < skeleton.joints.size() && j < joint_positions.size(); ++j) {
-        const float r = skeleton.joints[j].radius > 0.0f ? skeleton.joints[j].radius * scale
-                                                         : 0.08f * size;
+        const float r =
+            skeleton.joints[j].radius > 0.0f ? skeleton.joints[j].radius * scale : 0.08f * size;
         add_blob(glm::vec3(params.model_to_world * glm::vec4(joint_positions[j], 1.0f)), r);
       }
     }
@@ -576,8 +573,7 @@ struct Renderer::Impl {
     gl.Uniform3fv(p["u_plane_normal"], 1, glm::value_ptr(n));
     gl.BindVertexArray(shadow_vao);
     gl.BindBuffer(GL_ARRAY_BUFFER, shadow_instances);
-    gl.BufferData(GL_ARRAY_BUFFER,
-                  static_cast<GLsizeiptr>(blob_data.size() * sizeof(BlobInstance)),
+    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(blob_data.size() * sizeof(BlobInstance)),
                   blob_data.data(), GL_STREAM_DRAW);
     gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(blob_data.size()));
     gl.BlendEquation(GL_FUNC_ADD);
@@ -658,8 +654,7 @@ struct Renderer::Impl {
       gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
       draw_meshes(params, view_proj, false, std::clamp(params.pose_mode_opacity, 0.0f, 1.0f),
                   false);
-      draw_meshes(params, view_proj, false, std::clamp(params.pose_mode_opacity, 0.0f, 1.0f),
-                  true);
+      draw_meshes(params, view_proj, false, std::clamp(params.pose_mode_opacity, 0.0f, 1.0f), true);
       gl.Disable(GL_BLEND);
     } else {
       gl.DepthMask(GL_TRUE);
@@ -741,8 +736,7 @@ struct Renderer::Impl {
       gl.BindRenderbuffer(GL_RENDERBUFFER, fbo_depth);
       gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, size.x, size.y);
       gl.BindRenderbuffer(GL_RENDERBUFFER, 0);
-      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                 fbo_color);
+      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, fbo_color);
       gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                                  fbo_depth);
       fbo_size = size;
@@ -841,8 +835,8 @@ std::string Renderer::upload(const scene::Model& model) {
         if (t.sampler >= 0 && t.sampler < static_cast<int>(model.samplers.size())) {
           sampler = model.samplers[static_cast<std::size_t>(t.sampler)];
         }
-        const int min_filter = sampler.min_filter > 0 ? sampler.min_filter
-                                                      : GL_LINEAR_MIPMAP_LINEAR;
+        const int min_filter =
+            sampler.min_filter > 0 ? sampler.min_filter : GL_LINEAR_MIPMAP_LINEAR;
         const int mag_filter = sampler.mag_filter > 0 ? sampler.mag_filter : GL_LINEAR;
         gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
         gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mag_filter);
@@ -989,33 +983,44 @@ std::string Renderer::read_skinned(int mesh, scene::SkinningMethod method,
   return s.take_error("reading skinning back");
 }
 
-std::string Renderer::draw_to_image(const FrameParams& params, std::vector<std::uint8_t>& rgba) {
+std::string Renderer::bind_offscreen(glm::ivec2 size) {
   Impl& s = *impl_;
-  Gl& gl = s.gl;
-  const glm::ivec2 size = params.camera.view.size;
-  if (size.x <= 0 || size.y <= 0 || size.x > s.max_texture_size ||
-      size.y > s.max_texture_size) {
+  if (size.x <= 0 || size.y <= 0 || size.x > s.max_texture_size || size.y > s.max_texture_size) {
     return "cannot render a " + std::to_string(size.x) + "x" + std::to_string(size.y) +
            " image (this GPU allows up to " + std::to_string(s.max_texture_size) + ")";
   }
-  GLint previous = 0;
-  gl.GetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
-  if (std::string e = s.bind_target(size); !e.empty()) {
-    gl.BindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
-    return e;
-  }
-  s.draw(params);
-  const auto w = static_cast<std::size_t>(size.x);
-  const auto h = static_cast<std::size_t>(size.y);
+  return s.bind_target(size);
+}
+
+std::string Renderer::read_offscreen(std::vector<std::uint8_t>& rgba) {
+  Impl& s = *impl_;
+  Gl& gl = s.gl;
+  const auto w = static_cast<std::size_t>(s.fbo_size.x);
+  const auto h = static_cast<std::size_t>(s.fbo_size.y);
+  if (w == 0 || h == 0) return "no offscreen framebuffer to read";
   std::vector<std::uint8_t> bottom_up(w * h * 4);
   gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl.ReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+  gl.ReadPixels(0, 0, s.fbo_size.x, s.fbo_size.y, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
   rgba.resize(w * h * 4);
   for (std::size_t y = 0; y < h; ++y) {
     std::memcpy(rgba.data() + y * w * 4, bottom_up.data() + (h - 1 - y) * w * 4, w * 4);
   }
+  return s.take_error("reading the offscreen image");
+}
+
+void Renderer::finish() { impl_->gl.Finish(); }
+
+std::string Renderer::draw_to_image(const FrameParams& params, std::vector<std::uint8_t>& rgba) {
+  Gl& gl = impl_->gl;
+  GLint previous = 0;
+  gl.GetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+  std::string e = bind_offscreen(params.camera.view.size);
+  if (e.empty()) {
+    impl_->draw(params);
+    e = read_offscreen(rgba);
+  }
   gl.BindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
-  return s.take_error("drawing to an image");
+  return e.empty() ? impl_->take_error("drawing to an image") : e;
 }
 
 std::string Renderer::take_gl_error() { return impl_->take_error("rendering"); }

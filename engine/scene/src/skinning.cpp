@@ -67,7 +67,7 @@ SkinnedVertices skin_mesh(const Mesh& mesh, const std::vector<glm::mat4>& palett
     if (method == SkinningMethod::Linear) {
       glm::mat4 m(0.0f);
       for (int i = 0; i < 4; ++i) {
-        if (joints[i] >= palette.size()) continue;
+        if (joints[i] >= palette.size() || weights[i] == 0.0f) continue;
         m += weights[i] * palette[joints[i]];
       }
       out.positions[v] = glm::vec3(m * glm::vec4(mesh.positions[v], 1.0f));
@@ -78,7 +78,7 @@ SkinnedVertices skin_mesh(const Mesh& mesh, const std::vector<glm::mat4>& palett
       glm::quat first(1.0f, 0.0f, 0.0f, 0.0f);
       bool have_first = false;
       for (int i = 0; i < 4; ++i) {
-        if (joints[i] >= dq.size()) continue;
+        if (joints[i] >= dq.size() || weights[i] == 0.0f) continue;
         const DualQuaternion& q = dq[joints[i]];
         if (!have_first) {
           first = q.real;

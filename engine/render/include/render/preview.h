@@ -6,11 +6,11 @@
 // Threads: creates, uses and destroys its own EGL context on the calling thread; call it from a
 // thread with no GL context current (or one whose context may be replaced).
 
-#include <string>
-
 #include <scene/camera.h>
 #include <scene/model.h>
 #include <scene/pose.h>
+
+#include <string>
 
 namespace posable::render {
 
@@ -18,8 +18,8 @@ struct PreviewOptions {
   bool draw_handles = true;
   bool weight_view = true;  // right half: bone segmentation colours (needs a skeleton)
   bool ground_shadow = true;
-  float yaw_degrees = 30.0f;    // camera azimuth around the model's up (+Y) axis
-  float pitch_degrees = 20.0f;  // camera elevation
+  float yaw_degrees = 30.0f;          // camera azimuth around the model's up (+Y) axis
+  float pitch_degrees = 20.0f;        // camera elevation
   const scene::Pose* pose = nullptr;  // none: the rest pose
 };
 
@@ -31,7 +31,7 @@ std::string render_rig_preview(const scene::Model& model, const std::string& png
 
 /// The default camera for a view of `size` pixels that looks at a bounding box (model units)
 /// from the given azimuth and elevation, fitting the box's bounding sphere with a margin.
-scene::Camera framing_camera(const glm::vec3& box_min, const glm::vec3& box_max,
-                             glm::ivec2 size, float yaw_degrees, float pitch_degrees);
+scene::Camera framing_camera(const glm::vec3& box_min, const glm::vec3& box_max, glm::ivec2 size,
+                             float yaw_degrees, float pitch_degrees);
 
 }  // namespace posable::render

@@ -7,17 +7,16 @@
 // create() is current (the GL thread), with that context current. Nothing here is thread-safe.
 // FrameParams and the data passed in are plain values that another thread may build.
 
+#include <scene/camera.h>
+#include <scene/model.h>
+#include <scene/skinning.h>
+
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
-
-#include <scene/camera.h>
-#include <scene/model.h>
-#include <scene/skinning.h>
 
 namespace posable::render {
 
@@ -110,12 +109,22 @@ class Renderer {
 
   /// Skins mesh `mesh` of the uploaded model on the GPU with the current palette and reads the
   /// result back (transform feedback). For tests and tools; stalls the pipeline.
-  std::string read_skinned(int mesh, scene::SkinningMethod method,
-                           scene::SkinnedVertices& out);
+  std::string read_skinned(int mesh, scene::SkinningMethod method, scene::SkinnedVertices& out);
 
   /// Draws a frame into an internal offscreen target of the view's size and reads it back as
   /// RGBA8, row 0 at the top. Restores the previously bound framebuffer.
   std::string draw_to_image(const FrameParams& params, std::vector<std::uint8_t>& rgba);
+
+  /// Binds the renderer's own offscreen framebuffer (RGBA8 colour, 24-bit depth), sized `size`,
+  /// so that draw() renders into it; for headless use, where there may be no default
+  /// framebuffer. Returns an error for a size the GPU cannot hold.
+  std::string bind_offscreen(glm::ivec2 size);
+
+  /// Reads the bound offscreen framebuffer back as RGBA8, row 0 at the top (waits for the GPU).
+  std::string read_offscreen(std::vector<std::uint8_t>& rgba);
+
+  /// Waits until the GPU has finished every command so far (glFinish); for benchmarks.
+  void finish();
 
   /// The first GL error since the last call ("" when none), naming where it happened.
   std::string take_gl_error();

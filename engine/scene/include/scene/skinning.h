@@ -4,12 +4,11 @@
 // skinning in posable::render evaluates the same formulas, and its tests compare against these.
 // Thread-safe: pure functions over plain data.
 
-#include <vector>
+#include <scene/model.h>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
-
-#include <scene/model.h>
+#include <vector>
 
 namespace posable::scene {
 
@@ -39,12 +38,12 @@ struct SkinnedVertices {
 ///
 /// LBS: p' = M p with M = sum_i w_i palette[j_i]; n' = normalize(cofactor(M3x3) n), the exact
 /// normal transform of the blended matrix. DQS: the influences' dual quaternions are blended with
-/// each sign flipped to the hemisphere of the first influence, normalised by the real part's
-/// length, and applied to p and (rotation only) to n.
+/// each sign flipped to the hemisphere of the first influence with a nonzero weight, normalised
+/// by the real part's length, and applied to p and (rotation only) to n.
 ///
 /// Weights are used as given (they should sum to 1). A mesh without a skin (empty joints or
-/// weights) comes back unchanged; influences whose joint index is outside the palette are
-/// skipped rather than read out of bounds.
+/// weights) comes back unchanged; influences of zero weight or whose joint index is outside the
+/// palette are skipped rather than read out of bounds.
 SkinnedVertices skin_mesh(const Mesh& mesh, const std::vector<glm::mat4>& palette,
                           SkinningMethod method);
 
