@@ -1,0 +1,6 @@
+# posable-rig end to end (the executable on real and broken files) and the rigging of every
+# sample model through the editor's model_rig.
+posable_add_test(cli_tests SOURCES posable_rig_test.cpp sample_rigs_test.cpp
+  LIBS posable::editor posable::scene posable::rigging nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE POSABLE_RIG="$<TARGET_FILE:posable-rig>")
+add_dependencies(cli_tests posable-rig)
