@@ -225,6 +225,97 @@ TEST(Import, StripsFansTransformsAndNormalizedColours) {
   EXPECT_TRUE(said_lines);
 }
 
+// A unit cube's 8 corners and 6 quads, written in each OpenMesh format; 12 triangles each.
+const char* const cube_vertices = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n";
+const char* const cube_faces = "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+
+std::string binary_ply_cube() {
+  std::string s =
+      "ply\r\nformat binary_little_endian 1.0\r\ncomment made in a test\r\nelement vertex 8\r\n"
+      "property float x\r\nproperty float y\r\nproperty float z\r\nelement face 6\r\n"
+      "property list uchar int vertex_indices\r\nend_header\r\n";
+  std::istringstream v(cube_vertices);
+  float x = 0;
+  while (v >> x) s.append(reinterpret_cast<const char*>(&x), 4);
+  std::istringstream f(cube_faces);
+  int n = 0;
+  while (f >> n) {
+    s.push_back(static_cast<char>(n));
+    for (int k = 0; k < n; ++k) {
+      int i = 0;
+      f >> i;
+      s.append(reinterpret_cast<const char*>(&i), 4);
+    }
+  }
+  return s;
+}
+
+std::string stl_triangles(bool binary) {
+  // A tetrahedron: 4 triangles over 4 corners.
+  const float p[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const int t[4][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
+  std::string s;
+  if (binary) {
+    s = std::string(80, ' ');
+    const std::uint32_t n = 4;
+    s.append(reinterpret_cast<const char*>(&n), 4);
+    for (const auto& tri : t) {
+      const float zero[3] = {0, 0, 0};
+      s.append(reinterpret_cast<const char*>(zero), 12);
+      for (int k = 0; k < 3; ++k) s.append(reinterpret_cast<const char*>(p[tri[k]]), 12);
+      s.append(2, '\0');
+    }
+  } else {
+    s = "solid tetra\n";
+    for (const auto& tri : t) {
+      s += "facet normal 0 0 0\nouter loop\n";
+      for (int k = 0; k < 3; ++k) {
+        s += "vertex " + std::to_string(p[tri[k]][0]) + " " + std::to_string(p[tri[k]][1]) + " " +
+             std::to_string(p[tri[k]][2]) + "\n";
+      }
+      s += "endloop\nendfacet\n";
+    }
+    s += "endsolid tetra\n";
+  }
+  return s;
+}
+
+TEST(Import, OpenMeshFormatsTriangulatePolygons) {
+  ScratchDir dir("import_formats");
+  const std::string ascii_ply = std::string("ply\nformat ascii 1.0\nelement vertex 8\n") +
+                                "property float x\nproperty float y\nproperty float z\n" +
+                                "element face 6\nproperty list uchar int vertex_indices\n" +
+                                "end_header\n" + cube_vertices + cube_faces;
+  write_file(dir.file("ascii.ply"), ascii_ply);
+  write_file(dir.file("binary.ply"), binary_ply_cube());
+  write_file(dir.file("cube.off"), std::string("OFF\n# a comment\n8 6 12\n") + cube_vertices + cube_faces);
+  write_file(dir.file("same_line.off"), std::string("OFF 8 6 12\n") + cube_vertices + cube_faces);
+  write_file(dir.file("ascii.stl"), stl_triangles(false));
+  write_file(dir.file("binary.stl"), stl_triangles(true));
+  write_file(dir.file("quads.obj"), std::string("mtllib ../../nowhere.mtl\n") +
+                                        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\n" +
+                                        "f 1 2 3 4\nf -4 -1 -3\n");
+  const std::vector<std::pair<std::string, std::size_t>> cases = {
+      {"ascii.ply", 12}, {"binary.ply", 12}, {"cube.off", 12}, {"same_line.off", 12},
+      {"ascii.stl", 4},  {"binary.stl", 4},  {"quads.obj", 3}};
+  for (const auto& [name, triangles] : cases) {
+    SCOPED_TRACE(name);
+    const LoadResult r = load_model(dir.file(name));
+    ASSERT_TRUE(r.ok()) << r.error;
+    EXPECT_EQ(r.model.triangle_count(), triangles);
+    glm::vec3 hi(-1e9f);
+    for (const glm::vec3& p : r.model.meshes.at(0).positions) hi = glm::max(hi, p);
+    EXPECT_GE(hi.x, 1.0f);
+  }
+  // The cube keeps its 8 corners. OpenMesh's STL reader merges most shared corners but not
+  // always all (here 5 of the 12 corners survive, not 4); rigging welds positions anyway.
+  EXPECT_EQ(load_model(dir.file("binary.ply")).model.vertex_count(), 8u);
+  EXPECT_EQ(load_model(dir.file("cube.off")).model.vertex_count(), 8u);
+  const std::size_t stl_vertices = load_model(dir.file("binary.stl")).model.vertex_count();
+  EXPECT_GE(stl_vertices, 4u);
+  EXPECT_LT(stl_vertices, 12u);
+}
+
 TEST(Import, ExtensionIsCaseInsensitiveAndGlbFoundByContent) {
   ScratchDir dir("import_ext");
   std::filesystem::copy_file(POSABLE_TEST_DATA "/meshes/torus.obj", dir.file("TORUS.OBJ"));

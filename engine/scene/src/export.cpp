@@ -133,6 +133,49 @@ void clean_influences(const glm::u16vec4& joints, const glm::vec4& weights, std:
   for (float& w : out_weights) w /= total;
 }
 
+// Per-vertex tangents (xyz unit, w the bitangent's handedness) from UV derivatives, for
+// normal-mapped materials: glTF viewers otherwise generate their own, which differ between them.
+// `normals` are unit length.
+std::vector<glm::vec4> tangents(const Mesh& mesh, const std::vector<glm::vec3>& normals) {
+  const std::size_t n = mesh.positions.size();
+  std::vector<glm::vec3> tan(n, glm::vec3(0.0f));
+  std::vector<glm::vec3> bit(n, glm::vec3(0.0f));
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const std::uint32_t a = mesh.indices[t];
+    const std::uint32_t b = mesh.indices[t + 1];
+    const std::uint32_t c = mesh.indices[t + 2];
+    const glm::vec3 e1 = mesh.positions[b] - mesh.positions[a];
+    const glm::vec3 e2 = mesh.positions[c] - mesh.positions[a];
+    const glm::vec2 d1 = mesh.uvs[b] - mesh.uvs[a];
+    const glm::vec2 d2 = mesh.uvs[c] - mesh.uvs[a];
+    const float det = d1.x * d2.y - d2.x * d1.y;
+    if (!(std::abs(det) > 1e-20f) || !std::isfinite(det)) continue;
+    const glm::vec3 s = (e1 * d2.y - e2 * d1.y) / det;
+    const glm::vec3 u = (e2 * d1.x - e1 * d2.x) / det;
+    if (!finite(s) || !finite(u)) continue;
+    for (std::uint32_t v : {a, b, c}) {
+      tan[v] += s;
+      bit[v] += u;
+    }
+  }
+  std::vector<glm::vec4> out(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    const glm::vec3& nv = normals[v];
+    glm::vec3 t = tan[v] - nv * glm::dot(nv, tan[v]);
+    float len = glm::length(t);
+    if (!(len > 1e-12f) || !std::isfinite(len)) {
+      // No usable UV gradient: any direction perpendicular to the normal.
+      t = std::abs(nv.x) < 0.9f ? glm::cross(nv, glm::vec3(1.0f, 0.0f, 0.0f))
+                                : glm::cross(nv, glm::vec3(0.0f, 1.0f, 0.0f));
+      len = glm::length(t);
+    }
+    t /= len;
+    const float w = glm::dot(glm::cross(nv, t), bit[v]) < 0.0f ? -1.0f : 1.0f;
+    out[v] = glm::vec4(t, w);
+  }
+  return out;
+}
+
 json texture_info(const TextureRef& ref, const std::vector<int>& texture_map, const char* scale_key) {
   json info = {{"index", texture_map[static_cast<std::size_t>(ref.texture)]}};
   if (scale_key != nullptr && ref.scale != 1.0f) info[scale_key] = ref.scale;
@@ -279,6 +322,12 @@ std::string build(const Model& model, const ExportOptions& options, std::vector<
         normals[v] = finite(nv) && len > 1e-20f ? nv / len : glm::vec3(0.0f, 0.0f, 1.0f);
       }
       attributes["NORMAL"] = b.add_attribute(normals, gl_float, "VEC3");
+      const bool normal_mapped =
+          mesh.material >= 0 && static_cast<std::size_t>(mesh.material) < model.materials.size() &&
+          usable(model.materials[static_cast<std::size_t>(mesh.material)].normal_texture);
+      if (normal_mapped && mesh.uvs.size() == n) {
+        attributes["TANGENT"] = b.add_attribute(tangents(mesh, normals), gl_float, "VEC4");
+      }
     }
     if (mesh.uvs.size() == n) {
       std::vector<glm::vec2> uvs(n);

@@ -113,6 +113,12 @@ std::string check_json(const char* text, std::size_t size) {
     for (std::size_t i = 0; i < it->size(); ++i) {
       const json& item = (*it)[i];
       if (!item.is_object()) continue;
+      const auto length = item.find("byteLength");
+      if (length != item.end() && length->is_number() &&
+          length->get<double>() > static_cast<double>(std::uint64_t{1} << 30)) {
+        return std::string(list) + "[" + std::to_string(i) + "] claims " +
+               std::to_string(length->get<double>()) + " bytes, more than any file Posable reads";
+      }
       const auto uri = item.find("uri");
       if (uri == item.end() || !uri->is_string()) continue;
       const std::string problem = uri_problem(uri->get<std::string>());
@@ -707,7 +713,9 @@ class Converter {
     const std::vector<glm::dmat4> joints = joint_matrices(node);
     for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
       const tinygltf::Primitive& prim = mesh.primitives[p];
-      const std::string label = "mesh '" + mesh.name + "' primitive " + std::to_string(p);
+      const std::string label = "mesh " + std::to_string(node.mesh) +
+                                (mesh.name.empty() ? "" : " ('" + mesh.name + "')") + " primitive " +
+                                std::to_string(p);
       if (!prim.targets.empty()) has_morph_targets_ = true;
       if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
           prim.mode != TINYGLTF_MODE_TRIANGLE_FAN) {

@@ -1,7 +1,8 @@
 // OBJ, PLY, OFF and STL import through OpenMesh. OpenMesh's readers trust counts and indices in
-// the file, so each format is first walked here to prove every count and index is in range; only
-// then does OpenMesh read it, from memory (nothing else, such as an OBJ's material library, is
-// opened).
+// the file and loop forever on some malformed headers, so each format is first walked here to
+// prove every count and index is in range, and handed to OpenMesh rewritten in the plain layout
+// its reader expects. OpenMesh reads from memory: nothing else, such as an OBJ's material
+// library, is opened.
 
 #include <charconv>
 #include <cmath>
@@ -61,7 +62,7 @@ bool parse_double(std::string_view s, double& value) {
   return end == copy.c_str() + copy.size() && !copy.empty();
 }
 
-std::string check_obj(std::string_view text) {
+std::string check_obj(std::string_view text, std::string& canonical) {
   long long vertices = 0;
   long long uvs = 0;
   long long normals = 0;
@@ -82,6 +83,8 @@ std::string check_obj(std::string_view text) {
   for (std::string_view line : split_lines(text)) {
     ++line_number;
     const std::vector<std::string_view> t = split_ws(line);
+    // Material libraries are never opened: only the geometry is read.
+    if (!t.empty() && t[0] != "mtllib") canonical.append(line).push_back('\n');
     if (t.empty()) continue;
     if (t[0] == "v") {
       ++vertices;
@@ -171,31 +174,58 @@ double ply_value(const std::uint8_t* p, const PlyProperty& prop, int size, bool 
   return static_cast<double>(u);
 }
 
-std::string check_ply(const Bytes& bytes) {
-  const std::string_view all(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  std::size_t header_end = all.find("end_header");
-  if (all.substr(0, 3) != "ply" || header_end == std::string_view::npos || header_end > 65536) {
-    return "not a PLY file (no 'ply' ... 'end_header' header)";
+const char* ply_type_name(const PlyProperty& p, int size) {
+  if (p.is_float) return size == 4 ? "float" : "double";
+  switch (size) {
+    case 1: return p.is_signed ? "char" : "uchar";
+    case 2: return p.is_signed ? "short" : "ushort";
+    default: return p.is_signed ? "int" : "uint";
   }
-  std::size_t body = all.find('\n', header_end);
-  if (body == std::string_view::npos) return "truncated PLY: nothing after the header";
-  ++body;
+}
+
+// Accepts the PLY layouts OpenMesh reads reliably (a vertex element of scalar properties, then a
+// face element with only its index list), walks the body to prove every count and index, and
+// writes the file again with a header in the exact form OpenMesh parses.
+std::string check_ply(const Bytes& bytes, std::string& canonical) {
+  const std::string_view all(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   std::string format;
   std::vector<PlyElement> elements;
-  for (std::string_view line : split_lines(all.substr(0, header_end))) {
+  std::size_t at = 0;
+  bool ended = false;
+  bool first = true;
+  while (at < all.size() && at < 65536 && !ended) {
+    std::size_t eol = all.find('\n', at);
+    if (eol == std::string_view::npos) break;
+    std::string_view line = all.substr(at, eol - at);
+    at = eol + 1;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     const std::vector<std::string_view> t = split_ws(line);
-    if (t.empty() || t[0] == "comment" || t[0] == "obj_info" || t[0] == "ply") continue;
-    if (t[0] == "format" && t.size() >= 2) {
+    if (first) {
+      if (t.size() != 1 || (t[0] != "ply" && t[0] != "PLY")) return "not a PLY file (no 'ply' line)";
+      first = false;
+      continue;
+    }
+    if (t.empty() || t[0] == "comment" || t[0] == "obj_info") continue;
+    if (t[0] == "end_header" && t.size() == 1) {
+      ended = true;
+    } else if (t[0] == "format" && t.size() == 3) {
       format = std::string(t[1]);
     } else if (t[0] == "element" && t.size() == 3) {
       long long count = 0;
-      if (!parse_int(t[2], count) || count < 0) return "PLY header: bad element count";
+      if (!parse_int(t[2], count) || count < 0 || count > 0x7fffffff) {
+        return "PLY header: bad element count";
+      }
+      if (t[1] != "vertex" && t[1] != "face") {
+        return "PLY element '" + std::string(t[1].substr(0, 20)) + "' is not supported";
+      }
       elements.push_back({std::string(t[1]), static_cast<std::uint64_t>(count), {}});
     } else if (t[0] == "property" && !elements.empty()) {
       PlyProperty p;
       if (t.size() == 5 && t[1] == "list") {
         PlyProperty c;
-        if (!ply_type(t[2], c) || c.is_float || !ply_type(t[3], p)) return "PLY header: bad list";
+        if (!ply_type(t[2], c) || c.is_float || !ply_type(t[3], p) || p.is_float) {
+          return "PLY header: bad list property";
+        }
         p.count_size = c.size;
         p.name = std::string(t[4]);
       } else if (t.size() == 3 && ply_type(t[1], p)) {
@@ -208,32 +238,45 @@ std::string check_ply(const Bytes& bytes) {
       return "PLY header: unexpected line '" + std::string(line.substr(0, 40)) + "'";
     }
   }
+  if (!ended) return "not a PLY file (no end_header line)";
   const bool ascii = format == "ascii";
   const bool big = format == "binary_big_endian";
   if (!ascii && !big && format != "binary_little_endian") return "PLY header: unknown format";
-  std::uint64_t vertex_count = 0;
-  for (const PlyElement& e : elements) {
-    if (e.name == "vertex") vertex_count = e.count;
+  if (elements.empty() || elements[0].name != "vertex" ||
+      (elements.size() == 2 && elements[1].name != "face") || elements.size() > 2) {
+    return "PLY: expected a vertex element followed by a face element";
   }
+  for (const PlyProperty& p : elements[0].properties) {
+    if (p.count_size > 0) return "PLY: list properties on vertices are not supported";
+  }
+  if (elements.size() == 2) {
+    const auto& fp = elements[1].properties;
+    if (fp.size() != 1 || fp[0].count_size == 0 ||
+        (fp[0].name != "vertex_indices" && fp[0].name != "vertex_index")) {
+      return "PLY: faces must have exactly one property, the vertex_indices list";
+    }
+  }
+  const std::uint64_t vertex_count = elements[0].count;
+  const std::size_t body = at;
   const std::size_t size = bytes.size();
-  std::size_t at = body;
   std::vector<std::string_view> tokens;
   std::size_t next_token = 0;
   if (ascii) tokens = split_ws(all.substr(body));
   const std::string truncated = "truncated PLY: the body ends before the header's counts are met";
+  std::string ascii_body;
   for (const PlyElement& e : elements) {
-    if (e.properties.empty()) continue;
+    if (e.properties.empty() && e.count > 0) return "PLY: an element without properties";
     // Every item takes at least one byte (binary) or token (ASCII): this bounds the loop.
     if (e.count > size) return truncated;
     const bool is_face = e.name == "face";
     for (std::uint64_t item = 0; item < e.count; ++item) {
       for (const PlyProperty& p : e.properties) {
-        const bool indices = is_face && (p.name == "vertex_indices" || p.name == "vertex_index");
         std::uint64_t n = 1;
         if (p.count_size > 0) {
           double c = 0.0;
           if (ascii) {
-            if (next_token >= tokens.size() || !parse_double(tokens[next_token++], c)) return truncated;
+            if (next_token >= tokens.size() || !parse_double(tokens[next_token], c)) return truncated;
+            ascii_body.append(tokens[next_token++]).push_back(' ');
           } else {
             if (size - at < static_cast<std::size_t>(p.count_size)) return truncated;
             PlyProperty counter;
@@ -241,44 +284,74 @@ std::string check_ply(const Bytes& bytes) {
             c = ply_value(bytes.data() + at, counter, p.count_size, big);
             at += static_cast<std::size_t>(p.count_size);
           }
-          if (c < 0.0 || c > 1e6) return "PLY: a list has an invalid length";
+          if (c < 0.0 || c > 1e6 || c != std::floor(c)) return "PLY: a list has an invalid length";
           n = static_cast<std::uint64_t>(c);
         }
         for (std::uint64_t k = 0; k < n; ++k) {
           double v = 0.0;
           if (ascii) {
-            if (next_token >= tokens.size() || !parse_double(tokens[next_token++], v)) return truncated;
+            if (next_token >= tokens.size() || !parse_double(tokens[next_token], v)) return truncated;
+            ascii_body.append(tokens[next_token++]).push_back(' ');
           } else {
             if (size - at < static_cast<std::size_t>(p.size)) return truncated;
             v = ply_value(bytes.data() + at, p, p.size, big);
             at += static_cast<std::size_t>(p.size);
           }
-          if (indices && (v < 0.0 || v >= static_cast<double>(vertex_count))) {
+          if (is_face && (v < 0.0 || v >= static_cast<double>(vertex_count) || v != std::floor(v))) {
             return "PLY: face " + std::to_string(item) + " has vertex index " +
                    std::to_string(static_cast<long long>(v)) + " out of range (" +
                    std::to_string(vertex_count) + " vertices)";
           }
         }
       }
+      if (ascii) ascii_body.back() = '\n';
     }
+  }
+  canonical = "ply\nformat " + format + " 1.0\n";
+  for (const PlyElement& e : elements) {
+    canonical += "element " + e.name + " " + std::to_string(e.count) + "\n";
+    for (const PlyProperty& p : e.properties) {
+      if (p.count_size > 0) {
+        PlyProperty counter;
+        canonical += std::string("property list ") + ply_type_name(counter, p.count_size) + " " +
+                     ply_type_name(p, p.size) + " " + p.name + "\n";
+      } else {
+        canonical += std::string("property ") + ply_type_name(p, p.size) + " " + p.name + "\n";
+      }
+    }
+  }
+  canonical += "end_header\n";
+  if (ascii) {
+    canonical += ascii_body;
+  } else {
+    canonical.append(all.substr(body, at - body));
   }
   return {};
 }
 
-std::string check_off(std::string_view text) {
+// Walks an ASCII OFF file and writes it again in the layout OpenMesh's reader assumes: the
+// header alone on its line, the counts on the next, one vertex or face per line, no comments.
+std::string check_off(std::string_view text, std::string& canonical) {
   std::vector<std::string_view> lines;
   for (std::string_view line : split_lines(text)) {
     const std::size_t hash = line.find('#');
     if (hash != std::string_view::npos) line = line.substr(0, hash);
     if (!split_ws(line).empty()) lines.push_back(line);
   }
-  if (lines.empty()) return "not an OFF file (empty)";
+  if (lines.empty()) return "not an OFF file (no header)";
   std::vector<std::string_view> head = split_ws(lines[0]);
-  const std::string_view magic = head[0];
-  if (magic.size() < 3 || magic.substr(magic.size() - 3) != "OFF") return "not an OFF file (no 'OFF' header)";
-  if (magic.find('n') != std::string_view::npos || magic.find('4') != std::string_view::npos) {
-    return "OFF files of other than 3 dimensions are not supported";
+  std::string_view magic = head[0];
+  if (magic.size() < 3 || magic.substr(magic.size() - 3) != "OFF") {
+    return "not an OFF file (no 'OFF' header)";
   }
+  std::string_view flags = magic.substr(0, magic.size() - 3);
+  const bool st = flags.substr(0, 2) == "ST";
+  if (st) flags.remove_prefix(2);
+  const bool color = !flags.empty() && flags[0] == 'C';
+  if (color) flags.remove_prefix(1);
+  const bool normal = !flags.empty() && flags[0] == 'N';
+  if (normal) flags.remove_prefix(1);
+  if (!flags.empty()) return "OFF variant '" + std::string(magic.substr(0, 10)) + "' is not supported";
   std::size_t next = 1;
   head.erase(head.begin());
   if (!head.empty() && head[0] == "BINARY") return "binary OFF files are not supported";
@@ -297,21 +370,27 @@ std::string check_off(std::string_view text) {
            std::to_string(nf) + " faces, the file has " + std::to_string(lines.size() - next) +
            " lines after it";
   }
+  canonical = std::string(magic) + "\n" + std::to_string(nv) + " " + std::to_string(nf) + " 0\n";
+  const std::size_t per_vertex = 3 + (normal ? 3 : 0) + (st ? 2 : 0);
   for (long long v = 0; v < nv; ++v) {
     const std::vector<std::string_view> t = split_ws(lines[next++]);
-    double x = 0.0;
-    if (t.size() < 3) return "OFF: vertex " + std::to_string(v) + " has fewer than 3 coordinates";
-    for (std::size_t c = 0; c < 3; ++c) {
-      if (!parse_double(t[c], x)) return "OFF: vertex " + std::to_string(v) + " has a bad coordinate";
-      if (!std::isfinite(x)) {
+    if (t.size() < per_vertex) {
+      return "OFF: vertex " + std::to_string(v) + " has fewer than " + std::to_string(per_vertex) +
+             " values";
+    }
+    for (std::size_t c = 0; c < t.size(); ++c) {
+      double x = 0.0;
+      if (!parse_double(t[c], x)) return "OFF: vertex " + std::to_string(v) + " has a bad value";
+      if (c < 3 && !std::isfinite(x)) {
         return "OFF: vertex " + std::to_string(v) + " has a NaN or infinite coordinate";
       }
+      canonical.append(t[c]).push_back(c + 1 < t.size() ? ' ' : '\n');
     }
   }
   for (long long f = 0; f < nf; ++f) {
     const std::vector<std::string_view> t = split_ws(lines[next++]);
     long long k = 0;
-    if (!parse_int(t[0], k) || k < 0 || static_cast<std::size_t>(k) + 1 > t.size()) {
+    if (!parse_int(t[0], k) || k < 0 || k > 1000000 || static_cast<std::size_t>(k) + 1 > t.size()) {
       return "OFF: face " + std::to_string(f) + " is malformed";
     }
     for (long long i = 1; i <= k; ++i) {
@@ -320,6 +399,15 @@ std::string check_off(std::string_view text) {
         return "OFF: face " + std::to_string(f) + " has a vertex index out of range (" +
                std::to_string(nv) + " vertices)";
       }
+    }
+    // Face colours are only read by the reader for C variants; elsewhere they would shift it.
+    const std::size_t keep = color ? t.size() : static_cast<std::size_t>(k) + 1;
+    for (std::size_t c = 0; c < keep; ++c) {
+      double x = 0.0;
+      if (c > static_cast<std::size_t>(k) && !parse_double(t[c], x)) {
+        return "OFF: face " + std::to_string(f) + " has a bad colour";
+      }
+      canonical.append(t[c]).push_back(c + 1 < keep ? ' ' : '\n');
     }
   }
   return {};
@@ -357,14 +445,16 @@ std::string check_stl(const Bytes& bytes, bool& binary) {
 void read_polygon_mesh(const Bytes& bytes, const std::string& format, LoadResult& out) {
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   bool binary_stl = false;
+  std::string canonical;
   if (format == "obj") {
-    out.error = check_obj(text);
+    out.error = check_obj(text, canonical);
   } else if (format == "ply") {
-    out.error = check_ply(bytes);
+    out.error = check_ply(bytes, canonical);
   } else if (format == "off") {
-    out.error = check_off(text);
+    out.error = check_off(text, canonical);
   } else {
     out.error = check_stl(bytes, binary_stl);
+    canonical = std::string(text);
   }
   if (!out.ok()) return;
 
@@ -380,7 +470,7 @@ void read_polygon_mesh(const Bytes& bytes, const std::string& format, LoadResult
   opt += OpenMesh::IO::Options::VertexColor;
   opt += OpenMesh::IO::Options::FaceTexCoord;
   if (binary_stl) opt += OpenMesh::IO::Options::Binary;
-  std::istringstream in(std::string(text), std::ios::in | std::ios::binary);
+  std::istringstream in(canonical, std::ios::in | std::ios::binary);
   if (!OpenMesh::IO::read_mesh(mesh, in, "." + format, opt)) {
     out.error = "the " + format + " reader could not parse the file";
     return;

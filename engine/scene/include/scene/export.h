@@ -22,7 +22,8 @@ struct ExportOptions {
 /// Layout: one buffer; one glTF mesh with one primitive per scene::Mesh (meshes without triangles
 /// are left out), each drawn by its own root node with no transform, so positions stay in model
 /// coordinates. Attributes POSITION (with min/max), NORMAL, TEXCOORD_0 and COLOR_0 as floats where
-/// the mesh has them; indices in the smallest unsigned type that fits. Materials, textures,
+/// the mesh has them, and TANGENT (from the UVs) where its material has a normal texture; indices
+/// in the smallest unsigned type that fits. Materials, textures,
 /// samplers and images (embedded in the buffer with their MIME type) follow the model's.
 ///
 /// A rigged model (non-empty skeleton; every mesh then has joints and weights) also gets one node

@@ -1,0 +1,137 @@
+#!/usr/bin/env python3
+"""Writes the broken-file corpus beside this script (see README.md). Run from anywhere:
+python3 tests/data/bad/make_bad_files.py. Output is deterministic."""
+import base64
+import json
+import os
+import struct
+
+here = os.path.dirname(os.path.abspath(__file__))
+chair = os.path.join(here, '..', 'meshes', 'kenney_chair.glb')
+
+
+def write(name, data):
+    if isinstance(data, str):
+        data = data.encode()
+    with open(os.path.join(here, name), 'wb') as f:
+        f.write(data)
+
+
+def triangle_gltf(extra=None, positions=None, indices=None, count=None, mode=4):
+    """A one-triangle glTF with its buffer in a data: URI; `extra` is merged into the document."""
+    pos = positions or [0, 0, 0, 1, 0, 0, 0, 1, 0]
+    blob = struct.pack('<%df' % len(pos), *pos)
+    idx = indices
+    if idx is not None:
+        blob += struct.pack('<%dH' % len(idx), *idx)
+        blob += b'\0' * (-len(blob) % 4)
+    doc = {
+        'asset': {'version': '2.0'},
+        'scene': 0,
+        'scenes': [{'nodes': [0]}],
+        'nodes': [{'mesh': 0}],
+        'meshes': [{'primitives': [{'attributes': {'POSITION': 0}, 'mode': mode}]}],
+        'accessors': [{'bufferView': 0, 'componentType': 5126, 'type': 'VEC3',
+                       'count': count if count is not None else len(pos) // 3}],
+        'bufferViews': [{'buffer': 0, 'byteLength': len(pos) * 4}],
+        'buffers': [{'byteLength': len(blob),
+                     'uri': 'data:application/octet-stream;base64,' +
+                            base64.b64encode(blob).decode()}],
+    }
+    if idx is not None:
+        doc['bufferViews'].append({'buffer': 0, 'byteOffset': len(pos) * 4,
+                                   'byteLength': len(idx) * 2})
+        doc['accessors'].append({'bufferView': 1, 'componentType': 5123, 'type': 'SCALAR',
+                                 'count': len(idx)})
+        doc['meshes'][0]['primitives'][0]['indices'] = 1
+    for key, value in (extra or {}).items():
+        doc[key] = value
+    return doc
+
+
+def textured(uri):
+    return triangle_gltf({'images': [{'uri': uri}], 'textures': [{'source': 0}],
+                          'materials': [{'pbrMetallicRoughness':
+                                         {'baseColorTexture': {'index': 0}}}]})
+
+
+for ext in ('glb', 'gltf', 'obj', 'ply', 'off', 'stl'):
+    write('empty.' + ext, b'')
+
+glb = open(chair, 'rb').read()
+write('truncated.glb', glb[:3000])
+broken = bytearray(glb)
+broken[28:34] = b'!!!!!!'  # inside the JSON chunk, which starts at byte 20
+write('bad_json_chunk.glb', bytes(broken))
+write('not_a_glb.glb', 'this is plain text, not a binary glTF\n')
+
+write('bad_json.gltf', '{"asset": {"version": "2.0"}, "meshes": [{"primitives": [\n')
+write('huge_count.gltf', json.dumps(triangle_gltf(count=1000000000)))
+huge_buffer = triangle_gltf()
+huge_buffer['buffers'][0]['byteLength'] = 10 ** 15
+write('huge_buffer.gltf', json.dumps(huge_buffer))
+write('index_out_of_range.gltf', json.dumps(triangle_gltf(indices=[0, 1, 7, 0])))
+write('points_only.gltf', json.dumps(triangle_gltf(mode=0)))
+cycle = triangle_gltf()
+cycle['nodes'] = [{'mesh': 0, 'children': [1]}, {'children': [0]}]
+write('node_cycle.gltf', json.dumps(cycle))
+write('nan_position.gltf', json.dumps(triangle_gltf(positions=[0, 0, 0, float('nan'), 0, 0, 0, 1, 0])))
+deep = triangle_gltf()
+write('deep_nesting.gltf', json.dumps(deep)[:-1] + ', "extras": ' + '[' * 5000 + ']' * 5000 + '}')
+sparse = triangle_gltf()
+sparse['accessors'][0]['sparse'] = {
+    'count': 1, 'indices': {'bufferView': 0, 'componentType': 5125},
+    'values': {'bufferView': 0}}  # the index read is 0 here; next line makes it out of range
+sparse['accessors'][0]['sparse']['indices']['byteOffset'] = 12  # float 1.0 = 0x3f800000
+write('sparse_out_of_range.gltf', json.dumps(sparse))
+
+write('uri_traversal.gltf', json.dumps(textured('../../etc/passwd')))
+write('uri_absolute.gltf', json.dumps(textured('/etc/passwd')))
+write('uri_percent_encoded.gltf', json.dumps(textured('%2E%2E/%2E%2E/etc/passwd')))
+write('uri_file_scheme.gltf', json.dumps(textured('file:///etc/passwd')))
+buffer_escape = triangle_gltf()
+buffer_escape['buffers'][0]['uri'] = '../../../../etc/hostname'
+write('buffer_traversal.gltf', json.dumps(buffer_escape))
+# Legal: an image that is not an image. The model loads; the texture is dropped with a warning.
+write('undecodable_image.gltf', json.dumps(textured(
+    'data:image/png;base64,' + base64.b64encode(b'\x89PNG\r\n\x1a\n not really').decode())))
+
+write('nan.obj', 'v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n')
+write('inf.off', 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 inf 0\n3 0 1 2\n')
+write('index_out_of_range.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n')
+write('texcoord_out_of_range.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/3\n')
+write('no_faces.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\n')
+write('truncated.off', 'OFF\n100 50 0\n0 0 0\n1 0 0\n0 1 0\n')
+# Legal: one edge shared by three triangles, and two triangles meeting at one vertex only.
+write('non_manifold.obj', 'v 0 0 0\nv 0 0 1\nv 1 0 0\nv -1 0 0\nv 0 1 0\nv 2 2 2\nv 3 2 2\n'
+      'f 1 2 3\nf 2 1 4\nf 1 2 5\nf 3 6 7\n')
+# Legal: two separate tetrahedra.
+write('islands.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 5 0 0\nv 6 0 0\nv 5 1 0\nv 5 0 1\n'
+      'f 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\nf 5 7 6\nf 5 6 8\nf 6 7 8\nf 7 5 8\n')
+
+tri = struct.pack('<12fH', 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0)
+write('truncated.stl', b'binary stl'.ljust(80, b' ') + struct.pack('<I', 1000) + tri * 2)
+cube = [(x, y, z) for x in (0, 1) for y in (0, 1) for z in (0, 1)]
+faces = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
+body = b''.join(struct.pack('<3f', *v) for v in cube)
+body += b''.join(struct.pack('<B4i', 4, *f) for f in faces)
+header = ('ply\nformat binary_little_endian 1.0\nelement vertex 8\nproperty float x\n'
+          'property float y\nproperty float z\nelement face 6\n'
+          'property list uchar int vertex_indices\nend_header\n').encode()
+write('truncated.ply', header + body[:40])
+write('face_index_out_of_range.ply', header + body[:-4] + struct.pack('<i', 99))
+
+# Legal controls: they load, and the tests mutate them into many more broken files.
+write('control_cube.ply', header + body)
+write('control_cube_ascii.ply', 'ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\n'
+      'property float y\nproperty float z\nelement face 6\nproperty list uchar int vertex_indices\n'
+      'end_header\n' + ''.join('%d %d %d\n' % v for v in cube) +
+      ''.join('4 %d %d %d %d\n' % f for f in faces))
+write('control_cube.off', 'OFF\n8 6 12\n' + ''.join('%d %d %d\n' % v for v in cube) +
+      ''.join('4 %d %d %d %d\n' % f for f in faces))
+tetra = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
+stl = b'control tetrahedron'.ljust(80, b' ') + struct.pack('<I', 4)
+for t in [(0, 2, 1), (0, 1, 3), (1, 2, 3), (2, 0, 3)]:
+    stl += struct.pack('<3f', 0, 0, 0) + b''.join(struct.pack('<3f', *tetra[k]) for k in t) + b'\0\0'
+write('control_tetra.stl', stl)
+write('control_triangle.gltf', json.dumps(triangle_gltf(indices=[0, 1, 2, 0])))

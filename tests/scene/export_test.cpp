@@ -1,0 +1,258 @@
+// GLB export: a round trip read back with tinygltf directly, and every sample model, static and
+// with a synthetic skin, passed through the Khronos glTF-Validator.
+
+#include <scene/export.h>
+#include <scene/import.h>
+
+#include <cmath>
+#include <cstring>
+
+#include <glm/gtc/quaternion.hpp>
+#include <gtest/gtest.h>
+#include <tiny_gltf.h>
+
+#include "test_files.h"
+
+namespace posable::scene {
+namespace {
+
+using testing::ScratchDir;
+
+// Gives a model `joint_count` joints spread along the longest axis of its bounds, in `roots`
+// chains, and weights from inverse squared distance to the 3 nearest joints (4th slot unused).
+void add_synthetic_skin(Model& model, int joint_count, int roots = 1) {
+  glm::vec3 lo(1e30f);
+  glm::vec3 hi(-1e30f);
+  for (const Mesh& m : model.meshes) {
+    for (const glm::vec3& p : m.positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  }
+  const glm::vec3 size = hi - lo;
+  const int axis = size.x >= size.y && size.x >= size.z ? 0 : (size.y >= size.z ? 1 : 2);
+  model.skeleton.joints.clear();
+  const int per_chain = (joint_count + roots - 1) / roots;
+  for (int j = 0; j < joint_count; ++j) {
+    Joint joint;
+    joint.name = std::string("joint_").append(std::to_string(j));
+    joint.parent = j % per_chain == 0 ? -1 : j - 1;
+    joint.rest_position = (lo + hi) * 0.5f;
+    joint.rest_position[axis] = lo[axis] + size[axis] * (static_cast<float>(j) + 0.5f) /
+                                               static_cast<float>(joint_count);
+    joint.radius = size[axis] / static_cast<float>(joint_count);
+    model.skeleton.joints.push_back(joint);
+  }
+  const float scale2 = glm::dot(size, size) + 1e-12f;
+  for (Mesh& m : model.meshes) {
+    m.joints.assign(m.positions.size(), glm::u16vec4(0));
+    m.weights.assign(m.positions.size(), glm::vec4(0.0f));
+    for (std::size_t v = 0; v < m.positions.size(); ++v) {
+      std::vector<std::pair<float, int>> by_distance;
+      for (int j = 0; j < joint_count; ++j) {
+        const glm::vec3 d = m.positions[v] - model.skeleton.joints[static_cast<std::size_t>(j)].rest_position;
+        by_distance.emplace_back(glm::dot(d, d) / scale2, j);
+      }
+      std::partial_sort(by_distance.begin(), by_distance.begin() + std::min(3, joint_count),
+                        by_distance.end());
+      float total = 0.0f;
+      for (int k = 0; k < std::min(3, joint_count); ++k) {
+        const float w = 1.0f / (by_distance[static_cast<std::size_t>(k)].first + 1e-4f);
+        m.joints[v][k] = static_cast<std::uint16_t>(by_distance[static_cast<std::size_t>(k)].second);
+        m.weights[v][k] = w;
+        total += w;
+      }
+      m.weights[v] /= total;
+    }
+  }
+}
+
+template <typename T>
+std::vector<T> read_all(const tinygltf::Model& m, int accessor, int components) {
+  const tinygltf::Accessor& a = m.accessors.at(static_cast<std::size_t>(accessor));
+  const tinygltf::BufferView& view = m.bufferViews.at(static_cast<std::size_t>(a.bufferView));
+  const int stride = a.ByteStride(view);
+  EXPECT_EQ(stride, static_cast<int>(sizeof(T)) * components);
+  std::vector<T> out(a.count * static_cast<std::size_t>(components));
+  std::memcpy(out.data(), m.buffers.at(0).data.data() + view.byteOffset + a.byteOffset,
+              out.size() * sizeof(T));
+  return out;
+}
+
+tinygltf::Model load_with_tinygltf(const std::string& path) {
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model m;
+  std::string err;
+  std::string warn;
+  EXPECT_TRUE(loader.LoadBinaryFromFile(&m, &err, &warn, path)) << err;
+  return m;
+}
+
+TEST(Export, RoundTripKeepsVerticesWeightsAndJoints) {
+  ScratchDir dir("export_round_trip");
+  LoadResult r = load_model(POSABLE_TEST_DATA "/meshes/cesium_milk_truck.glb");
+  ASSERT_TRUE(r.ok()) << r.error;
+  Model& model = r.model;
+  add_synthetic_skin(model, 3);
+  const std::string path = dir.file("truck.glb");
+  ASSERT_EQ(save_glb(model, path), "");
+
+  const tinygltf::Model m = load_with_tinygltf(path);
+  ASSERT_EQ(m.skins.size(), 1u);
+  const tinygltf::Skin& skin = m.skins[0];
+  ASSERT_EQ(skin.joints.size(), 3u);
+  EXPECT_EQ(skin.skeleton, skin.joints[0]);
+  for (std::size_t j = 0; j < 3; ++j) {
+    const tinygltf::Node& node = m.nodes.at(static_cast<std::size_t>(skin.joints[j]));
+    EXPECT_EQ(node.name, model.skeleton.joints[j].name);
+    const glm::vec3 parent_rest = j == 0 ? glm::vec3(0.0f) : model.skeleton.joints[j - 1].rest_position;
+    const glm::vec3 local = model.skeleton.joints[j].rest_position - parent_rest;
+    ASSERT_EQ(node.translation.size(), 3u);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(node.translation[static_cast<std::size_t>(k)], local[k], 1e-6);
+    if (j > 0) {
+      const auto& parent = m.nodes.at(static_cast<std::size_t>(skin.joints[j - 1]));
+      ASSERT_EQ(parent.children.size(), 1u);
+      EXPECT_EQ(parent.children[0], skin.joints[j]);
+    }
+  }
+  const std::vector<float> ibm = read_all<float>(m, skin.inverseBindMatrices, 16);
+  for (std::size_t j = 0; j < 3; ++j) {
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_FLOAT_EQ(ibm[16 * j + 12 + static_cast<std::size_t>(k)],
+                      -model.skeleton.joints[j].rest_position[k]);
+    }
+  }
+
+  // Meshes come back in order, one primitive each, drawn by skinned root nodes.
+  ASSERT_EQ(m.meshes.size(), model.meshes.size());
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < model.meshes.size(); ++i) {
+    const Mesh& mesh = model.meshes[i];
+    const tinygltf::Primitive& p = m.meshes[i].primitives.at(0);
+    const auto positions = read_all<float>(m, p.attributes.at("POSITION"), 3);
+    const auto weights = read_all<float>(m, p.attributes.at("WEIGHTS_0"), 4);
+    const auto joints = read_all<std::uint8_t>(m, p.attributes.at("JOINTS_0"), 4);
+    ASSERT_EQ(positions.size(), mesh.positions.size() * 3);
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+      float sum = 0.0f;
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(positions[3 * v + static_cast<std::size_t>(k)], mesh.positions[v][k], 1e-6f);
+      }
+      for (int k = 0; k < 4; ++k) {
+        const std::size_t s = 4 * v + static_cast<std::size_t>(k);
+        EXPECT_NEAR(weights[s], mesh.weights[v][k], 1e-5f);
+        if (mesh.weights[v][k] > 0.0f) {
+          EXPECT_EQ(joints[s], mesh.joints[v][k]);
+        } else {
+          EXPECT_EQ(joints[s], 0);
+        }
+        sum += weights[s];
+      }
+      EXPECT_NEAR(sum, 1.0f, 1e-6f);
+      ++checked;
+    }
+    if (p.indices >= 0) {
+      const tinygltf::Accessor& a = m.accessors.at(static_cast<std::size_t>(p.indices));
+      EXPECT_EQ(a.count, mesh.indices.size());
+    }
+  }
+  EXPECT_EQ(checked, model.vertex_count());
+
+  // Our own reader sees the same geometry (the skin is dropped, placement kept at rest).
+  const LoadResult back = load_model(path);
+  ASSERT_TRUE(back.ok()) << back.error;
+  EXPECT_EQ(back.model.vertex_count(), model.vertex_count());
+  EXPECT_EQ(back.model.triangle_count(), model.triangle_count());
+  EXPECT_EQ(back.model.images.size(), model.images.size());
+  EXPECT_EQ(back.model.materials.size(), model.materials.size());
+  ASSERT_FALSE(back.model.meshes.empty());
+  for (std::size_t v = 0; v < model.meshes[0].positions.size(); ++v) {
+    EXPECT_NEAR(glm::distance(back.model.meshes[0].positions[v], model.meshes[0].positions[v]), 0.0f,
+                1e-5f);
+  }
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path())) ++files;
+  EXPECT_EQ(files, 1u);  // no temporary file left behind
+}
+
+TEST(Export, PoseIsWrittenAsJointTransforms) {
+  ScratchDir dir("export_pose");
+  LoadResult r = load_model(POSABLE_TEST_DATA "/meshes/torus.obj");
+  ASSERT_TRUE(r.ok()) << r.error;
+  add_synthetic_skin(r.model, 3);
+  Pose pose = rest_pose(r.model.skeleton);
+  pose.local[1].rotation = glm::angleAxis(0.5f, glm::vec3(0.0f, 0.0f, 1.0f));
+  pose.local[2].translation += glm::vec3(0.0f, 0.25f, 0.0f);
+  ExportOptions options;
+  options.pose = &pose;
+  const std::string path = dir.file("posed.glb");
+  ASSERT_EQ(save_glb(r.model, path, options), "");
+  const tinygltf::Model m = load_with_tinygltf(path);
+  const tinygltf::Node& j1 = m.nodes.at(static_cast<std::size_t>(m.skins.at(0).joints.at(1)));
+  ASSERT_EQ(j1.rotation.size(), 4u);
+  EXPECT_NEAR(j1.rotation[2], std::sin(0.25), 1e-6);
+  EXPECT_NEAR(j1.rotation[3], std::cos(0.25), 1e-6);
+  const tinygltf::Node& j2 = m.nodes.at(static_cast<std::size_t>(m.skins.at(0).joints.at(2)));
+  EXPECT_NEAR(j2.translation.at(1), pose.local[2].translation.y, 1e-6);
+
+  Pose wrong = pose;
+  wrong.local.pop_back();
+  options.pose = &wrong;
+  const std::string error = save_glb(r.model, dir.file("wrong.glb"), options);
+  EXPECT_NE(error.find("pose"), std::string::npos) << error;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("wrong.glb")));
+}
+
+TEST(Export, RiggedMeshWithoutSkinIsAnError) {
+  ScratchDir dir("export_bad");
+  LoadResult r = load_model(POSABLE_TEST_DATA "/meshes/torus.obj");
+  ASSERT_TRUE(r.ok());
+  add_synthetic_skin(r.model, 2);
+  r.model.meshes[0].weights.clear();
+  const std::string error = save_glb(r.model, dir.file("x.glb"));
+  EXPECT_NE(error.find("x.glb"), std::string::npos);
+  EXPECT_NE(error.find("skin"), std::string::npos);
+  EXPECT_NE(save_glb(Model{}, dir.file("empty.glb")), "");
+  EXPECT_NE(save_glb(r.model, "/nonexistent/folder/x.glb"), "");
+}
+
+TEST(Export, EverySampleModelPassesTheValidatorStaticAndSkinned) {
+  const std::string missing = testing::validator_missing();
+  if (!missing.empty()) GTEST_SKIP() << "glTF-Validator not available: " << missing;
+  ScratchDir dir("export_validate");
+  std::vector<std::string> written;
+  for (const std::string& path : testing::sample_models()) {
+    SCOPED_TRACE(path);
+    LoadResult r = load_model(path);
+    ASSERT_TRUE(r.ok()) << r.error;
+    const std::string stem = std::filesystem::path(path).stem().string();
+    written.push_back(dir.file(stem + "_static.glb"));
+    ASSERT_EQ(save_glb(r.model, written.back()), "");
+    add_synthetic_skin(r.model, 3);
+    written.push_back(dir.file(stem + "_skinned.glb"));
+    ASSERT_EQ(save_glb(r.model, written.back()), "");
+  }
+  // A forest of 300 joints in two chains: unsigned short joints and a common root node.
+  LoadResult spot = load_model(POSABLE_TEST_DATA "/meshes/spot.obj");
+  ASSERT_TRUE(spot.ok());
+  add_synthetic_skin(spot.model, 300, 2);
+  written.push_back(dir.file("spot_forest.glb"));
+  ASSERT_EQ(save_glb(spot.model, written.back()), "");
+  const tinygltf::Model forest = load_with_tinygltf(written.back());
+  EXPECT_EQ(forest.skins.at(0).joints.size(), 300u);
+  EXPECT_EQ(forest.nodes.at(static_cast<std::size_t>(forest.skins[0].skeleton)).name, "skeleton");
+  EXPECT_EQ(forest.accessors.at(static_cast<std::size_t>(
+                forest.meshes.at(0).primitives.at(0).attributes.at("JOINTS_0"))).componentType,
+            TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+
+  std::string report;
+  const int status = testing::run_validator(written, report);
+  EXPECT_EQ(status, 0) << report;
+  // Warnings are not failures for the validator, but Posable's files should have none.
+  EXPECT_EQ(report.find("  warning"), std::string::npos) << report;
+  std::cout << report;
+}
+
+}  // namespace
+}  // namespace posable::scene
