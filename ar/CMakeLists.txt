@@ -10,9 +10,11 @@ target_compile_definitions(posable_ar PUBLIC GLM_FORCE_XYZW_ONLY)
 
 if(IOS)
   add_subdirectory(arkit)
-elseif(ANDROID)
+endif()
+if(ANDROID)
   add_subdirectory(arcore)
-elseif(POSABLE_DESKTOP)
+endif()
+if(POSABLE_DESKTOP AND NOT IOS AND NOT ANDROID)
   find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d aruco)
 
   # OpenCV image conversion, calibration and board files, shared by the replay and marker targets.
