@@ -217,6 +217,72 @@ TEST(Export, RiggedMeshWithoutSkinIsAnError) {
   EXPECT_NE(save_glb(r.model, "/nonexistent/folder/x.glb"), "");
 }
 
+// A textured quad built in code, its image only decoded pixels (export encodes it as PNG).
+Model code_built_quad() {
+  Model model;
+  model.name = "quad";
+  Mesh mesh;
+  mesh.name = "quad";
+  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  mesh.normals.assign(4, glm::vec3(0, 0, 2));  // not unit: export normalizes
+  mesh.uvs = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+  mesh.colors.assign(4, glm::vec4(1.5f, 0.5f, 0.25f, 1.0f));  // clamped to [0, 1]
+  mesh.indices = {0, 1, 2, 0, 2, 3};
+  mesh.material = 0;
+  model.meshes.push_back(mesh);
+  Image image;
+  image.name = "checker";
+  image.width = 2;
+  image.height = 2;
+  image.rgba = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+  model.images.push_back(image);
+  model.samplers.push_back({});
+  model.textures.push_back({0, 0});
+  Material material;
+  material.name = "checker";
+  material.base_color_texture.texture = 0;
+  material.normal_texture.texture = 0;
+  material.alpha_mode = AlphaMode::Mask;
+  material.double_sided = true;
+  model.materials.push_back(material);
+  return model;
+}
+
+TEST(Export, CodeBuiltModelGetsPngImageTangentsAndHandleRadii) {
+  ScratchDir dir("export_code");
+  Model model = code_built_quad();
+  add_synthetic_skin(model, 2);
+  const std::string path = dir.file("quad.glb");
+  ASSERT_EQ(save_glb(model, path), "");
+  const tinygltf::Model m = load_with_tinygltf(path);
+  ASSERT_EQ(m.images.size(), 1u);
+  EXPECT_EQ(m.images[0].mimeType, "image/png");
+  EXPECT_EQ(m.images[0].width, 2);
+  EXPECT_EQ(m.images[0].image.at(4), 0);  // second pixel is green
+  EXPECT_EQ(m.images[0].image.at(5), 255);
+  const tinygltf::Primitive& p = m.meshes.at(0).primitives.at(0);
+  ASSERT_EQ(p.attributes.count("TANGENT"), 1u);
+  const auto tangents = read_all<float>(m, p.attributes.at("TANGENT"), 4);
+  EXPECT_NEAR(tangents[0], 1.0f, 1e-6f);  // u grows along +x
+  EXPECT_NEAR(std::abs(tangents[3]), 1.0f, 1e-6f);
+  const auto normals = read_all<float>(m, p.attributes.at("NORMAL"), 3);
+  EXPECT_NEAR(normals[2], 1.0f, 1e-6f);
+  const auto colors = read_all<float>(m, p.attributes.at("COLOR_0"), 4);
+  EXPECT_FLOAT_EQ(colors[0], 1.0f);
+  EXPECT_EQ(m.materials.at(0).alphaMode, "MASK");
+  EXPECT_TRUE(m.materials.at(0).doubleSided);
+  const tinygltf::Node& joint = m.nodes.at(static_cast<std::size_t>(m.skins.at(0).joints.at(0)));
+  ASSERT_TRUE(joint.extras.Has("posable_radius"));
+  EXPECT_NEAR(joint.extras.Get("posable_radius").GetNumberAsDouble(), model.skeleton.joints[0].radius,
+              1e-6);
+
+  const std::string missing = testing::validator_missing();
+  if (!missing.empty()) GTEST_SKIP() << "glTF-Validator not available: " << missing;
+  std::string report;
+  EXPECT_EQ(testing::run_validator({path}, report), 0) << report;
+  EXPECT_EQ(report.find("  warning"), std::string::npos) << report;
+}
+
 TEST(Export, EverySampleModelPassesTheValidatorStaticAndSkinned) {
   const std::string missing = testing::validator_missing();
   if (!missing.empty()) GTEST_SKIP() << "glTF-Validator not available: " << missing;

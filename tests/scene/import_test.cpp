@@ -316,6 +316,77 @@ TEST(Import, OpenMeshFormatsTriangulatePolygons) {
   EXPECT_LT(stl_vertices, 12u);
 }
 
+std::string external_gltf(const std::string& image_uri) {
+  return R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+    "meshes":[{"primitives":[{"attributes":{"POSITION":0,"TEXCOORD_0":1},"material":0}]}],
+    "materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}],
+    "textures":[{"source":0,"sampler":0}],"samplers":[{"magFilter":9728,"wrapS":33071}],
+    "images":[{"uri":")" + image_uri + R"("}],
+    "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},
+                 {"bufferView":0,"byteOffset":36,"componentType":5126,"count":3,"type":"VEC2"}],
+    "bufferViews":[{"buffer":0,"byteLength":60}],
+    "buffers":[{"byteLength":60,"uri":"data.bin"}]})";
+}
+
+TEST(Import, ExternalFilesAreReadOnlyFromInsideTheModelsFolder) {
+  const LoadResult truck = load_model(POSABLE_TEST_DATA "/meshes/cesium_milk_truck.glb");
+  ASSERT_TRUE(truck.ok() && !truck.model.images.empty());
+  const Image& source = truck.model.images[0];
+  const std::string bytes(source.encoded.begin(), source.encoded.end());
+  ScratchDir dir("import_external");
+  ScratchDir outside("import_outside");
+  std::filesystem::create_directories(dir.path() / "tex");
+  write_file((dir.path() / "tex" / "my image.img").string(), bytes);
+  write_file(outside.file("secret.img"), bytes);
+  std::filesystem::create_symlink(outside.file("secret.img"), dir.path() / "tex" / "link.img");
+  std::string bin;
+  for (float f : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 1.f}) {
+    bin.append(reinterpret_cast<const char*>(&f), 4);
+  }
+  write_file(dir.file("data.bin"), bin);
+
+  write_file(dir.file("inside.gltf"), external_gltf("tex/my%20image.img"));
+  const LoadResult inside = load_model(dir.file("inside.gltf"));
+  ASSERT_TRUE(inside.ok()) << inside.error;
+  ASSERT_EQ(inside.model.images.size(), 1u);
+  EXPECT_EQ(inside.model.images[0].encoded, source.encoded);
+  EXPECT_EQ(inside.model.images[0].rgba, source.rgba);
+  EXPECT_EQ(inside.model.images[0].mime_type, source.mime_type);
+  ASSERT_EQ(inside.model.textures.size(), 1u);
+  EXPECT_EQ(inside.model.samplers.at(0).mag_filter, 9728);
+  EXPECT_EQ(inside.model.samplers.at(0).wrap_s, 33071);
+  EXPECT_EQ(inside.model.materials.at(0).base_color_texture.texture, 0);
+  EXPECT_FLOAT_EQ(inside.model.meshes.at(0).uvs.at(2).y, 1.0f);
+
+  // A link inside the folder that leads out of it is refused like "../".
+  write_file(dir.file("link.gltf"), external_gltf("tex/link.img"));
+  const LoadResult link = load_model(dir.file("link.gltf"));
+  EXPECT_FALSE(link.ok());
+  EXPECT_NE(link.error.find("outside the model's folder"), std::string::npos) << link.error;
+}
+
+TEST(Import, SparseAccessorOverridesValues) {
+  // Three zero positions (no bufferView) of which sparse values set vertices 1 and 2.
+  std::string bin;
+  for (std::uint32_t i : {1u, 2u}) bin.append(reinterpret_cast<const char*>(&i), 4);
+  for (float f : {2.f, 0.f, 0.f, 0.f, 3.f, 0.f}) bin.append(reinterpret_cast<const char*>(&f), 4);
+  ScratchDir dir("import_sparse");
+  write_file(dir.file("data.bin"), bin);
+  write_file(dir.file("sparse.gltf"), R"({"asset":{"version":"2.0"},"nodes":[{"mesh":0}],
+    "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+    "accessors":[{"componentType":5126,"count":3,"type":"VEC3","sparse":{"count":2,
+      "indices":{"bufferView":0,"componentType":5125},"values":{"bufferView":1}}}],
+    "bufferViews":[{"buffer":0,"byteLength":8},{"buffer":0,"byteOffset":8,"byteLength":24}],
+    "buffers":[{"byteLength":32,"uri":"data.bin"}]})");
+  const LoadResult r = load_model(dir.file("sparse.gltf"));
+  ASSERT_TRUE(r.ok()) << r.error;
+  const auto& p = r.model.meshes.at(0).positions;
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0], glm::vec3(0.0f));
+  EXPECT_EQ(p[1], glm::vec3(2.0f, 0.0f, 0.0f));
+  EXPECT_EQ(p[2], glm::vec3(0.0f, 3.0f, 0.0f));
+}
+
 TEST(Import, ExtensionIsCaseInsensitiveAndGlbFoundByContent) {
   ScratchDir dir("import_ext");
   std::filesystem::copy_file(POSABLE_TEST_DATA "/meshes/torus.obj", dir.file("TORUS.OBJ"));

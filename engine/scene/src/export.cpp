@@ -416,6 +416,9 @@ std::string build(const Model& model, const ExportOptions& options, std::vector<
       }
       q /= len;
       if (std::abs(q.w) < 1.0f - 1e-7f) node["rotation"] = {q.x, q.y, q.z, q.w};
+      if (options.write_handle_extras && std::isfinite(joint.radius)) {
+        node["extras"] = {{"posable_radius", joint.radius}};
+      }
       joint_nodes[j] = std::move(node);
       if (joint.parent < 0) {
         roots.push_back(j);

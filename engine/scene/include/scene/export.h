@@ -13,6 +13,9 @@ struct ExportOptions {
   /// When set, the joint nodes carry this pose's local transforms (the posed model); otherwise the
   /// rest pose. Must have one transform per joint of the model's skeleton.
   const Pose* pose = nullptr;
+  /// Writes each joint's handle radius (Joint::radius, model units) as the joint node's
+  /// extras {"posable_radius": r}, so that a rigged file can be posed again with its handles.
+  bool write_handle_extras = true;
   /// Name written as asset.generator.
   std::string generator = "Posable";
 };
