@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
@@ -385,6 +386,31 @@ TEST(Import, SparseAccessorOverridesValues) {
   EXPECT_EQ(p[0], glm::vec3(0.0f));
   EXPECT_EQ(p[1], glm::vec3(2.0f, 0.0f, 0.0f));
   EXPECT_EQ(p[2], glm::vec3(0.0f, 3.0f, 0.0f));
+}
+
+TEST(Import, ConcurrentLoadsGiveTheSameModels) {
+  const std::vector<std::string> files = {POSABLE_TEST_DATA "/meshes/torus.obj",
+                                          POSABLE_TEST_DATA "/bad/control_cube.ply",
+                                          POSABLE_TEST_DATA "/meshes/spot.obj",
+                                          POSABLE_TEST_DATA "/bad/control_cube_ascii.ply",
+                                          POSABLE_TEST_DATA "/meshes/fox.glb",
+                                          POSABLE_TEST_DATA "/bad/control_cube.off"};
+  std::vector<LoadResult> serial;
+  for (const std::string& f : files) serial.push_back(load_model(f));
+  std::vector<LoadResult> parallel(files.size());
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    threads.emplace_back([&, i] { parallel[i] = load_model(files[i]); });
+  }
+  for (std::thread& t : threads) t.join();
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    ASSERT_TRUE(parallel[i].ok()) << parallel[i].error;
+    ASSERT_EQ(parallel[i].model.meshes.size(), serial[i].model.meshes.size());
+    for (std::size_t m = 0; m < serial[i].model.meshes.size(); ++m) {
+      EXPECT_EQ(parallel[i].model.meshes[m].positions, serial[i].model.meshes[m].positions);
+      EXPECT_EQ(parallel[i].model.meshes[m].indices, serial[i].model.meshes[m].indices);
+    }
+  }
 }
 
 TEST(Import, ExtensionIsCaseInsensitiveAndGlbFoundByContent) {

@@ -27,7 +27,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 constexpr std::size_t max_json_depth = 64;
-constexpr std::uint64_t max_image_pixels = std::uint64_t{16384} * 16384;
+// 8k x 8k: the largest textures in real use; a bigger claim is more likely a decompression bomb.
+constexpr std::uint64_t max_image_pixels = std::uint64_t{8192} * 8192;
 // An accessor without a bufferView is all zeros (plus sparse values); its count is bounded by
 // this, since no buffer bounds it.
 constexpr std::uint64_t max_unbacked_count = std::uint64_t{1} << 24;
@@ -796,6 +797,10 @@ class Converter {
         for (std::size_t i = 0; i < n; ++i) stream[i] = static_cast<std::uint32_t>(i);
       }
       out.indices = triangle_list(stream, prim.mode);
+      if (prim.mode == TINYGLTF_MODE_TRIANGLES && stream.size() % 3 != 0) {
+        out_.warnings.push_back(label + " has " + std::to_string(stream.size() % 3) +
+                                " index(es) after its last whole triangle; ignored");
+      }
       if (out.indices.empty()) continue;
       problem = place(out, prim, world, joints, label);
       if (!problem.empty()) return problem;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <string_view>
 #include <tuple>
@@ -471,7 +472,12 @@ void read_polygon_mesh(const Bytes& bytes, const std::string& format, LoadResult
   opt += OpenMesh::IO::Options::FaceTexCoord;
   if (binary_stl) opt += OpenMesh::IO::Options::Binary;
   std::istringstream in(canonical, std::ios::in | std::ios::binary);
-  if (!OpenMesh::IO::read_mesh(mesh, in, "." + format, opt)) {
+  // OpenMesh's readers are process-wide singletons that keep per-file state while reading.
+  static std::mutex openmesh_readers;
+  std::unique_lock lock(openmesh_readers);
+  const bool read = OpenMesh::IO::read_mesh(mesh, in, "." + format, opt);
+  lock.unlock();
+  if (!read) {
     out.error = "the " + format + " reader could not parse the file";
     return;
   }

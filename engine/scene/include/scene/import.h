@@ -1,8 +1,8 @@
 #pragma once
 // Reading model files into a scene::Model: glTF 2.0 (.gltf, .glb) through tinygltf, and OBJ, PLY,
 // OFF and STL through OpenMesh. The result is static: an existing skin, morph targets and
-// animations are dropped, because Posable rigs every model afresh. Thread-safe: each call works on
-// its own data.
+// animations are dropped, because Posable rigs every model afresh. Thread-safe: any thread may
+// call load_model, also concurrently (OpenMesh's shared readers are used one call at a time).
 
 #include <string>
 #include <vector>
