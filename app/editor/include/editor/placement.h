@@ -1,0 +1,33 @@
+#pragma once
+// Where a model stands in the world: upright on a horizontal plane, turned about the world's +Y,
+// uniformly scaled. Thread-safe: plain data and pure functions.
+
+#include <glm/glm.hpp>
+
+#include <scene/model.h>
+
+namespace posable::editor {
+
+struct Placement {
+  glm::vec3 position{0.0f};  // world point under the model's base centre, metres
+  float yaw = 0.0f;          // radians about world +Y, counter-clockwise seen from above
+  float scale = 1.0f;        // metres per model unit; positive
+  bool operator==(const Placement&) const = default;
+};
+
+/// The model's base centre in model coordinates: the centre of its bounding box in X and Z at
+/// the box's lowest Y. The point that Placement::position puts on the ground.
+glm::vec3 base_centre(const scene::Model& model);
+
+/// Model-space bounding box (min, max) of every mesh's positions; both zero for an empty model.
+std::pair<glm::vec3, glm::vec3> model_bounds(const scene::Model& model);
+
+/// The model-to-world transform of a placement: translate(position) * rotateY(yaw) *
+/// scale(scale) * translate(-base). A similarity, as posing needs.
+glm::mat4 placement_matrix(const Placement& placement, const glm::vec3& base);
+
+/// The scale that makes a model's largest bounding-box side `size_metres` long (1 for an empty or
+/// flat-to-a-point model).
+float fit_scale(const scene::Model& model, float size_metres);
+
+}  // namespace posable::editor

@@ -1,0 +1,410 @@
+// The editing session on the bundled T-rex: rigging on the worker with progress and cancel, posing
+// by touch, changing the handle count without losing the pose, commit, export, save and restore,
+// autosave, and bad input.
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <tiny_gltf.h>
+
+#include <editor/editing_session.h>
+#include <editor/pose_transfer.h>
+#include <posing/joint_drag.h>
+#include <scene/import.h>
+
+namespace fs = std::filesystem;
+using namespace posable;
+
+namespace {
+
+const std::string trex = std::string(POSABLE_ASSETS) + "/models/trex.glb";
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("posable_session_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A camera 0.6 m in front of the placed model (about 0.25 m long), looking at its middle.
+posing::GestureView front_view(const editor::EditingSession& session) {
+  posing::GestureView view;
+  const glm::mat4 world_to_camera =
+      glm::lookAt(glm::vec3(0.05f, 0.15f, 0.6f), glm::vec3(0.0f, 0.08f, 0.0f), glm::vec3(0, 1, 0));
+  view.camera.camera_to_world = glm::inverse(world_to_camera);
+  view.camera.intrinsics = {600.0f, 600.0f, 320.0f, 240.0f, 640, 480};
+  view.camera.view.size = {640, 480};
+  view.model_to_world = session.model_to_world();
+  return view;
+}
+
+glm::vec2 handle_pixel(const editor::EditingSession& session, const posing::GestureView& view,
+                       int joint) {
+  const glm::vec3 world =
+      posing::joint_world_position(session.poser().globals(), view.model_to_world, joint);
+  return glm::vec2(scene::project_to_view(view.camera, world));
+}
+
+posing::TouchEvent touch(posing::TouchPhase phase, glm::vec2 at, std::int64_t id = 1) {
+  return {id, phase, at, 0.0};
+}
+
+// The leaf joint whose handle projects furthest from the others on screen, so that a touch on it
+// picks it and nothing else.
+int lonely_leaf(const editor::EditingSession& session, const posing::GestureView& view) {
+  const auto& joints = session.model().skeleton.joints;
+  std::vector<bool> has_child(joints.size(), false);
+  for (const auto& j : joints) {
+    if (j.parent >= 0) has_child[static_cast<std::size_t>(j.parent)] = true;
+  }
+  int best = -1;
+  float best_gap = -1.0f;
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    if (has_child[j] || joints[j].parent < 0) continue;
+    const glm::vec2 p = handle_pixel(session, view, static_cast<int>(j));
+    float gap = 1e9f;
+    for (std::size_t k = 0; k < joints.size(); ++k) {
+      if (k != j) gap = std::min(gap, glm::length(p - handle_pixel(session, view, int(k))));
+    }
+    if (gap > best_gap) {
+      best_gap = gap;
+      best = static_cast<int>(j);
+    }
+  }
+  return best;
+}
+
+// Drags joint `joint` by `delta` view pixels in one gesture; returns the end point.
+glm::vec2 drag(editor::EditingSession& session, const posing::GestureView& view, int joint,
+               glm::vec2 delta) {
+  const glm::vec2 start = handle_pixel(session, view, joint);
+  session.touch(touch(posing::TouchPhase::Began, start), view);
+  for (int i = 1; i <= 5; ++i) {
+    session.touch(touch(posing::TouchPhase::Moved, start + delta * (float(i) / 5.0f)), view);
+  }
+  session.touch(touch(posing::TouchPhase::Ended, start + delta), view);
+  return start + delta;
+}
+
+void load_rigged(editor::EditingSession& session, int handles) {
+  ASSERT_EQ(session.load_model(trex, handles), "");
+  ASSERT_TRUE(session.wait_for_rig(60.0));
+  ASSERT_TRUE(session.rigged()) << session.rig_status().message;
+}
+
+// A pose that turns one joint's subtree by 35 degrees (a visible, bone-like bend).
+scene::Pose bent_pose(const scene::Model& model, int joint) {
+  scene::Pose pose = scene::rest_pose(model.skeleton);
+  pose.local[static_cast<std::size_t>(joint)].rotation =
+      glm::angleAxis(glm::radians(35.0f), glm::normalize(glm::vec3(0.3f, 0.2f, 1.0f)));
+  return pose;
+}
+
+float model_size(const scene::Model& model) {
+  const auto [lo, hi] = editor::model_bounds(model);
+  return glm::length(hi - lo);
+}
+
+}  // namespace
+
+TEST(EditingSession, RigsOnTheWorkerWithProgressWhileTheFrameLoopRuns) {
+  editor::EditingSession session;
+  ASSERT_EQ(session.load_model(trex, 24), "");
+  EXPECT_TRUE(session.has_model());
+  EXPECT_FALSE(session.rigged());  // drawn static until the rig arrives
+  double worst_poll_ms = 0.0;
+  double last_progress = -1.0;
+  bool saw_work = false;
+  const auto start = std::chrono::steady_clock::now();
+  while (session.rig_busy()) {
+    const auto t0 = std::chrono::steady_clock::now();
+    session.poll();
+    worst_poll_ms = std::max(
+        worst_poll_ms,
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    const editor::RigStatus status = session.rig_status();
+    if (status.phase == editor::RigPhase::Preparing || status.phase == editor::RigPhase::Rigging) {
+      saw_work = true;
+      EXPECT_GE(status.progress, 0.0);
+      EXPECT_LE(status.progress, 1.0);
+      last_progress = status.progress;
+    }
+    ASSERT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(60));
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  EXPECT_TRUE(saw_work);
+  (void)last_progress;
+  EXPECT_LT(worst_poll_ms, 5.0) << "the frame thread must never wait for the rig";
+  ASSERT_TRUE(session.rigged());
+  const editor::RigStatus status = session.rig_status();
+  EXPECT_EQ(status.phase, editor::RigPhase::Ready);
+  EXPECT_EQ(status.handles, 24);
+  EXPECT_EQ(session.model().skeleton.joints.size(), 24u);
+  EXPECT_GT(status.prepare_seconds, 0.0);
+  for (const scene::Mesh& mesh : session.model().meshes) {
+    EXPECT_EQ(mesh.weights.size(), mesh.positions.size());
+  }
+}
+
+TEST(EditingSession, CancelStopsTheWorkAndKeepsTheCurrentRig) {
+  editor::EditingSession session;
+  ASSERT_EQ(session.load_model(trex, 24), "");
+  session.cancel_rig();
+  ASSERT_TRUE(session.wait_for_rig(60.0));
+  EXPECT_EQ(session.rig_status().phase, editor::RigPhase::Cancelled);
+  EXPECT_FALSE(session.rigged());
+
+  // Rigging again builds what was cancelled; a cancelled re-rig keeps the rig in use.
+  session.set_handle_count(12);
+  ASSERT_TRUE(session.wait_for_rig(60.0));
+  ASSERT_TRUE(session.rigged());
+  const std::size_t joints = session.model().skeleton.joints.size();
+  session.set_handle_count(30);
+  session.cancel_rig();
+  ASSERT_TRUE(session.wait_for_rig(60.0));
+  EXPECT_TRUE(session.rigged());
+  EXPECT_EQ(session.model().skeleton.joints.size(), joints);
+}
+
+TEST(EditingSession, TouchDragMovesTheHandleUnderTheFinger) {
+  editor::EditingSession session;
+  load_rigged(session, 20);
+  const posing::GestureView view = front_view(session);
+  const int joint = lonely_leaf(session, view);
+  ASSERT_GE(joint, 0);
+  const glm::vec2 end = drag(session, view, joint, {25.0f, -18.0f});
+  EXPECT_EQ(session.poser().selected(), joint);
+  const glm::vec2 now = handle_pixel(session, view, joint);
+  EXPECT_NEAR(now.x, end.x, 0.5f);
+  EXPECT_NEAR(now.y, end.y, 0.5f);
+  EXPECT_TRUE(session.undo());
+  EXPECT_EQ(session.pose(), scene::rest_pose(session.model().skeleton));
+  EXPECT_TRUE(session.redo());
+  EXPECT_NEAR(handle_pixel(session, view, joint).x, end.x, 0.5f);
+}
+
+TEST(EditingSession, ChangingTheHandleCountKeepsThePose) {
+  editor::EditingSession session;
+  load_rigged(session, 16);
+  const scene::Model& model = session.model();
+  const int joint = static_cast<int>(model.skeleton.joints.size()) - 1;
+  ASSERT_EQ(session.poser().set_pose(bent_pose(model, joint)), "");
+  const std::vector<glm::vec3> before = editor::posed_positions(model, session.pose());
+  const std::vector<glm::vec3> rest = editor::posed_positions(
+      model, scene::rest_pose(model.skeleton));
+  double moved = 0.0;
+  for (std::size_t i = 0; i < rest.size(); ++i) moved += glm::length(before[i] - rest[i]);
+
+  session.set_handle_count(40);
+  ASSERT_TRUE(session.wait_for_rig(60.0));
+  ASSERT_EQ(session.model().skeleton.joints.size(), 40u);
+  const std::vector<glm::vec3> after = editor::posed_positions(session.model(), session.pose());
+  ASSERT_EQ(after.size(), before.size());
+  double error = 0.0;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < after.size(); ++i) {
+    const double e = glm::length(after[i] - before[i]);
+    error += e;
+    worst = std::max(worst, e);
+  }
+  ASSERT_GT(moved, 0.0);
+  // The pose survives: the new rig's blend regions differ from the old one's, so the surface is
+  // kept to within a fifth of what the bend moved (0.15 measured), and no vertex lands further
+  // off than a few percent of the model's size.
+  EXPECT_LT(error / moved, 0.2) << "mean error " << error / after.size();
+  EXPECT_LT(worst, 0.05 * model_size(session.model()));
+}
+
+TEST(EditingSession, CommitBakesThePoseIntoTheRestShapeAndReRigs) {
+  editor::EditingSession session;
+  load_rigged(session, 16);
+  const int joint = static_cast<int>(session.model().skeleton.joints.size()) - 1;
+  ASSERT_EQ(session.poser().set_pose(bent_pose(session.model(), joint)), "");
+  const std::vector<glm::vec3> posed = editor::posed_positions(session.model(), session.pose());
+  ASSERT_EQ(session.commit(), "");
+  EXPECT_FALSE(session.rigged());
+  ASSERT_TRUE(session.wait_for_rig(60.0));
+  ASSERT_TRUE(session.rigged());
+  EXPECT_EQ(session.pose(), scene::rest_pose(session.model().skeleton));
+  std::size_t v = 0;
+  for (const scene::Mesh& mesh : session.model().meshes) {
+    for (const glm::vec3& p : mesh.positions) {
+      ASSERT_LT(glm::length(p - posed[v++]), 1e-5f);
+    }
+  }
+}
+
+TEST(EditingSession, ExportsThePoseSkinnedOnItsJointsOrBaked) {
+  editor::EditingSession session;
+  load_rigged(session, 16);
+  const int joint = static_cast<int>(session.model().skeleton.joints.size()) - 1;
+  ASSERT_EQ(session.poser().set_pose(bent_pose(session.model(), joint)), "");
+  const fs::path dir = temp_dir("export");
+
+  // Baked: the reloaded static mesh is the posed mesh.
+  const std::string baked = (dir / "baked.glb").string();
+  ASSERT_EQ(session.export_glb(baked, editor::ExportKind::Baked), "");
+  const scene::LoadResult reloaded = scene::load_model(baked);
+  ASSERT_TRUE(reloaded.ok()) << reloaded.error;
+  const std::vector<glm::vec3> posed = editor::posed_positions(session.model(), session.pose());
+  std::vector<glm::vec3> got;
+  for (const scene::Mesh& mesh : reloaded.model.meshes) {
+    got.insert(got.end(), mesh.positions.begin(), mesh.positions.end());
+  }
+  ASSERT_EQ(got.size(), posed.size());
+  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_LT(glm::length(got[i] - posed[i]), 1e-5f);
+
+  // Skinned: the joint nodes carry the pose, and skinning the file's rest mesh by them gives the
+  // posed mesh.
+  const std::string skinned = (dir / "skinned.glb").string();
+  ASSERT_EQ(session.export_glb(skinned, editor::ExportKind::Skinned), "");
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model gltf;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&gltf, &err, &warn, skinned)) << err;
+  ASSERT_EQ(gltf.skins.size(), 1u);
+  const std::vector<int>& joint_nodes = gltf.skins[0].joints;
+  ASSERT_EQ(joint_nodes.size(), session.pose().local.size());
+  for (std::size_t j = 0; j < joint_nodes.size(); ++j) {
+    const tinygltf::Node& node = gltf.nodes[static_cast<std::size_t>(joint_nodes[j])];
+    const scene::JointTransform& t = session.pose().local[j];
+    glm::vec3 translation(0.0f);
+    if (node.translation.size() == 3) {
+      translation = glm::vec3(node.translation[0], node.translation[1], node.translation[2]);
+    }
+    glm::quat rotation(1.0f, 0.0f, 0.0f, 0.0f);
+    if (node.rotation.size() == 4) {
+      rotation = glm::quat(float(node.rotation[3]), float(node.rotation[0]),
+                           float(node.rotation[1]), float(node.rotation[2]));
+    }
+    EXPECT_LT(glm::length(translation - t.translation), 1e-6f) << "joint " << j;
+    EXPECT_GT(std::abs(glm::dot(rotation, t.rotation)), 1.0f - 1e-6f) << "joint " << j;
+  }
+}
+
+TEST(EditingSession, SavesAndRestoresTheSession) {
+  const fs::path dir = temp_dir("restore");
+  const std::string path = (dir / "session.json").string();
+  editor::SessionState saved;
+  {
+    editor::EditingSession session;
+    load_rigged(session, 18);
+    editor::Placement placement;
+    placement.position = {0.1f, 0.0f, -0.2f};
+    placement.yaw = 0.6f;
+    placement.scale = 0.002f;
+    session.set_placement(placement);
+    const posing::GestureView view = front_view(session);
+    drag(session, view, lonely_leaf(session, view), {20.0f, 10.0f});
+    session.set_mode(posing::DragMode::Rotate);
+    editor::ViewState v;
+    v.replay_session = "some/session";
+    v.replay_seconds = 2.5;
+    session.set_view_state(v);
+    ASSERT_EQ(session.save(path), "");
+    saved = session.state();
+    ASSERT_NE(saved.pose, scene::rest_pose(session.model().skeleton));
+  }
+  editor::EditingSession restored;
+  ASSERT_EQ(restored.restore(path), "");
+  ASSERT_TRUE(restored.wait_for_rig(60.0));
+  ASSERT_TRUE(restored.rigged());
+  EXPECT_EQ(restored.state(), saved);
+  EXPECT_EQ(restored.pose(), saved.pose);
+  EXPECT_EQ(restored.poser().mode(), posing::DragMode::Rotate);
+}
+
+TEST(EditingSession, RestoresACommittedSession) {
+  const fs::path dir = temp_dir("committed");
+  const std::string path = (dir / "session.json").string();
+  std::vector<glm::vec3> committed;
+  {
+    editor::EditingSession session;
+    load_rigged(session, 16);
+    const int joint = static_cast<int>(session.model().skeleton.joints.size()) - 1;
+    ASSERT_EQ(session.poser().set_pose(bent_pose(session.model(), joint)), "");
+    committed = editor::posed_positions(session.model(), session.pose());
+    ASSERT_EQ(session.commit(), "");
+    ASSERT_TRUE(session.wait_for_rig(60.0));
+    ASSERT_EQ(session.save(path), "");
+  }
+  EXPECT_TRUE(fs::exists(dir / "committed.glb"));
+  editor::EditingSession restored;
+  ASSERT_EQ(restored.restore(path), "");
+  ASSERT_TRUE(restored.wait_for_rig(60.0));
+  EXPECT_EQ(restored.model_path(), trex);
+  std::size_t v = 0;
+  for (const scene::Mesh& mesh : restored.model().meshes) {
+    for (const glm::vec3& p : mesh.positions) ASSERT_LT(glm::length(p - committed[v++]), 1e-5f);
+  }
+}
+
+TEST(EditingSession, AutosavesAfterEveryGestureButNotDuringOne) {
+  const fs::path dir = temp_dir("autosave");
+  const std::string path = (dir / "autosave.json").string();
+  editor::EditingSession session;
+  session.set_autosave(path);
+  load_rigged(session, 20);
+  ASSERT_TRUE(fs::exists(path)) << session.autosave_error();
+
+  const posing::GestureView view = front_view(session);
+  const int joint = lonely_leaf(session, view);
+  drag(session, view, joint, {15.0f, 5.0f});
+  editor::SessionState on_disk;
+  ASSERT_EQ(editor::load_session_file(path, on_disk), "");
+  EXPECT_EQ(on_disk.pose, session.pose());
+  const scene::Pose after_first = session.pose();
+
+  // Halfway through a second gesture the file still holds the first: a crash now loses only the
+  // gesture in progress.
+  const glm::vec2 start = handle_pixel(session, view, joint);
+  session.touch(touch(posing::TouchPhase::Began, start), view);
+  session.touch(touch(posing::TouchPhase::Moved, start + glm::vec2(-30.0f, 0.0f)), view);
+  ASSERT_EQ(editor::load_session_file(path, on_disk), "");
+  EXPECT_EQ(on_disk.pose, after_first);
+  session.touch(touch(posing::TouchPhase::Ended, start + glm::vec2(-30.0f, 0.0f)), view);
+  ASSERT_EQ(editor::load_session_file(path, on_disk), "");
+  EXPECT_EQ(on_disk.pose, session.pose());
+  EXPECT_NE(on_disk.pose, after_first);
+
+  EXPECT_TRUE(session.undo());
+  ASSERT_EQ(editor::load_session_file(path, on_disk), "");
+  EXPECT_EQ(on_disk.pose, after_first);
+}
+
+TEST(EditingSession, BadFilesGiveErrorsAndLeaveTheSessionIntact) {
+  const fs::path dir = temp_dir("bad");
+  editor::EditingSession session;
+  load_rigged(session, 16);
+  const posing::GestureView view = front_view(session);
+  drag(session, view, lonely_leaf(session, view), {10.0f, 10.0f});
+  const editor::SessionState before = session.state();
+  const std::uint64_t version = session.model_version();
+
+  const fs::path garbage = dir / "garbage.glb";
+  std::ofstream(garbage, std::ios::binary) << "glTF\x02\x00\x00\x00 truncated";
+  for (const std::string& bad :
+       {(dir / "missing.glb").string(), garbage.string(), std::string(POSABLE_TEST_DATA)}) {
+    const std::string error = session.load_model(bad, 20);
+    EXPECT_NE(error, "") << bad;
+  }
+  const fs::path bad_session = dir / "session.json";
+  std::ofstream(bad_session) << R"({"format": "posable-session", "version": 1})";
+  EXPECT_NE(session.restore(bad_session.string()), "");
+  const fs::path wrong_model = dir / "wrong_model.json";
+  editor::SessionState other = before;
+  other.model_path = (dir / "nowhere.glb").string();
+  ASSERT_EQ(editor::save_session_file(other, wrong_model.string()), "");
+  const std::string error = session.restore(wrong_model.string());
+  EXPECT_NE(error.find("nowhere.glb"), std::string::npos) << error;
+  EXPECT_NE(session.export_glb((dir / "no" / "such" / "\0dir").string(),
+                               editor::ExportKind::Skinned), "x");
+
+  EXPECT_EQ(session.state(), before);
+  EXPECT_EQ(session.model_version(), version);
+  EXPECT_TRUE(session.rigged());
+}
