@@ -1,5 +1,4 @@
 #include <ar/arcore_source.h>
-
 #include <arcore_c_api.h>
 
 #include <algorithm>
@@ -13,7 +12,8 @@ glm::mat4 pose_matrix(const ArSession* session, const ArPose* pose) {
   float m[16];
   ArPose_getMatrix(session, pose, m);  // column-major, camera/plane-to-world
   glm::mat4 out;
-  for (int c = 0; c < 4; ++c) out[c] = glm::vec4(m[4 * c], m[4 * c + 1], m[4 * c + 2], m[4 * c + 3]);
+  for (int c = 0; c < 4; ++c)
+    out[c] = glm::vec4(m[4 * c], m[4 * c + 1], m[4 * c + 2], m[4 * c + 3]);
   return out;
 }
 
@@ -42,7 +42,8 @@ CpuImage to_rgba(const ArSession* session, const ArImage* image) {
       const float u = plane[1][(y / 2) * row_stride[1] + (x / 2) * pixel_stride[1]] - 128.0f;
       const float v = plane[2][(y / 2) * row_stride[2] + (x / 2) * pixel_stride[2]] - 128.0f;
       row[4 * x + 0] = static_cast<std::uint8_t>(std::clamp(yy + 1.402f * v, 0.0f, 255.0f));
-      row[4 * x + 1] = static_cast<std::uint8_t>(std::clamp(yy - 0.344136f * u - 0.714136f * v, 0.0f, 255.0f));
+      row[4 * x + 1] =
+          static_cast<std::uint8_t>(std::clamp(yy - 0.344136f * u - 0.714136f * v, 0.0f, 255.0f));
       row[4 * x + 2] = static_cast<std::uint8_t>(std::clamp(yy + 1.772f * u, 0.0f, 255.0f));
       row[4 * x + 3] = 255;
     }
@@ -132,8 +133,10 @@ Update ArcoreSource::update(CameraFrame& out) {
     out.tracking = {TrackingState::Normal, TrackingReason::None};
     m.ever_tracked = true;
   } else if (state == AR_TRACKING_STATE_PAUSED) {
-    TrackingReason reason = m.ever_tracked ? TrackingReason::Relocalizing : TrackingReason::Initializing;
-    if (failure == AR_TRACKING_FAILURE_REASON_EXCESSIVE_MOTION) reason = TrackingReason::ExcessiveMotion;
+    TrackingReason reason =
+        m.ever_tracked ? TrackingReason::Relocalizing : TrackingReason::Initializing;
+    if (failure == AR_TRACKING_FAILURE_REASON_EXCESSIVE_MOTION)
+      reason = TrackingReason::ExcessiveMotion;
     if (failure == AR_TRACKING_FAILURE_REASON_INSUFFICIENT_FEATURES ||
         failure == AR_TRACKING_FAILURE_REASON_INSUFFICIENT_LIGHT) {
       reason = TrackingReason::InsufficientFeatures;

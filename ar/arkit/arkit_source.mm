@@ -1,7 +1,6 @@
-#include <ar/arkit_source.h>
-
 #import <ARKit/ARKit.h>
 #import <CoreVideo/CoreVideo.h>
+#include <ar/arkit_source.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +12,8 @@ namespace {
 
 glm::mat4 to_glm(simd_float4x4 m) {
   glm::mat4 out;
-  for (int c = 0; c < 4; ++c) out[c] = glm::vec4(m.columns[c][0], m.columns[c][1], m.columns[c][2], m.columns[c][3]);
+  for (int c = 0; c < 4; ++c)
+    out[c] = glm::vec4(m.columns[c][0], m.columns[c][1], m.columns[c][2], m.columns[c][3]);
   return out;
 }
 
@@ -24,20 +24,24 @@ glm::vec3 kelvin_to_rgb(float kelvin) {
   float r = t <= 66.0f ? 1.0f : 1.29293618f * std::pow(t - 60.0f, -0.1332047592f);
   float g = t <= 66.0f ? 0.39008157f * std::log(t) - 0.63184144f
                        : 1.12989086f * std::pow(t - 60.0f, -0.0755148492f);
-  float b = t >= 66.0f ? 1.0f : (t <= 19.0f ? 0.0f : 0.54320678f * std::log(t - 10.0f) - 1.19625408f);
+  float b =
+      t >= 66.0f ? 1.0f : (t <= 19.0f ? 0.0f : 0.54320678f * std::log(t - 10.0f) - 1.19625408f);
   glm::vec3 c = glm::clamp(glm::vec3(r, g, b), 0.0f, 1.0f);
   c = glm::pow(c, glm::vec3(2.2f));  // the fit is in display (sRGB-like) values
   return c / std::max({c.x, c.y, c.z, 1e-6f});
 }
 
-// ARKit's captured image is 4:2:0 YCbCr, full range (kCVPixelFormatType_420YpCbCr8BiPlanarFullRange).
+// ARKit's captured image is 4:2:0 YCbCr, full range
+// (kCVPixelFormatType_420YpCbCr8BiPlanarFullRange).
 CpuImage to_rgba(CVPixelBufferRef buffer) {
   CpuImage image;
   CVPixelBufferLockBaseAddress(buffer, kCVPixelBufferLock_ReadOnly);
   const auto w = static_cast<int>(CVPixelBufferGetWidthOfPlane(buffer, 0));
   const auto h = static_cast<int>(CVPixelBufferGetHeightOfPlane(buffer, 0));
-  const auto* y_plane = static_cast<const std::uint8_t*>(CVPixelBufferGetBaseAddressOfPlane(buffer, 0));
-  const auto* uv_plane = static_cast<const std::uint8_t*>(CVPixelBufferGetBaseAddressOfPlane(buffer, 1));
+  const auto* y_plane =
+      static_cast<const std::uint8_t*>(CVPixelBufferGetBaseAddressOfPlane(buffer, 0));
+  const auto* uv_plane =
+      static_cast<const std::uint8_t*>(CVPixelBufferGetBaseAddressOfPlane(buffer, 1));
   const std::size_t y_stride = CVPixelBufferGetBytesPerRowOfPlane(buffer, 0);
   const std::size_t uv_stride = CVPixelBufferGetBytesPerRowOfPlane(buffer, 1);
   auto pixels = std::make_shared<std::vector<std::uint8_t>>(static_cast<std::size_t>(w) * h * 4);
@@ -50,7 +54,8 @@ CpuImage to_rgba(CVPixelBufferRef buffer) {
       const float cb = uvr[(x / 2) * 2] - 128.0f;
       const float cr = uvr[(x / 2) * 2 + 1] - 128.0f;
       out[4 * x + 0] = static_cast<std::uint8_t>(std::clamp(yy + 1.402f * cr, 0.0f, 255.0f));
-      out[4 * x + 1] = static_cast<std::uint8_t>(std::clamp(yy - 0.344136f * cb - 0.714136f * cr, 0.0f, 255.0f));
+      out[4 * x + 1] =
+          static_cast<std::uint8_t>(std::clamp(yy - 0.344136f * cb - 0.714136f * cr, 0.0f, 255.0f));
       out[4 * x + 2] = static_cast<std::uint8_t>(std::clamp(yy + 1.772f * cb, 0.0f, 255.0f));
       out[4 * x + 3] = 255;
     }
@@ -103,7 +108,10 @@ Update ArkitSource::update(CameraFrame& frame) {
   // intrinsics: column-major 3x3, fx = [0][0], fy = [1][1], cx = [2][0], cy = [2][1], in pixels of
   // the captured image of imageResolution.
   const simd_float3x3 k = camera.intrinsics;
-  frame.intrinsics = {k.columns[0][0], k.columns[1][1], k.columns[2][0], k.columns[2][1],
+  frame.intrinsics = {k.columns[0][0],
+                      k.columns[1][1],
+                      k.columns[2][0],
+                      k.columns[2][1],
                       static_cast<int>(camera.imageResolution.width),
                       static_cast<int>(camera.imageResolution.height)};
   frame.image = impl_->cpu_image ? to_rgba(f.capturedImage) : CpuImage{};
@@ -118,10 +126,17 @@ Update ArkitSource::update(CameraFrame& frame) {
     case ARTrackingStateLimited: {
       TrackingReason reason = TrackingReason::Initializing;
       switch (camera.trackingStateReason) {
-        case ARTrackingStateReasonExcessiveMotion: reason = TrackingReason::ExcessiveMotion; break;
-        case ARTrackingStateReasonInsufficientFeatures: reason = TrackingReason::InsufficientFeatures; break;
-        case ARTrackingStateReasonRelocalizing: reason = TrackingReason::Relocalizing; break;
-        default: break;
+        case ARTrackingStateReasonExcessiveMotion:
+          reason = TrackingReason::ExcessiveMotion;
+          break;
+        case ARTrackingStateReasonInsufficientFeatures:
+          reason = TrackingReason::InsufficientFeatures;
+          break;
+        case ARTrackingStateReasonRelocalizing:
+          reason = TrackingReason::Relocalizing;
+          break;
+        default:
+          break;
       }
       frame.tracking = {TrackingState::Limited, reason};
       break;
@@ -143,7 +158,8 @@ Update ArkitSource::update(CameraFrame& frame) {
     if (![anchor isKindOfClass:[ARPlaneAnchor class]]) continue;
     ARPlaneAnchor* plane = (ARPlaneAnchor*)anchor;
     Plane p;
-    p.id = static_cast<int>(std::hash<std::string>{}(plane.identifier.UUIDString.UTF8String) & 0x7fffffff);
+    p.id = static_cast<int>(std::hash<std::string>{}(plane.identifier.UUIDString.UTF8String) &
+                            0x7fffffff);
     // The anchor's transform places its frame; `center` offsets the plane's centre within it.
     glm::mat4 centre(1.0f);
     centre[3] = glm::vec4(plane.center.x, plane.center.y, plane.center.z, 1.0f);

@@ -11,8 +11,8 @@ CpuImage to_cpu_image(const cv::Mat& bgr, PixelFormat format) {
   image.height = bgr.rows;
   const int channels = image.channels();
   image.stride = bgr.cols * channels;
-  auto pixels = std::make_shared<std::vector<std::uint8_t>>(
-      static_cast<std::size_t>(image.stride) * static_cast<std::size_t>(bgr.rows));
+  auto pixels = std::make_shared<std::vector<std::uint8_t>>(static_cast<std::size_t>(image.stride) *
+                                                            static_cast<std::size_t>(bgr.rows));
   cv::Mat out(bgr.rows, bgr.cols, CV_8UC(channels), pixels->data());
   cv::cvtColor(bgr, out, channels == 3 ? cv::COLOR_BGR2RGB : cv::COLOR_BGR2RGBA);
   image.pixels = std::move(pixels);

@@ -1,9 +1,9 @@
 #pragma once
 // BGR OpenCV images <-> the module's CPU images.
 
-#include <opencv2/core.hpp>
-
 #include <ar/frame.h>
+
+#include <opencv2/core.hpp>
 
 namespace posable::ar {
 

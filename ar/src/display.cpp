@@ -1,11 +1,10 @@
+#include <ar/conventions.h>
 #include <ar/display.h>
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
-
-#include <ar/conventions.h>
 
 namespace posable::ar {
 namespace {

@@ -1,11 +1,9 @@
+#include <ar/conventions.h>
 #include <ar/pose_track.h>
 
 #include <algorithm>
 #include <cassert>
-
 #include <glm/gtc/quaternion.hpp>
-
-#include <ar/conventions.h>
 
 namespace posable::ar {
 
@@ -20,16 +18,14 @@ glm::dmat4 interpolate_pose(const glm::dmat4& a, const glm::dmat4& b, double t) 
 
 PoseTrack::PoseTrack(std::vector<TimedPose> poses, double max_gap, double tolerance)
     : poses_(std::move(poses)), max_gap_(max_gap), tolerance_(tolerance) {
-  assert(std::is_sorted(poses_.begin(), poses_.end(), [](const auto& x, const auto& y) {
-    return x.timestamp < y.timestamp;
-  }));
+  assert(std::is_sorted(poses_.begin(), poses_.end(),
+                        [](const auto& x, const auto& y) { return x.timestamp < y.timestamp; }));
 }
 
 std::optional<glm::dmat4> PoseTrack::sample(double time) const {
   if (poses_.empty()) return std::nullopt;
-  const auto after = std::lower_bound(
-      poses_.begin(), poses_.end(), time,
-      [](const TimedPose& p, double t) { return p.timestamp < t; });
+  const auto after = std::lower_bound(poses_.begin(), poses_.end(), time,
+                                      [](const TimedPose& p, double t) { return p.timestamp < t; });
   // An exact sample on either side wins, whatever the gaps around it.
   if (after != poses_.end() && after->timestamp - time <= tolerance_) return after->camera_to_world;
   if (after != poses_.begin() && time - std::prev(after)->timestamp <= tolerance_) {

@@ -1,14 +1,13 @@
 #include <ar/session.h>
+#include <unistd.h>
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <system_error>
-#include <unistd.h>
-
-#include <nlohmann/json.hpp>
 
 namespace posable::ar {
 namespace {
@@ -128,8 +127,9 @@ SessionDescription parse(const json& j, const std::string& where) {
     if (text_or(conv, "world", "y_up_metres", where) != "y_up_metres" ||
         text_or(conv, "pose", "camera_to_world", where) != "camera_to_world" ||
         text_or(conv, "image", "top_left_y_down", where) != "top_left_y_down") {
-      fail(where + ": \"conventions\" must be world y_up_metres, pose camera_to_world, image "
-                   "top_left_y_down (convert other data when writing the session)");
+      fail(where +
+           ": \"conventions\" must be world y_up_metres, pose camera_to_world, image "
+           "top_left_y_down (convert other data when writing the session)");
     }
   }
 
@@ -152,10 +152,12 @@ SessionDescription parse(const json& j, const std::string& where) {
     fail(where + ": poses \"format\" must be \"posable\" or \"tum\"");
   }
   const std::string axes = text_or(poses, "camera_axes", format == "tum" ? "opencv" : "gl", where);
-  if (axes != "gl" && axes != "opencv") fail(where + ": poses \"camera_axes\" must be gl or opencv");
+  if (axes != "gl" && axes != "opencv")
+    fail(where + ": poses \"camera_axes\" must be gl or opencv");
   d.pose_camera_axes = axes == "gl" ? CameraAxes::Gl : CameraAxes::OpenCv;
   const std::string world = text_or(poses, "world_axes", format == "tum" ? "z_up" : "y_up", where);
-  if (world != "y_up" && world != "z_up") fail(where + ": poses \"world_axes\" must be y_up or z_up");
+  if (world != "y_up" && world != "z_up")
+    fail(where + ": poses \"world_axes\" must be y_up or z_up");
   d.pose_world_axes = world == "y_up" ? WorldAxes::YUp : WorldAxes::ZUp;
   d.max_pose_gap = number_or(poses, "max_gap", 0.0, where);
   if (d.max_pose_gap < 0.0) fail(where + ": poses \"max_gap\" must not be negative");
@@ -266,14 +268,17 @@ std::string session_json(const SessionDescription& d) {
   json j;
   j["format"] = "posable-session";
   j["version"] = 1;
-  j["conventions"] = {{"world", "y_up_metres"}, {"pose", "camera_to_world"},
-                      {"image", "top_left_y_down"}};
+  j["conventions"] = {
+      {"world", "y_up_metres"}, {"pose", "camera_to_world"}, {"image", "top_left_y_down"}};
   j["image"] = {{"width", d.intrinsics.width}, {"height", d.intrinsics.height}};
-  j["intrinsics"] = {{"fx", d.intrinsics.fx}, {"fy", d.intrinsics.fy}, {"cx", d.intrinsics.cx},
+  j["intrinsics"] = {{"fx", d.intrinsics.fx},
+                     {"fy", d.intrinsics.fy},
+                     {"cx", d.intrinsics.cx},
                      {"cy", d.intrinsics.cy}};
-  j["distortion"] = {{"model", "opencv"},
-                     {"coefficients", {d.distortion.k1, d.distortion.k2, d.distortion.p1,
-                                       d.distortion.p2, d.distortion.k3}}};
+  j["distortion"] = {
+      {"model", "opencv"},
+      {"coefficients",
+       {d.distortion.k1, d.distortion.k2, d.distortion.p1, d.distortion.p2, d.distortion.k3}}};
   j["fps"] = d.fps;
   j["start_time"] = d.start_time;
   json frames;
@@ -332,10 +337,10 @@ Result<std::vector<TimedPose>> read_pose_file(const fs::path& file, CameraAxes a
              " is not after the previous one (" + format_number(poses.back().timestamp, "%.6f") +
              ")");
       }
-      const glm::dmat4 pose = axes == CameraAxes::OpenCv
-                                  ? tum_to_session(t, q, world)
-                                  : (world == WorldAxes::ZUp ? z_up_to_y_up() : glm::dmat4(1.0)) *
-                                        pose_from(t, q);
+      const glm::dmat4 pose =
+          axes == CameraAxes::OpenCv
+              ? tum_to_session(t, q, world)
+              : (world == WorldAxes::ZUp ? z_up_to_y_up() : glm::dmat4(1.0)) * pose_from(t, q);
       poses.push_back({v[0], pose});
     });
     if (poses.empty()) fail(name + ": no poses in the file");
@@ -347,8 +352,7 @@ Result<std::vector<TimedPose>> read_pose_file(const fs::path& file, CameraAxes a
   }
 }
 
-std::string pose_file_text(const std::vector<TimedPose>& poses, CameraAxes axes,
-                           WorldAxes world) {
+std::string pose_file_text(const std::vector<TimedPose>& poses, CameraAxes axes, WorldAxes world) {
   std::string out = "# timestamp tx ty tz qx qy qz qw (camera-to-world, camera axes ";
   out += axes == CameraAxes::Gl ? "gl" : "opencv";
   out += world == WorldAxes::YUp ? ", world +Y up, metres)\n" : ", world +Z up, metres)\n";
@@ -358,9 +362,9 @@ std::string pose_file_text(const std::vector<TimedPose>& poses, CameraAxes axes,
     if (axes == CameraAxes::OpenCv) {
       session_to_tum(p.camera_to_world, world, t, q);
     } else {
-      const glm::dmat4 m = world == WorldAxes::ZUp ? glm::transpose(z_up_to_y_up()) *
-                                                         p.camera_to_world
-                                                   : p.camera_to_world;
+      const glm::dmat4 m = world == WorldAxes::ZUp
+                               ? glm::transpose(z_up_to_y_up()) * p.camera_to_world
+                               : p.camera_to_world;
       t = translation_of(m);
       q = rotation_of(m);
     }

@@ -3,14 +3,14 @@
 //   posable-record --marker VIDEO|CAMERA_INDEX --calibration intrinsics.yml --board board.yml
 //                  [--dictionary DICT_ARUCO_ORIGINAL] [--frames N] [--mjpeg] --out SESSION_DIR
 //   posable-record --replay SESSION_DIR [--frames N] [--mjpeg] --out SESSION_DIR
+#include <ar/marker_source.h>
+#include <ar/recorder.h>
+#include <ar/replay_source.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string>
-
-#include <ar/marker_source.h>
-#include <ar/recorder.h>
-#include <ar/replay_source.h>
 
 namespace {
 

@@ -1,15 +1,13 @@
 #include <ar/conventions.h>
 #include <ar/pose_track.h>
 #include <ar/session.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <random>
-
-#include <gtest/gtest.h>
-
 #include <glm/gtc/quaternion.hpp>
+#include <random>
 
 namespace posable::ar {
 namespace {
@@ -22,7 +20,8 @@ glm::dmat4 random_pose(std::mt19937& rng) {
 
 void expect_near(const glm::dmat4& a, const glm::dmat4& b, double tol) {
   for (int c = 0; c < 4; ++c) {
-    for (int r = 0; r < 4; ++r) EXPECT_NEAR(a[c][r], b[c][r], tol) << "column " << c << " row " << r;
+    for (int r = 0; r < 4; ++r)
+      EXPECT_NEAR(a[c][r], b[c][r], tol) << "column " << c << " row " << r;
   }
 }
 
@@ -50,8 +49,8 @@ TEST(Conventions, OpenCvExtrinsicsGiveTheSamePixels) {
   const glm::dmat4 camera_to_world = pose_from_opencv_extrinsics(rvec, tvec);
   const double angle = glm::length(rvec);
   const glm::dmat3 r = glm::mat3_cast(glm::angleAxis(angle, rvec / angle));
-  for (const glm::dvec3 x : {glm::dvec3(0, 0, 0), glm::dvec3(0.1, 0.05, 0.0),
-                             glm::dvec3(-0.1, 0.07, 0.03)}) {
+  for (const glm::dvec3 x :
+       {glm::dvec3(0, 0, 0), glm::dvec3(0.1, 0.05, 0.0), glm::dvec3(-0.1, 0.07, 0.03)}) {
     const glm::dvec3 c = r * x + tvec;  // OpenCV camera space
     const glm::dvec2 expected(k.fx * c.x / c.z + k.cx, k.fy * c.y / c.z + k.cy);
     const glm::vec3 gl_point(glm::inverse(camera_to_world) * glm::dvec4(x, 1.0));
@@ -66,8 +65,8 @@ TEST(Conventions, OpenCvExtrinsicsGiveTheSamePixels) {
 TEST(Conventions, GlProjectionMatchesThePinhole) {
   const Intrinsics k{500.0f, 520.0f, 300.5f, 250.25f, 640, 480};
   const glm::mat4 p = projection_matrix(k, 0.05f, 50.0f);
-  for (const glm::vec3 c : {glm::vec3(0, 0, -1), glm::vec3(0.2f, -0.1f, -0.9f),
-                            glm::vec3(-0.5f, 0.3f, -2.5f)}) {
+  for (const glm::vec3 c :
+       {glm::vec3(0, 0, -1), glm::vec3(0.2f, -0.1f, -0.9f), glm::vec3(-0.5f, 0.3f, -2.5f)}) {
     const glm::vec4 clip = p * glm::vec4(c, 1.0f);
     const glm::vec3 ndc = glm::vec3(clip) / clip.w;
     // NDC -1..1 spans pixel edges -0.5..size-0.5, with +y up in NDC and down in the image.
@@ -125,8 +124,8 @@ TEST(Conventions, TumFileRoundTripsThroughTheSessionPoseFile) {
                                 pose_file_text(read.value(), CameraAxes::Gl, WorldAxes::YUp)));
   auto session = read_pose_file(dir / "poses.txt", CameraAxes::Gl, WorldAxes::YUp);
   ASSERT_TRUE(session) << session.message();
-  ASSERT_TRUE(write_file_atomic(dir / "back.txt",
-                                pose_file_text(session.value(), CameraAxes::OpenCv, WorldAxes::ZUp)));
+  ASSERT_TRUE(write_file_atomic(
+      dir / "back.txt", pose_file_text(session.value(), CameraAxes::OpenCv, WorldAxes::ZUp)));
   auto back = read_pose_file(dir / "back.txt", CameraAxes::OpenCv, WorldAxes::ZUp);
   ASSERT_TRUE(back) << back.message();
   for (std::size_t i = 0; i < truth.size(); ++i) {
@@ -137,18 +136,22 @@ TEST(Conventions, TumFileRoundTripsThroughTheSessionPoseFile) {
 
 TEST(Slerp, InterpolatesAlongTheShorterArc) {
   const glm::dmat4 a = pose_from({0, 0, 0}, glm::angleAxis(0.0, glm::dvec3(0, 1, 0)));
-  const glm::dmat4 b = pose_from({2, 0, 0}, glm::angleAxis(glm::radians(90.0), glm::dvec3(0, 1, 0)));
+  const glm::dmat4 b =
+      pose_from({2, 0, 0}, glm::angleAxis(glm::radians(90.0), glm::dvec3(0, 1, 0)));
   expect_near(interpolate_pose(a, b, 0.0), a, 1e-12);
   expect_near(interpolate_pose(a, b, 1.0), b, 1e-12);
   const glm::dmat4 mid = interpolate_pose(a, b, 0.5);
   expect_near(mid, pose_from({1, 0, 0}, glm::angleAxis(glm::radians(45.0), glm::dvec3(0, 1, 0))),
               1e-12);
   // From +10 to +350 degrees the short way passes through 0, not 180.
-  const glm::dmat4 c = pose_from({0, 0, 0}, glm::angleAxis(glm::radians(10.0), glm::dvec3(1, 0, 0)));
-  const glm::dmat4 d = pose_from({0, 0, 0}, glm::angleAxis(glm::radians(350.0), glm::dvec3(1, 0, 0)));
+  const glm::dmat4 c =
+      pose_from({0, 0, 0}, glm::angleAxis(glm::radians(10.0), glm::dvec3(1, 0, 0)));
+  const glm::dmat4 d =
+      pose_from({0, 0, 0}, glm::angleAxis(glm::radians(350.0), glm::dvec3(1, 0, 0)));
   expect_near(interpolate_pose(c, d, 0.5), glm::dmat4(1.0), 1e-9);
   // Constant angular speed: a quarter of the way is a quarter of the angle.
-  const glm::dmat4 e = pose_from({0, 0, 0}, glm::angleAxis(glm::radians(120.0), glm::dvec3(0, 0, 1)));
+  const glm::dmat4 e =
+      pose_from({0, 0, 0}, glm::angleAxis(glm::radians(120.0), glm::dvec3(0, 0, 1)));
   const glm::dquat quarter = rotation_of(interpolate_pose(a, e, 0.25));
   EXPECT_NEAR(glm::degrees(glm::angle(quarter)), 30.0, 1e-9);
 }

@@ -1,6 +1,5 @@
 #include <ar/conventions.h>
 #include <ar/display.h>
-
 #include <gtest/gtest.h>
 
 namespace posable::ar {

@@ -1,9 +1,8 @@
 #include <ar/conventions.h>
 #include <ar/marker_source.h>
+#include <gtest/gtest.h>
 
 #include <map>
-
-#include <gtest/gtest.h>
 #include <opencv2/aruco.hpp>
 #include <opencv2/videoio.hpp>
 

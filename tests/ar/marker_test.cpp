@@ -1,10 +1,9 @@
 #include <ar/conventions.h>
 #include <ar/marker_source.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
-
-#include <gtest/gtest.h>
 #include <opencv2/videoio.hpp>
 
 #include "session_generator.h"
@@ -15,7 +14,8 @@ namespace {
 namespace fs = std::filesystem;
 
 double angle_between(const glm::dmat4& a, const glm::dmat4& b) {
-  return glm::degrees(2.0 * std::acos(std::min(1.0, std::abs(glm::dot(rotation_of(a), rotation_of(b))))));
+  return glm::degrees(2.0 *
+                      std::acos(std::min(1.0, std::abs(glm::dot(rotation_of(a), rotation_of(b))))));
 }
 
 MarkerOptions options_for(const fs::path& calibration, const fs::path& board, int dictionary) {
@@ -38,8 +38,8 @@ struct Accuracy {
 
 Accuracy track_generated(bool smoothing) {
   const auto& g = testing::shared_generated_session();
-  MarkerOptions o = options_for(g.folder / "calibration.yml", g.folder / "board.yml",
-                                g.board.dictionary);
+  MarkerOptions o =
+      options_for(g.folder / "calibration.yml", g.folder / "board.yml", g.board.dictionary);
   o.smoothing = smoothing;
   auto source = MarkerSource::open_video(g.folder / "video.avi", o);
   EXPECT_TRUE(source) << source.message();
@@ -57,8 +57,8 @@ Accuracy track_generated(bool smoothing) {
     const double error =
         glm::length(translation_of(glm::dmat4(frame.camera_to_world)) - p) / glm::length(p);
     a.worst_position = std::max(a.worst_position, error);
-    a.worst_angle = std::max(a.worst_angle,
-                             angle_between(glm::dmat4(frame.camera_to_world), truth.camera_to_world));
+    a.worst_angle = std::max(
+        a.worst_angle, angle_between(glm::dmat4(frame.camera_to_world), truth.camera_to_world));
   }
   return a;
 }
@@ -66,10 +66,10 @@ Accuracy track_generated(bool smoothing) {
 TEST(Marker, RecoversTheGeneratedPoses) {
   for (const bool smoothing : {false, true}) {
     const Accuracy a = track_generated(smoothing);
-    std::printf("  smoothing %s: %d/%d frames normal, worst position %.3f%% of distance, worst "
-                "angle %.3f deg\n",
-                smoothing ? "on " : "off", a.normal, a.frames, 100.0 * a.worst_position,
-                a.worst_angle);
+    std::printf(
+        "  smoothing %s: %d/%d frames normal, worst position %.3f%% of distance, worst "
+        "angle %.3f deg\n",
+        smoothing ? "on " : "off", a.normal, a.frames, 100.0 * a.worst_position, a.worst_angle);
     EXPECT_EQ(a.frames, 120);
     EXPECT_EQ(a.normal, a.frames);
     EXPECT_LT(a.worst_position, 0.01);
@@ -109,14 +109,15 @@ TEST(Marker, TracksTheRealVideoContinuously) {
     EXPECT_GT(pose[3].y, 0.05);
     EXPECT_GT(pose[2].y, 0.0);  // the view direction, -Z, points down
     if (have_previous) {
-      worst_step = std::max(worst_step, glm::length(translation_of(pose) - translation_of(previous)));
+      worst_step =
+          std::max(worst_step, glm::length(translation_of(pose) - translation_of(previous)));
       worst_turn = std::max(worst_turn, angle_between(pose, previous));
     }
     previous = pose;
     have_previous = true;
   }
-  std::printf("  %d/%d frames tracked, largest step between frames %.1f mm and %.2f deg\n",
-              tracked, frames, 1000.0 * worst_step, worst_turn);
+  std::printf("  %d/%d frames tracked, largest step between frames %.1f mm and %.2f deg\n", tracked,
+              frames, 1000.0 * worst_step, worst_turn);
   EXPECT_EQ(frames, 149);
   EXPECT_GE(tracked, static_cast<int>(std::ceil(0.95 * frames)));
   // A hand-held camera at 30 fps: no jumps of centimetres or degrees between frames.
@@ -130,14 +131,14 @@ TEST(Marker, LosesAndRegainsTrackingWhenTheBoardLeavesTheView) {
   testing::GeneratorOptions bare;
   bare.with_board = false;
   bare.frames = 45;
-  auto table = testing::generate_session(testing::fresh_temp_folder("bare"),
-                                         fs::path(POSABLE_TEST_DATA) / "wood_table_worn_diff_1k.jpg",
-                                         bare);
+  auto table =
+      testing::generate_session(testing::fresh_temp_folder("bare"),
+                                fs::path(POSABLE_TEST_DATA) / "wood_table_worn_diff_1k.jpg", bare);
   ASSERT_TRUE(table) << table.message();
   const fs::path video = testing::fresh_temp_folder("loss") / "loss.avi";
   {
-    cv::VideoWriter out(video.string(), cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
-                        30.0, cv::Size(640, 480));
+    cv::VideoWriter out(video.string(), cv::CAP_OPENCV_MJPEG,
+                        cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30.0, cv::Size(640, 480));
     out.set(cv::VIDEOWRITER_PROP_QUALITY, 95);
     cv::VideoCapture with_board((g.folder / "video.avi").string());
     cv::VideoCapture without((table.value().folder / "video.avi").string());
@@ -146,8 +147,8 @@ TEST(Marker, LosesAndRegainsTrackingWhenTheBoardLeavesTheView) {
     while (without.read(f)) out.write(f);
     for (int i = 0; i < 10 && with_board.read(f); ++i) out.write(f);
   }
-  MarkerOptions o = options_for(g.folder / "calibration.yml", g.folder / "board.yml",
-                                g.board.dictionary);
+  MarkerOptions o =
+      options_for(g.folder / "calibration.yml", g.folder / "board.yml", g.board.dictionary);
   auto source = MarkerSource::open_video(video, o);
   ASSERT_TRUE(source) << source.message();
   CameraFrame frame;
@@ -166,7 +167,8 @@ TEST(Marker, LosesAndRegainsTrackingWhenTheBoardLeavesTheView) {
     EXPECT_EQ(states[i].state, TrackingState::Limited) << i;
     EXPECT_EQ(states[i].reason, TrackingReason::Relocalizing) << i;
   }
-  for (std::size_t i = 41; i < 55; ++i) EXPECT_EQ(states[i].state, TrackingState::NotAvailable) << i;
+  for (std::size_t i = 41; i < 55; ++i)
+    EXPECT_EQ(states[i].state, TrackingState::NotAvailable) << i;
   for (std::size_t i = 55; i < 65; ++i) EXPECT_EQ(states[i].state, TrackingState::Normal) << i;
 }
 
@@ -175,21 +177,22 @@ TEST(Marker, BadFilesGiveClearErrors) {
   const auto missing = read_calibration(bad / "no_such_file.yml");
   EXPECT_FALSE(missing);
   EXPECT_NE(missing.message().find("no_such_file.yml"), std::string::npos);
-  for (const char* name : {"calibration_garbage.yml", "calibration_no_matrix.yml",
-                           "calibration_zero_focal.yml"}) {
+  for (const char* name :
+       {"calibration_garbage.yml", "calibration_no_matrix.yml", "calibration_zero_focal.yml"}) {
     const auto r = read_calibration(bad / name);
     EXPECT_FALSE(r) << name;
     EXPECT_NE(r.message().find(name), std::string::npos) << r.message();
   }
-  for (const char* name : {"board_pixels.yml", "board_three_corners.yml", "calibration_garbage.yml"}) {
+  for (const char* name :
+       {"board_pixels.yml", "board_three_corners.yml", "calibration_garbage.yml"}) {
     const auto r = read_marker_board(bad / name, 16);
     EXPECT_FALSE(r) << name;
     EXPECT_NE(r.message().find(name), std::string::npos) << r.message();
   }
   // A calibration for another image size than the video's.
   const auto& g = testing::shared_generated_session();
-  MarkerOptions o = options_for(g.folder / "calibration.yml", g.folder / "board.yml",
-                                g.board.dictionary);
+  MarkerOptions o =
+      options_for(g.folder / "calibration.yml", g.folder / "board.yml", g.board.dictionary);
   o.calibration.intrinsics.width = 1280;
   const auto wrong = MarkerSource::open_video(g.folder / "video.avi", o);
   EXPECT_FALSE(wrong);
@@ -211,8 +214,9 @@ TEST(Marker, RecoversPosesInLargeFramesSearchedAtHalfSize) {
   o.height = 720;
   o.focal = 1000.0f;
   o.frames = 45;
-  auto g = testing::generate_session(testing::fresh_temp_folder("hd"),
-                                     fs::path(POSABLE_TEST_DATA) / "wood_table_worn_diff_1k.jpg", o);
+  auto g =
+      testing::generate_session(testing::fresh_temp_folder("hd"),
+                                fs::path(POSABLE_TEST_DATA) / "wood_table_worn_diff_1k.jpg", o);
   ASSERT_TRUE(g) << g.message();
   MarkerOptions mo = options_for(g.value().folder / "calibration.yml",
                                  g.value().folder / "board.yml", g.value().board.dictionary);
@@ -225,15 +229,17 @@ TEST(Marker, RecoversPosesInLargeFramesSearchedAtHalfSize) {
   while (source.value()->update(frame).status == FrameStatus::NewFrame) {
     if (frame.tracking.state != TrackingState::Normal) continue;
     ++normal;
-    const glm::dmat4& truth = g.value().poses[static_cast<std::size_t>(frame.index)].camera_to_world;
+    const glm::dmat4& truth =
+        g.value().poses[static_cast<std::size_t>(frame.index)].camera_to_world;
     const glm::dvec3 p = translation_of(truth);
     worst_position = std::max(
-        worst_position, glm::length(translation_of(glm::dmat4(frame.camera_to_world)) - p) /
-                            glm::length(p));
+        worst_position,
+        glm::length(translation_of(glm::dmat4(frame.camera_to_world)) - p) / glm::length(p));
     worst_angle = std::max(worst_angle, angle_between(glm::dmat4(frame.camera_to_world), truth));
   }
-  std::printf("  720p: %d/45 frames normal, worst position %.3f%% of distance, worst angle %.3f deg\n",
-              normal, 100.0 * worst_position, worst_angle);
+  std::printf(
+      "  720p: %d/45 frames normal, worst position %.3f%% of distance, worst angle %.3f deg\n",
+      normal, 100.0 * worst_position, worst_angle);
   EXPECT_EQ(normal, 45);
   EXPECT_LT(worst_position, 0.01);
   EXPECT_LT(worst_angle, 1.0);

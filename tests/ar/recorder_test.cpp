@@ -1,10 +1,9 @@
 #include <ar/recorder.h>
 #include <ar/replay_source.h>
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 #include "session_generator.h"
 

@@ -1,17 +1,16 @@
 #include <ar/marker_source.h>
 #include <ar/replay_source.h>
+#include <gtest/gtest.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-#include <thread>
-
-#include <gtest/gtest.h>
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <sstream>
+#include <thread>
 
 #include "session_generator.h"
 
@@ -43,7 +42,8 @@ TEST(Replay, SteppingDeliversEveryFrameWithItsRecordedPose) {
   EXPECT_EQ(source->frame_count(), static_cast<std::int64_t>(g.poses.size()));
   CameraFrame frame;
   std::size_t n = 0;
-  for (Update u = source->update(frame); u.status != FrameStatus::Ended; u = source->update(frame)) {
+  for (Update u = source->update(frame); u.status != FrameStatus::Ended;
+       u = source->update(frame)) {
     ASSERT_EQ(u.status, FrameStatus::NewFrame) << u.message;
     ASSERT_LT(n, g.poses.size());
     EXPECT_EQ(frame.index, static_cast<std::int64_t>(n));
@@ -137,8 +137,8 @@ TEST(Replay, FramesWithoutAPoseAreTrackingLost) {
   for (std::size_t i = 0; i < g.poses.size(); ++i) {
     if (i >= 5 && (i < 30 || i >= 40)) kept.push_back(g.poses[i]);
   }
-  ASSERT_TRUE(write_file_atomic(dir / "poses.txt",
-                                pose_file_text(kept, CameraAxes::Gl, WorldAxes::YUp)));
+  ASSERT_TRUE(
+      write_file_atomic(dir / "poses.txt", pose_file_text(kept, CameraAxes::Gl, WorldAxes::YUp)));
   auto source = open_stepping(dir);
   ASSERT_TRUE(source);
   CameraFrame frame;
@@ -172,8 +172,8 @@ TEST(Replay, TumTrajectoryBesideAnImageFolderIsInterpolated) {
     const std::string name = std::to_string(i) + ".png";
     ASSERT_TRUE(cv::imwrite((dir / "rgb" / name).string(), bgr));
     char line[64];
-    std::snprintf(line, sizeof(line), "%.6f %s\n", t0 + g.poses[static_cast<std::size_t>(i)].timestamp,
-                  name.c_str());
+    std::snprintf(line, sizeof(line), "%.6f %s\n",
+                  t0 + g.poses[static_cast<std::size_t>(i)].timestamp, name.c_str());
     rgb_list += line;
   }
   ASSERT_TRUE(write_file_atomic(dir / "rgb.txt", rgb_list));
@@ -204,8 +204,9 @@ TEST(Replay, TumTrajectoryBesideAnImageFolderIsInterpolated) {
     EXPECT_NEAR(frame.timestamp, t0 + i / 30.0, 1e-6);
     ASSERT_EQ(frame.tracking.state, TrackingState::Normal) << i;
     // Frame times fall on every other ground-truth sample.
-    EXPECT_LT(pose_error(frame.camera_to_world, g.poses[static_cast<std::size_t>(i)].camera_to_world),
-              1e-5);
+    EXPECT_LT(
+        pose_error(frame.camera_to_world, g.poses[static_cast<std::size_t>(i)].camera_to_world),
+        1e-5);
   }
   EXPECT_EQ(source->update(frame).status, FrameStatus::Ended);
 }
@@ -306,7 +307,8 @@ TEST(Replay, BundledSessionOverlaysTheBoardOnItsVideo) {
     for (std::size_t m = 0; m < ids.size(); ++m) {
       const auto it = std::find(board.value().ids.begin(), board.value().ids.end(), ids[m]);
       if (it == board.value().ids.end()) continue;
-      const auto& corners = board.value().corners[static_cast<std::size_t>(it - board.value().ids.begin())];
+      const auto& corners =
+          board.value().corners[static_cast<std::size_t>(it - board.value().ids.begin())];
       for (std::size_t c = 0; c < 4; ++c) {
         const glm::dvec4 world = to_world * glm::dvec4(glm::dvec3(corners[c]), 1.0);
         const glm::vec2 p = project(frame.intrinsics, glm::vec3(world_to_camera * world));

@@ -1,19 +1,18 @@
 #include "session_generator.h"
 
-#include <cmath>
-#include <random>
-#include <cstdio>
-#include <cstdlib>
-#include <system_error>
+#include <ar/conventions.h>
+#include <ar/session.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
-
-#include <ar/conventions.h>
-#include <ar/session.h>
+#include <random>
+#include <system_error>
 
 namespace posable::ar::testing {
 namespace {
@@ -116,7 +115,8 @@ Result<GeneratedSession> generate_session(const fs::path& folder, const fs::path
   };
   if (o.with_board) {
     const double margin = 0.05;  // white paper around the markers, as printed
-    cv::rectangle(texture, cv::Point(texel(-0.5 * board_w - margin), texel(-0.5 * board_h - margin)),
+    cv::rectangle(texture,
+                  cv::Point(texel(-0.5 * board_w - margin), texel(-0.5 * board_h - margin)),
                   cv::Point(texel(0.5 * board_w + margin) - 1, texel(0.5 * board_h + margin) - 1),
                   cv::Scalar(235, 238, 240), cv::FILLED);
   }
@@ -158,7 +158,8 @@ Result<GeneratedSession> generate_session(const fs::path& folder, const fs::path
   const int api = cv::CAP_FFMPEG;
   const int fourcc = o.mjpeg ? cv::VideoWriter::fourcc('M', 'J', 'P', 'G')
                              : cv::VideoWriter::fourcc('m', 'p', '4', 'v');
-  if (!writer.open((folder / video_name).string(), api, fourcc, o.fps, cv::Size(k.width, k.height))) {
+  if (!writer.open((folder / video_name).string(), api, fourcc, o.fps,
+                   cv::Size(k.width, k.height))) {
     return R::failure((folder / video_name).string() + ": cannot open a video writer");
   }
   if (o.mjpeg) writer.set(cv::VIDEOWRITER_PROP_QUALITY, 95);
@@ -240,8 +241,9 @@ std::filesystem::path fresh_temp_folder(const std::string& name) {
 
 const GeneratedSession& shared_generated_session() {
   static const GeneratedSession session = [] {
-    auto r = generate_session(fresh_temp_folder("generated"),
-                              std::filesystem::path(POSABLE_TEST_DATA) / "wood_table_worn_diff_1k.jpg");
+    auto r =
+        generate_session(fresh_temp_folder("generated"),
+                         std::filesystem::path(POSABLE_TEST_DATA) / "wood_table_worn_diff_1k.jpg");
     if (!r) {
       std::fprintf(stderr, "cannot generate the test session: %s\n", r.message().c_str());
       std::abort();

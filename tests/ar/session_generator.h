@@ -5,12 +5,12 @@
 // projecting the ground through each exact pose (homography, supersampled) into a video, and
 // written out in the session format with its poses, intrinsics, plane, board and calibration.
 
-#include <filesystem>
-#include <vector>
-
 #include <ar/marker_source.h>
 #include <ar/pose_track.h>
 #include <ar/result.h>
+
+#include <filesystem>
+#include <vector>
 
 namespace posable::ar::testing {
 

@@ -1,9 +1,7 @@
 #include <ar/session.h>
-
-#include <filesystem>
-
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <glm/gtc/quaternion.hpp>
 
 namespace posable::ar {
@@ -59,7 +57,8 @@ TEST(Session, DescriptionRoundTripsThroughJson) {
   ASSERT_EQ(e.planes.size(), 1u);
   EXPECT_EQ(e.planes[0].id, 3);
   for (int c = 0; c < 4; ++c) {
-    for (int k = 0; k < 4; ++k) EXPECT_NEAR(e.planes[0].center_to_world[c][k], p.center_to_world[c][k], 1e-6f);
+    for (int k = 0; k < 4; ++k)
+      EXPECT_NEAR(e.planes[0].center_to_world[c][k], p.center_to_world[c][k], 1e-6f);
   }
   EXPECT_FLOAT_EQ(e.planes[0].extent.y, 0.75f);
   EXPECT_TRUE(e.light.valid);

@@ -4,10 +4,10 @@
 // projection of the intrinsics, its GL projection matrix, and TUM trajectory poses. Thread-safe:
 // pure functions.
 
+#include <ar/frame.h>
+
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
-
-#include <ar/frame.h>
 
 namespace posable::ar {
 

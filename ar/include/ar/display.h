@@ -4,17 +4,16 @@
 // aspect-filled (scaled to cover the view, centred, the overflow cropped); and the hit test from a
 // view point onto detected planes. Thread-safe: pure functions.
 
-#include <optional>
-#include <vector>
+#include <ar/frame.h>
 
 #include <glm/glm.hpp>
-
-#include <ar/frame.h>
+#include <optional>
+#include <vector>
 
 namespace posable::ar {
 
 struct DisplayTransform {
-  glm::ivec2 view_size{0};  // pixels
+  glm::ivec2 view_size{0};   // pixels
   int rotation_degrees = 0;  // 0, 90, 180 or 270, clockwise
   /// Image pixel (origin top left, +y down) -> view pixel, homogeneous 2D.
   glm::mat3 image_to_view{1.0f};
@@ -33,9 +32,9 @@ DisplayTransform display_transform(const Intrinsics& intrinsics, glm::ivec2 view
 
 struct HitResult {
   int plane_id = 0;
-  glm::vec3 position{0.0f};         // world, metres
-  glm::mat4 hit_to_world{1.0f};     // at position, oriented as the plane (+Y its normal)
-  float distance = 0.0f;            // from the camera centre, metres
+  glm::vec3 position{0.0f};      // world, metres
+  glm::mat4 hit_to_world{1.0f};  // at position, oriented as the plane (+Y its normal)
+  float distance = 0.0f;         // from the camera centre, metres
 };
 
 /// Casts the ray through a view pixel of the frame's camera onto the frame's planes (within their

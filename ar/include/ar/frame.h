@@ -9,10 +9,9 @@
 // removed before a frame leaves a source.
 
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <memory>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 namespace posable::ar {
 

@@ -5,9 +5,9 @@
 // update(), info() and playback() from that thread only. The frames it fills are plain values
 // whose image pixels are shared and immutable, so a copy may be handed to any other thread.
 
-#include <string>
-
 #include <ar/frame.h>
+
+#include <string>
 
 namespace posable::ar {
 
@@ -24,10 +24,10 @@ struct Update {
 };
 
 struct SourceInfo {
-  std::string name;          // for the UI: a session folder, a camera, "ARKit"
-  Intrinsics intrinsics;     // nominal, of the images the source delivers
+  std::string name;       // for the UI: a session folder, a camera, "ARKit"
+  Intrinsics intrinsics;  // nominal, of the images the source delivers
   double nominal_fps = 30.0;
-  bool live = false;         // a camera rather than a recording
+  bool live = false;  // a camera rather than a recording
 };
 
 /// Seeking and pausing for recorded sources. Times are seconds from the start of the stream.

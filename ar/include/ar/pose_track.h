@@ -1,10 +1,9 @@
 #pragma once
 // Timed camera poses and their interpolation to frame times (translation linear, rotation slerp).
 
+#include <glm/glm.hpp>
 #include <optional>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 namespace posable::ar {
 

@@ -4,14 +4,14 @@
 // layout) in the camera axes and world axes that session.json names. Conversions to the
 // project's conventions happen here, at the file boundary. Thread-safe: no shared state.
 
-#include <filesystem>
-#include <string>
-#include <vector>
-
 #include <ar/conventions.h>
 #include <ar/frame.h>
 #include <ar/pose_track.h>
 #include <ar/result.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
 
 namespace posable::ar {
 
@@ -20,13 +20,13 @@ enum class CameraAxes { Gl, OpenCv };
 /// session.json, parsed and checked. Paths are relative to the session folder.
 struct SessionDescription {
   int version = 1;
-  Intrinsics intrinsics;     // of the stored images (width, height = image size)
-  Distortion distortion;     // of the stored images; replay removes it
+  Intrinsics intrinsics;  // of the stored images (width, height = image size)
+  Distortion distortion;  // of the stored images; replay removes it
   double fps = 30.0;
-  double start_time = 0.0;   // timestamp of frame 0 when no frame-time file is given
-  std::string video;         // either a video file ...
-  std::string images;        // ... or a folder of images, sorted by name
-  std::string frame_times;   // optional: one line per frame, `timestamp` or `timestamp filename`
+  double start_time = 0.0;  // timestamp of frame 0 when no frame-time file is given
+  std::string video;        // either a video file ...
+  std::string images;       // ... or a folder of images, sorted by name
+  std::string frame_times;  // optional: one line per frame, `timestamp` or `timestamp filename`
   std::string poses = "poses.txt";
   CameraAxes pose_camera_axes = CameraAxes::Gl;
   WorldAxes pose_world_axes = WorldAxes::YUp;
@@ -47,8 +47,7 @@ Result<std::vector<TimedPose>> read_pose_file(const std::filesystem::path& file,
                                               WorldAxes world);
 
 /// Pose file text for GL-axes, +Y-up poses, written in the given axes.
-std::string pose_file_text(const std::vector<TimedPose>& poses, CameraAxes axes,
-                           WorldAxes world);
+std::string pose_file_text(const std::vector<TimedPose>& poses, CameraAxes axes, WorldAxes world);
 
 /// Reads a frame-time file: per line `timestamp` (video) or `timestamp filename` (images, as
 /// TUM's rgb.txt). Names are empty where the line has none.

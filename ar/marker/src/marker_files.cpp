@@ -1,13 +1,11 @@
+#include <ar/conventions.h>
 #include <ar/marker_source.h>
-
-#include <cmath>
-#include <system_error>
 #include <unistd.h>
 
+#include <cmath>
 #include <opencv2/aruco/dictionary.hpp>
 #include <opencv2/core.hpp>
-
-#include <ar/conventions.h>
+#include <system_error>
 
 namespace posable::ar {
 namespace {
@@ -91,14 +89,18 @@ Status write_marker_board(const MarkerBoard& board, const fs::path& file) {
     if (!out.isOpened()) return Status::failure(file.string() + ": cannot be written");
     out << "aruco_bc_nmarkers" << static_cast<int>(board.ids.size());
     out << "aruco_bc_mInfoType" << 1;
-    out << "aruco_bc_markers" << "[";
+    out << "aruco_bc_markers"
+        << "[";
     for (std::size_t i = 0; i < board.ids.size(); ++i) {
-      out << "{:" << "id" << board.ids[i] << "corners" << "[:";
+      out << "{:"
+          << "id" << board.ids[i] << "corners"
+          << "[:";
       for (const glm::vec3& c : board.corners[i]) {
         out << "[:" << static_cast<double>(c.x) << static_cast<double>(c.y)
             << static_cast<double>(c.z) << "]";
       }
-      out << "]" << "}";
+      out << "]"
+          << "}";
     }
     out << "]";
     out.release();
@@ -129,7 +131,8 @@ glm::dmat4 board_to_world(const MarkerBoard& board) {
   // Corners run clockwise as printed, so (c3 - c0) x (c1 - c0) points out of the printed side.
   const std::array<glm::vec3, 4>& c = board.corners.front();
   const glm::dvec3 x = glm::normalize(glm::dvec3(c[1] - c[0]));
-  const glm::dvec3 up = glm::normalize(glm::cross(glm::dvec3(c[3] - c[0]), glm::dvec3(c[1] - c[0])));
+  const glm::dvec3 up =
+      glm::normalize(glm::cross(glm::dvec3(c[3] - c[0]), glm::dvec3(c[1] - c[0])));
   const glm::dvec3 z = glm::cross(x, up);
   // Rows of the rotation are the world axes in board coordinates.
   const glm::dmat3 world_from_board = glm::transpose(glm::dmat3(x, up, z));
@@ -171,9 +174,12 @@ Result<Calibration> read_calibration(const fs::path& file) {
     }
     k.convertTo(k, CV_64F);
     Calibration c;
-    c.intrinsics = {static_cast<float>(k.at<double>(0, 0)), static_cast<float>(k.at<double>(1, 1)),
-                    static_cast<float>(k.at<double>(0, 2)), static_cast<float>(k.at<double>(1, 2)),
-                    width, height};
+    c.intrinsics = {static_cast<float>(k.at<double>(0, 0)),
+                    static_cast<float>(k.at<double>(1, 1)),
+                    static_cast<float>(k.at<double>(0, 2)),
+                    static_cast<float>(k.at<double>(1, 2)),
+                    width,
+                    height};
     if (!(c.intrinsics.fx > 0.0f && c.intrinsics.fy > 0.0f) || !std::isfinite(c.intrinsics.cx) ||
         !std::isfinite(c.intrinsics.cy)) {
       return R::failure(name + ": the camera matrix has no positive focal lengths");
@@ -184,8 +190,8 @@ Result<Calibration> read_calibration(const fs::path& file) {
       if (d.cols != 4 && d.cols != 5 && d.cols != 8) {
         return R::failure(name + ": \"distortion_coefficients\" must hold 4, 5 or 8 numbers");
       }
-      if (d.cols == 8 && (d.at<double>(5) != 0.0 || d.at<double>(6) != 0.0 ||
-                          d.at<double>(7) != 0.0)) {
+      if (d.cols == 8 &&
+          (d.at<double>(5) != 0.0 || d.at<double>(6) != 0.0 || d.at<double>(7) != 0.0)) {
         return R::failure(name + ": the rational distortion model (k4..k6) is not supported");
       }
       c.distortion = {d.at<double>(0), d.at<double>(1), d.at<double>(2), d.at<double>(3),

@@ -1,20 +1,17 @@
+#include <ar/conventions.h>
 #include <ar/marker_source.h>
+#include <ar/pose_track.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <optional>
-
+#include <glm/gtc/quaternion.hpp>
 #include <opencv2/aruco.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
-
-#include <glm/gtc/quaternion.hpp>
-
-#include <ar/conventions.h>
-#include <ar/pose_track.h>
+#include <optional>
 
 #include "image_convert.h"
 
@@ -25,8 +22,8 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kNormalMaxError = 3.0;       // px RMS for Normal tracking
-constexpr double kMaxSpeed = 4.0;             // m/s beyond which motion counts as excessive
+constexpr double kNormalMaxError = 3.0;         // px RMS for Normal tracking
+constexpr double kMaxSpeed = 4.0;               // m/s beyond which motion counts as excessive
 constexpr double kMaxAngularSpeed = 4.0 * kPi;  // rad/s
 constexpr double kRelocalizeSeconds = 1.0;
 constexpr int kFullResolutionWidth = 960;  // wider frames are searched at half size
@@ -148,9 +145,9 @@ struct MarkerSource::Impl {
     camera = cv::Matx33d(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
     half_camera = cv::Matx33d(0.5 * k.fx, 0, 0.5 * (k.cx + 0.5) - 0.5, 0, 0.5 * k.fy,
                               0.5 * (k.cy + 0.5) - 0.5, 0, 0, 1);
-    distortion = cv::Mat(cv::Matx<double, 1, 5>(c.distortion.k1, c.distortion.k2,
-                                                c.distortion.p1, c.distortion.p2,
-                                                c.distortion.k3)).clone();
+    distortion = cv::Mat(cv::Matx<double, 1, 5>(c.distortion.k1, c.distortion.k2, c.distortion.p1,
+                                                c.distortion.p2, c.distortion.k3))
+                     .clone();
     if (!c.distortion.is_zero()) {
       cv::initUndistortRectifyMap(camera, distortion, cv::noArray(), camera,
                                   cv::Size(k.width, k.height), CV_16SC2, map1, map2);
@@ -198,8 +195,9 @@ struct MarkerSource::Impl {
         }
       }
       if (!all.empty()) {
-        cv::cornerSubPix(gray, all, cv::Size(3, 3), cv::Size(-1, -1),
-                         cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01));
+        cv::cornerSubPix(
+            gray, all, cv::Size(3, 3), cv::Size(-1, -1),
+            cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01));
         std::size_t k = 0;
         for (auto& marker : corners) {
           for (cv::Point2f& c : marker) c = all[k++];
@@ -259,8 +257,10 @@ struct MarkerSource::Impl {
       cv::Mat kept_image;
       for (std::size_t i = 0; i < marker_error.size(); ++i) {
         if (marker_error[i] <= limit) {
-          kept_object.push_back(object.rowRange(static_cast<int>(4 * i), static_cast<int>(4 * i + 4)));
-          kept_image.push_back(image.rowRange(static_cast<int>(4 * i), static_cast<int>(4 * i + 4)));
+          kept_object.push_back(
+              object.rowRange(static_cast<int>(4 * i), static_cast<int>(4 * i + 4)));
+          kept_image.push_back(
+              image.rowRange(static_cast<int>(4 * i), static_cast<int>(4 * i + 4)));
         }
       }
       if (kept_object.rows == object.rows || kept_object.rows < 4) break;
@@ -275,9 +275,9 @@ struct MarkerSource::Impl {
     last_rvec = cv::Vec3d(rvec);
     last_tvec = cv::Vec3d(tvec);
     have_guess = true;
-    camera_to_world = board_to_world * pose_from_opencv_extrinsics(
-                                           {last_rvec[0], last_rvec[1], last_rvec[2]},
-                                           {last_tvec[0], last_tvec[1], last_tvec[2]});
+    camera_to_world =
+        board_to_world * pose_from_opencv_extrinsics({last_rvec[0], last_rvec[1], last_rvec[2]},
+                                                     {last_tvec[0], last_tvec[1], last_tvec[2]});
     return true;
   }
 
@@ -301,9 +301,8 @@ struct MarkerSource::Impl {
       if (jump || time - last_seen > 0.2) smoother.reset();
       const glm::dmat4 out = options.smoothing ? smoother.filter(raw, dt) : raw;
       frame.camera_to_world = glm::mat4(out);
-      frame.tracking = {reason == TrackingReason::None ? TrackingState::Normal
-                                                       : TrackingState::Limited,
-                        reason};
+      frame.tracking = {
+          reason == TrackingReason::None ? TrackingState::Normal : TrackingState::Limited, reason};
       last_raw = raw;
       last_output = out;
       last_seen = time;
@@ -398,8 +397,7 @@ Update MarkerSource::update(CameraFrame& frame) {
   Impl& m = *impl_;
   try {
     const double elapsed = std::chrono::duration<double>(Clock::now() - m.opened).count();
-    if (!m.live && m.options.real_time &&
-        elapsed < static_cast<double>(m.index) / m.fps) {
+    if (!m.live && m.options.real_time && elapsed < static_cast<double>(m.index) / m.fps) {
       return {FrameStatus::Waiting, {}};
     }
     if (!m.capture.read(m.bgr) || m.bgr.empty()) {
@@ -417,9 +415,8 @@ Update MarkerSource::update(CameraFrame& frame) {
     if (m.bgr.cols != k.width || m.bgr.rows != k.height || m.bgr.type() != CV_8UC3) {
       ++m.index;
       return {FrameStatus::Failed, m.name + ": frame is " + std::to_string(m.bgr.cols) + "x" +
-                                       std::to_string(m.bgr.rows) +
-                                       " but the calibration is for " + std::to_string(k.width) +
-                                       "x" + std::to_string(k.height)};
+                                       std::to_string(m.bgr.rows) + " but the calibration is for " +
+                                       std::to_string(k.width) + "x" + std::to_string(k.height)};
     }
     const double time = m.live ? elapsed : static_cast<double>(m.index) / m.fps;
     cv::cvtColor(m.bgr, m.gray, cv::COLOR_BGR2GRAY);

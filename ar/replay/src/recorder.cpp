@@ -1,15 +1,13 @@
 #include <ar/recorder.h>
+#include <ar/session.h>
+#include <unistd.h>
 
 #include <chrono>
-#include <system_error>
-#include <thread>
-#include <unistd.h>
-#include <vector>
-
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
-
-#include <ar/session.h>
+#include <system_error>
+#include <thread>
+#include <vector>
 
 #include "image_convert.h"
 

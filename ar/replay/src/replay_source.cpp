@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <system_error>
-#include <vector>
-
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <system_error>
+#include <vector>
 
 #include "image_convert.h"
 
@@ -170,8 +169,7 @@ Result<std::unique_ptr<ReplaySource>> ReplaySource::open(const fs::path& folder,
         return R::failure(impl->video_path.string() + ": video file not found (named by " +
                           json_name + ")");
       }
-      if (!impl->video.open(impl->video_path.string(), cv::CAP_FFMPEG) ||
-          !impl->video.isOpened()) {
+      if (!impl->video.open(impl->video_path.string(), cv::CAP_FFMPEG) || !impl->video.isOpened()) {
         return R::failure(impl->video_path.string() +
                           ": cannot be opened as a video (corrupt, or a format FFmpeg does not "
                           "read)");
@@ -196,8 +194,8 @@ Result<std::unique_ptr<ReplaySource>> ReplaySource::open(const fs::path& folder,
           }
           const fs::path p = dir / t.name;
           if (!fs::is_regular_file(p, ec)) {
-            return R::failure(p.string() + ": image named by " +
-                              (folder / d.frame_times).string() + " not found");
+            return R::failure(p.string() + ": image named by " + (folder / d.frame_times).string() +
+                              " not found");
           }
           impl->image_files.push_back(p);
         }
@@ -249,8 +247,8 @@ Result<std::unique_ptr<ReplaySource>> ReplaySource::open(const fs::path& folder,
       const cv::Matx33d camera(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
       const cv::Matx<double, 1, 5> dist(d.distortion.k1, d.distortion.k2, d.distortion.p1,
                                         d.distortion.p2, d.distortion.k3);
-      cv::initUndistortRectifyMap(camera, dist, cv::noArray(), camera,
-                                  cv::Size(k.width, k.height), CV_16SC2, impl->map1, impl->map2);
+      cv::initUndistortRectifyMap(camera, dist, cv::noArray(), camera, cv::Size(k.width, k.height),
+                                  CV_16SC2, impl->map1, impl->map2);
     }
     impl->restart_clock(frame_first);
     return std::unique_ptr<ReplaySource>(new ReplaySource(std::move(impl)));
@@ -263,8 +261,8 @@ ReplaySource::ReplaySource(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) 
 ReplaySource::~ReplaySource() = default;
 
 SourceInfo ReplaySource::info() const {
-  return {impl_->folder.filename().string(), impl_->description.intrinsics,
-          impl_->description.fps, false};
+  return {impl_->folder.filename().string(), impl_->description.intrinsics, impl_->description.fps,
+          false};
 }
 
 Update ReplaySource::update(CameraFrame& frame) {

@@ -5,6 +5,8 @@
 // Generates its clips at start (a 1080p and a 720p hand-held session over the table photo with
 // the board), so nothing large is stored. Targets: replay of 1080p stays ahead of 30 fps (decode,
 // colour conversion into an RGBA8 upload-ready buffer); marker tracking at 720p reaches 30 fps.
+#include <ar/marker_source.h>
+#include <ar/replay_source.h>
 #include <sched.h>
 
 #include <algorithm>
@@ -12,13 +14,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
-
-#include <ar/marker_source.h>
-#include <ar/replay_source.h>
 
 #include "session_generator.h"
 
@@ -64,8 +62,9 @@ testing::GeneratedSession generate(const std::string& name, int width, int heigh
   o.frames = frames;
   o.mjpeg = mjpeg;
   o.supersample = 1;
-  auto g = testing::generate_session(testing::fresh_temp_folder(name),
-                                     fs::path(POSABLE_TEST_DATA) / "wood_table_worn_diff_1k.jpg", o);
+  auto g =
+      testing::generate_session(testing::fresh_temp_folder(name),
+                                fs::path(POSABLE_TEST_DATA) / "wood_table_worn_diff_1k.jpg", o);
   if (!g) {
     std::fprintf(stderr, "ar_bench: %s\n", g.message().c_str());
     std::exit(1);

@@ -4,9 +4,9 @@
 // gives a camera texture name. Which ARCore call fills which CameraFrame field is listed in
 // ar/README.md. Threading: call update() on the GL thread, as ArSession_update requires.
 
-#include <memory>
-
 #include <ar/pose_source.h>
+
+#include <memory>
 
 struct ArSession_;
 

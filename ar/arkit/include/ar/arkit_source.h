@@ -3,9 +3,9 @@
 // horizontal plane detection). Which ARKit property fills which CameraFrame field is listed in
 // ar/README.md. Threading: call update() on the frame loop thread, as for every PoseSource.
 
-#include <memory>
-
 #include <ar/pose_source.h>
+
+#include <memory>
 
 namespace posable::ar {
 

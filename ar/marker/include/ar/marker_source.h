@@ -12,16 +12,15 @@
 // board was first seen; Limited(Relocalizing) with the last pose for up to a second after the board
 // was lost, then NotAvailable.
 
+#include <ar/pose_source.h>
+#include <ar/result.h>
+
 #include <array>
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
-
-#include <ar/pose_source.h>
-#include <ar/result.h>
 
 namespace posable::ar {
 

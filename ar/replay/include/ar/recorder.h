@@ -4,12 +4,12 @@
 // one, frame times, session.json with the intrinsics, planes and average light. The session folder
 // appears atomically: everything is written into a temporary folder beside it, then renamed.
 
+#include <ar/pose_source.h>
+#include <ar/result.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <functional>
-
-#include <ar/pose_source.h>
-#include <ar/result.h>
 
 namespace posable::ar {
 
@@ -17,9 +17,9 @@ enum class VideoCodec { Mpeg4, Mjpeg };
 
 struct RecordOptions {
   VideoCodec codec = VideoCodec::Mpeg4;
-  int jpeg_quality = 90;           // Mjpeg only
-  std::int64_t max_frames = -1;    // -1: until the source ends
-  double fps = 0.0;                // 0: the source's nominal rate
+  int jpeg_quality = 90;         // Mjpeg only
+  std::int64_t max_frames = -1;  // -1: until the source ends
+  double fps = 0.0;              // 0: the source's nominal rate
   /// Called after each recorded frame; return false to stop early (the session is still written).
   std::function<bool(const CameraFrame&)> progress;
 };

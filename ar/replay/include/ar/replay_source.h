@@ -4,18 +4,18 @@
 // light from session.json. Lens distortion named in the session is removed from each image, so
 // frames are pinhole with the session's intrinsics.
 
-#include <filesystem>
-#include <memory>
-
 #include <ar/pose_source.h>
 #include <ar/result.h>
 #include <ar/session.h>
+
+#include <filesystem>
+#include <memory>
 
 namespace posable::ar {
 
 struct ReplayOptions {
   PixelFormat format = PixelFormat::Rgba8;  // RGBA8 rows are 4-byte aligned for texture upload
-  bool real_time = true;   // false: each update() delivers the next frame (stepping)
+  bool real_time = true;  // false: each update() delivers the next frame (stepping)
   bool loop = false;
 };
 
