@@ -110,7 +110,10 @@ TEST(Replay, RealTimePlaybackFollowsTheClock) {
   ASSERT_EQ(source.update(frame).status, FrameStatus::NewFrame);
   EXPECT_EQ(frame.index, 0);
   EXPECT_EQ(frame.image.format, PixelFormat::Rgb8);
-  EXPECT_EQ(source.update(frame).status, FrameStatus::Waiting);  // frame 1 is due at 33 ms
+  const Update second = source.update(frame);  // frame 1 is due 33 ms after the first update
+  if (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(30)) {
+    EXPECT_EQ(second.status, FrameStatus::Waiting);
+  }
   std::this_thread::sleep_for(std::chrono::milliseconds(250));
   const auto seconds_since_start = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -39,12 +39,14 @@ struct ReplaySource::Impl {
   bool paused = false;
   bool have_last_pose = false;
   glm::mat4 last_pose{1.0f};
+  bool clock_started = false;  // real time starts with the first update, not at open
   Clock::time_point wall_origin;
   double stream_origin = 0.0;
 
   [[nodiscard]] std::int64_t count() const { return static_cast<std::int64_t>(times.size()); }
 
   void restart_clock(double stream_time) {
+    clock_started = true;
     wall_origin = Clock::now();
     stream_origin = stream_time;
   }
@@ -250,7 +252,6 @@ Result<std::unique_ptr<ReplaySource>> ReplaySource::open(const fs::path& folder,
       cv::initUndistortRectifyMap(camera, dist, cv::noArray(), camera, cv::Size(k.width, k.height),
                                   CV_16SC2, impl->map1, impl->map2);
     }
-    impl->restart_clock(frame_first);
     return std::unique_ptr<ReplaySource>(new ReplaySource(std::move(impl)));
   } catch (const std::exception& e) {
     return R::failure(folder.string() + ": " + e.what());
@@ -271,6 +272,9 @@ Update ReplaySource::update(CameraFrame& frame) {
     std::int64_t index = m.next;
     if (m.options.real_time) {
       if (m.paused) return {FrameStatus::Waiting, {}};
+      if (!m.clock_started && m.next < m.count()) {
+        m.restart_clock(m.times[static_cast<std::size_t>(m.next)]);
+      }
       const double now = m.stream_now();
       // The latest frame that is due; frames already late are skipped.
       const auto due = std::upper_bound(m.times.begin(), m.times.end(), now) - m.times.begin() - 1;
