@@ -84,52 +84,14 @@ glm::mat3 cofactor(const glm::mat3& m) {
   return {glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1])};
 }
 
-// Positions and normals of a UV sphere of radius 1 (position == normal).
-void make_sphere(int slices, int stacks, std::vector<glm::vec3>& vertices,
-                 std::vector<std::uint16_t>& indices) {
-  const float pi = 3.14159265358979f;
-  for (int i = 0; i <= stacks; ++i) {
-    const float theta = pi * static_cast<float>(i) / static_cast<float>(stacks);
-    for (int j = 0; j <= slices; ++j) {
-      const float phi = 2.0f * pi * static_cast<float>(j) / static_cast<float>(slices);
-      vertices.emplace_back(std::sin(theta) * std::cos(phi), std::cos(theta),
-                            std::sin(theta) * std::sin(phi));
-    }
-  }
-  const int row = slices + 1;
-  for (int i = 0; i < stacks; ++i) {
-    for (int j = 0; j < slices; ++j) {
-      const auto a = static_cast<std::uint16_t>(i * row + j);
-      const auto b = static_cast<std::uint16_t>(a + row);
-      indices.insert(indices.end(),
-                     {a, b, static_cast<std::uint16_t>(a + 1), static_cast<std::uint16_t>(a + 1), b,
-                      static_cast<std::uint16_t>(b + 1)});
-    }
-  }
-}
-
-// An open cylinder of radius 1 around +Y from y = 0 to 1; the normal is the position's XZ.
-void make_cylinder(int slices, std::vector<glm::vec3>& vertices,
-                   std::vector<std::uint16_t>& indices) {
-  const float pi = 3.14159265358979f;
-  for (int j = 0; j <= slices; ++j) {
-    const float phi = 2.0f * pi * static_cast<float>(j) / static_cast<float>(slices);
-    vertices.emplace_back(std::cos(phi), 0.0f, std::sin(phi));
-    vertices.emplace_back(std::cos(phi), 1.0f, std::sin(phi));
-  }
-  for (int j = 0; j < slices; ++j) {
-    const auto a = static_cast<std::uint16_t>(2 * j);
-    indices.insert(indices.end(),
-                   {a, static_cast<std::uint16_t>(a + 1), static_cast<std::uint16_t>(a + 2),
-                    static_cast<std::uint16_t>(a + 2), static_cast<std::uint16_t>(a + 1),
-                    static_cast<std::uint16_t>(a + 3)});
-  }
-}
-
-struct HandleInstance {
-  glm::vec4 a;
-  glm::vec4 b;
+// One corner of a handle's screen-facing quad; four per sphere or link. Built on the CPU each
+// frame and drawn in one non-instanced call per kind (instancing of tiny meshes is slow on
+// software rasterisers, and a quad per handle is all a ray-traced sphere needs).
+struct HandleVertex {
+  glm::vec4 a;  // sphere: centre, radius; link: start, half width
+  glm::vec4 b;  // link: end
   glm::vec4 color;
+  glm::vec2 corner;  // (-1..1, -1..1) for spheres; (-1..1 across, 0..1 along) for links
 };
 
 struct BlobInstance {
@@ -137,12 +99,13 @@ struct BlobInstance {
   float strength;
 };
 
-struct Primitive {
+// A dynamic vertex buffer of quads with a shared index buffer.
+struct QuadBatch {
   GLuint vao = 0;
   GLuint vbo = 0;
   GLuint ibo = 0;
-  GLuint instances = 0;
-  GLsizei index_count = 0;
+  std::size_t quad_capacity = 0;
+  std::vector<HandleVertex> vertices;
 };
 
 }  // namespace
@@ -172,12 +135,10 @@ struct Renderer::Impl {
   std::vector<glm::vec3> joint_positions;  // model space, current pose
 
   GLuint empty_vao = 0;  // for attribute-less full-view quads
-  Primitive sphere;
-  Primitive cylinder;
+  QuadBatch sphere_batch;
+  QuadBatch link_batch;
   GLuint shadow_vao = 0;
   GLuint shadow_instances = 0;
-  std::vector<HandleInstance> sphere_data;
-  std::vector<HandleInstance> link_data;
   std::vector<BlobInstance> blob_data;
 
   GLuint background_texture = 0;
@@ -217,11 +178,10 @@ struct Renderer::Impl {
       if (p->id != 0) gl.DeleteProgram(p->id);
       p->id = 0;
     }
-    for (Primitive* p : {&sphere, &cylinder}) {
-      gl.DeleteVertexArrays(1, &p->vao);
-      gl.DeleteBuffers(1, &p->vbo);
-      gl.DeleteBuffers(1, &p->ibo);
-      gl.DeleteBuffers(1, &p->instances);
+    for (QuadBatch* q : {&sphere_batch, &link_batch}) {
+      gl.DeleteVertexArrays(1, &q->vao);
+      gl.DeleteBuffers(1, &q->vbo);
+      gl.DeleteBuffers(1, &q->ibo);
     }
     const GLuint vaos[] = {empty_vao, shadow_vao};
     gl.DeleteVertexArrays(2, vaos);
@@ -331,14 +291,8 @@ struct Renderer::Impl {
     }
 
     gl.GenVertexArrays(1, &empty_vao);
-    std::vector<glm::vec3> vertices;
-    std::vector<std::uint16_t> indices;
-    make_sphere(16, 10, vertices, indices);
-    make_primitive(sphere, vertices, indices);
-    vertices.clear();
-    indices.clear();
-    make_cylinder(12, vertices, indices);
-    make_primitive(cylinder, vertices, indices);
+    make_batch(sphere_batch);
+    make_batch(link_batch);
 
     gl.GenVertexArrays(1, &shadow_vao);
     gl.GenBuffers(1, &shadow_instances);
@@ -361,33 +315,47 @@ struct Renderer::Impl {
     return take_error("creating the renderer");
   }
 
-  void make_primitive(Primitive& p, const std::vector<glm::vec3>& vertices,
-                      const std::vector<std::uint16_t>& indices) {
-    gl.GenVertexArrays(1, &p.vao);
-    gl.GenBuffers(1, &p.vbo);
-    gl.GenBuffers(1, &p.ibo);
-    gl.GenBuffers(1, &p.instances);
-    gl.BindVertexArray(p.vao);
-    gl.BindBuffer(GL_ARRAY_BUFFER, p.vbo);
-    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(glm::vec3)),
-                  vertices.data(), GL_STATIC_DRAW);
-    gl.EnableVertexAttribArray(0);
-    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), offset_of(0));
-    gl.EnableVertexAttribArray(1);  // the normal is the position for both primitives
-    gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), offset_of(0));
-    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.ibo);
-    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
-                  static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint16_t)), indices.data(),
-                  GL_STATIC_DRAW);
-    gl.BindBuffer(GL_ARRAY_BUFFER, p.instances);
-    for (GLuint a = 2; a <= 4; ++a) {
+  void make_batch(QuadBatch& q) {
+    gl.GenVertexArrays(1, &q.vao);
+    gl.GenBuffers(1, &q.vbo);
+    gl.GenBuffers(1, &q.ibo);
+    gl.BindVertexArray(q.vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, q.vbo);
+    for (GLuint a = 0; a < 3; ++a) {
       gl.EnableVertexAttribArray(a);
-      gl.VertexAttribPointer(a, 4, GL_FLOAT, GL_FALSE, sizeof(HandleInstance),
-                             offset_of((a - 2) * sizeof(glm::vec4)));
-      gl.VertexAttribDivisor(a, 1);
+      gl.VertexAttribPointer(a, 4, GL_FLOAT, GL_FALSE, sizeof(HandleVertex),
+                             offset_of(a * sizeof(glm::vec4)));
     }
+    gl.EnableVertexAttribArray(3);
+    gl.VertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, sizeof(HandleVertex),
+                           offset_of(offsetof(HandleVertex, corner)));
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, q.ibo);
     gl.BindVertexArray(0);
-    p.index_count = static_cast<GLsizei>(indices.size());
+  }
+
+  // Uploads the batch's quads (growing the shared index list when needed) and draws them.
+  void draw_batch(QuadBatch& q) {
+    const std::size_t quads = q.vertices.size() / 4;
+    if (quads == 0) return;
+    gl.BindVertexArray(q.vao);
+    if (quads > q.quad_capacity) {
+      q.quad_capacity = std::max<std::size_t>(quads, 2 * q.quad_capacity);
+      std::vector<std::uint32_t> indices;
+      indices.reserve(q.quad_capacity * 6);
+      for (std::uint32_t k = 0; k < q.quad_capacity; ++k) {
+        indices.insert(indices.end(),
+                       {4 * k, 4 * k + 1, 4 * k + 2, 4 * k + 2, 4 * k + 1, 4 * k + 3});
+      }
+      gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                    static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                    GL_STATIC_DRAW);
+    }
+    gl.BindBuffer(GL_ARRAY_BUFFER, q.vbo);
+    gl.BufferData(GL_ARRAY_BUFFER,
+                  static_cast<GLsizeiptr>(q.vertices.size() * sizeof(HandleVertex)),
+                  q.vertices.data(), GL_STREAM_DRAW);
+    gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(quads * 6), GL_UNSIGNED_INT, offset_of(0));
+    ++stats.draw_calls;
   }
 
   std::string take_error(const std::string& where) {
@@ -673,12 +641,14 @@ struct Renderer::Impl {
     std::vector<glm::vec4> spheres;
     handle_geometry(params, spheres);
     if (spheres.empty()) return;
-    sphere_data.clear();
-    link_data.clear();
     const glm::vec4 root_color(1.0f, 0.82f, 0.1f, 1.0f);
     const glm::vec4 joint_color(0.9f, 0.13f, 0.1f, 1.0f);
     const glm::vec4 selected_color(0.25f, 0.85f, 1.0f, 1.0f);
     const glm::vec4 link_color(0.92f, 0.92f, 0.92f, 1.0f);
+    const glm::vec2 sphere_corners[4] = {{-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
+    const glm::vec2 link_corners[4] = {{-1, 0}, {1, 0}, {-1, 1}, {1, 1}};
+    sphere_batch.vertices.clear();
+    link_batch.vertices.clear();
     for (std::size_t j = 0; j < spheres.size(); ++j) {
       const int parent = skeleton.joints[j].parent;
       glm::vec4 color = parent < 0 ? root_color : joint_color;
@@ -687,12 +657,16 @@ struct Renderer::Impl {
         color = selected_color;
         s.w *= 1.15f;
       }
-      sphere_data.push_back({s, glm::vec4(0.0f), color});
+      for (const glm::vec2& c : sphere_corners) {
+        sphere_batch.vertices.push_back({s, glm::vec4(0.0f), color, c});
+      }
       if (parent >= 0 && parent < static_cast<int>(spheres.size())) {
         const glm::vec4& ps = spheres[static_cast<std::size_t>(parent)];
-        const float radius = 0.22f * std::min(ps.w, spheres[j].w);
-        link_data.push_back(
-            {glm::vec4(glm::vec3(ps), radius), glm::vec4(glm::vec3(spheres[j]), 1.0f), link_color});
+        const float half_width = 0.2f * std::min(ps.w, spheres[j].w);
+        for (const glm::vec2& c : link_corners) {
+          link_batch.vertices.push_back({glm::vec4(glm::vec3(ps), half_width),
+                                         glm::vec4(glm::vec3(spheres[j]), 1.0f), link_color, c});
+        }
       }
     }
     // Handles show through the model: they get a depth buffer of their own.
@@ -705,21 +679,14 @@ struct Renderer::Impl {
     gl.UseProgram(p.id);
     gl.UniformMatrix4fv(p["u_view_proj"], 1, GL_FALSE, glm::value_ptr(view_proj));
     const glm::vec3 eye(params.camera.camera_to_world[3]);
+    const glm::vec3 up(params.camera.camera_to_world[1]);
     gl.Uniform3fv(p["u_eye"], 1, glm::value_ptr(eye));
-    auto submit = [&](Primitive& prim, const std::vector<HandleInstance>& data, int link) {
-      if (data.empty()) return;
-      gl.Uniform1i(p["u_link"], link);
-      gl.BindVertexArray(prim.vao);
-      gl.BindBuffer(GL_ARRAY_BUFFER, prim.instances);
-      gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(HandleInstance)),
-                    data.data(), GL_STREAM_DRAW);
-      gl.DrawElementsInstanced(GL_TRIANGLES, prim.index_count, GL_UNSIGNED_SHORT, offset_of(0),
-                               static_cast<GLsizei>(data.size()));
-      ++stats.draw_calls;
-    };
-    submit(cylinder, link_data, 1);
-    submit(sphere, sphere_data, 0);
-    stats.handles = static_cast<int>(sphere_data.size());
+    gl.Uniform3fv(p["u_camera_up"], 1, glm::value_ptr(up));
+    gl.Uniform1i(p["u_link"], 1);
+    draw_batch(link_batch);
+    gl.Uniform1i(p["u_link"], 0);
+    draw_batch(sphere_batch);
+    stats.handles = static_cast<int>(spheres.size());
   }
 
   // Binds the internal offscreen framebuffer (RGBA8 + depth/stencil), resized to `size`.

@@ -111,7 +111,7 @@ int main() {
   std::printf("GL: %s\n\n", renderer->is_gles() ? "OpenGL ES context" : "desktop GL context");
 
   std::printf("%-44s %12s %12s\n", "per frame, CPU (median of 200)", "100 joints", "1000 joints");
-  double fk[2], upload[2], model_only[2], submit[2];
+  double fk[2], upload[2], model_only[2], handles[2], shadow[2], submit[2];
   for (int k = 0; k < 2; ++k) {
     const int joints = k == 0 ? 100 : 1000;
     const scene::Model model = make_model(200, 50, joints, true);  // 10k vertices
@@ -134,6 +134,11 @@ int main() {
         200, [&] { renderer->draw(params); }, [&] { renderer->set_palette(palette); });
     model_only[k] = median_ms(200, wait, [&] { renderer->draw(params); });
     params.draw_handles = true;
+    handles[k] = median_ms(200, wait, [&] { renderer->draw(params); });
+    params.draw_handles = false;
+    params.plane = render::GroundPlane{};
+    shadow[k] = median_ms(200, wait, [&] { renderer->draw(params); });
+    params.draw_handles = true;
     params.pose_mode = true;
     params.plane = render::GroundPlane{};
     submit[k] = median_ms(200, wait, [&] { renderer->draw(params); });
@@ -145,6 +150,10 @@ int main() {
   std::printf("%-44s %12.3f %12.3f ms\n", "palette upload (set_palette)", upload[0], upload[1]);
   std::printf("%-44s %12.3f %12.3f ms\n", "draw submission (model only)", model_only[0],
               model_only[1]);
+  std::printf("%-44s %12.3f %12.3f ms\n", "draw submission (model + handles)", handles[0],
+              handles[1]);
+  std::printf("%-44s %12.3f %12.3f ms\n", "draw submission (model + shadow)", shadow[0],
+              shadow[1]);
   std::printf("%-44s %12.3f %12.3f ms\n", "draw submission (pose mode, handles, shadow)", submit[0],
               submit[1]);
   std::printf("%-44s %12.3f %12.3f ms\n\n", "total", fk[0] + upload[0] + submit[0],
