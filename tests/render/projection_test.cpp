@@ -144,10 +144,17 @@ TEST_P(Projection, HandleCentresMatchOpenCvProjectPoints) {
   RecordProperty("points", checked);
 }
 
+std::string view_name(const ::testing::TestParamInfo<ViewCase>& param_info) {
+  const ViewCase& v = param_info.param;
+  return std::to_string(v.size.x) + "x" + std::to_string(v.size.y) + "_rot" +
+         std::to_string(v.rotation);
+}
+
 INSTANTIATE_TEST_SUITE_P(ViewSizesCropsAndRotations, Projection,
                          ::testing::Values(ViewCase{{320, 240}, 0}, ViewCase{{200, 200}, 0},
                                            ViewCase{{400, 200}, 0}, ViewCase{{180, 320}, 90},
-                                           ViewCase{{300, 150}, 180}, ViewCase{{240, 260}, 270}));
+                                           ViewCase{{300, 150}, 180}, ViewCase{{240, 260}, 270}),
+                         view_name);
 
 }  // namespace
 }  // namespace posable::render

@@ -5,7 +5,8 @@
 //
 // Threads: every member function must be called on the thread where the GL context given to
 // create() is current (the GL thread), with that context current. Nothing here is thread-safe.
-// FrameParams and the data passed in are plain values that another thread may build.
+// FrameParams and the data passed in are plain values that another thread may build. Destroy the
+// renderer before its context: its destructor deletes GL objects in the current context.
 
 #include <scene/camera.h>
 #include <scene/model.h>
