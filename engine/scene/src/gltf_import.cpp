@@ -117,8 +117,8 @@ std::string check_json(const char* text, std::size_t size) {
       const auto length = item.find("byteLength");
       if (length != item.end() && length->is_number() &&
           length->get<double>() > static_cast<double>(std::uint64_t{1} << 30)) {
-        return std::string(list) + "[" + std::to_string(i) + "] claims " +
-               std::to_string(length->get<double>()) + " bytes, more than any file Posable reads";
+        return std::string(list) + "[" + std::to_string(i) + "] claims " + length->dump() +
+               " bytes, more than any file Posable reads";
       }
       const auto uri = item.find("uri");
       if (uri == item.end() || !uri->is_string()) continue;
@@ -918,6 +918,7 @@ void read_gltf(const std::string& path, const Bytes& bytes, bool binary, LoadRes
   }
   if (!loaded) {
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+    if (err.size() > 300) err = err.substr(0, 300) + "...";  // it may quote a whole data: URI
     out.error = "not a valid glTF file: " + (err.empty() ? std::string("unknown error") : err);
     return;
   }
@@ -926,7 +927,7 @@ void read_gltf(const std::string& path, const Bytes& bytes, bool binary, LoadRes
     while (start < warn.size()) {
       std::size_t end = warn.find('\n', start);
       if (end == std::string::npos) end = warn.size();
-      if (end > start) out.warnings.push_back(warn.substr(start, end - start));
+      if (end > start) out.warnings.push_back(warn.substr(start, std::min<std::size_t>(end - start, 300)));
       start = end + 1;
     }
   }
