@@ -85,5 +85,24 @@ TEST(Background, ANewFrameOfTheSameSizeReplacesTheOld) {
   EXPECT_EQ(gpu.renderer->take_gl_error(), "");
 }
 
+TEST(Background, RowsWithPaddingAreRead) {
+  testing::Gpu gpu = testing::make_gpu(ContextApi::Gles3);
+  ASSERT_TRUE(gpu.renderer) << gpu.error;
+  FrameParams params;
+  params.camera.intrinsics = {50.0f, 50.0f, 4.5f, 3.5f, 10, 8};
+  params.camera.view = {{10, 8}, 0};
+  params.draw_model = false;
+  const int stride = 10 * 3 + 6;  // 6 bytes of padding per row, filled with a wrong colour
+  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(stride) * 8, 255);
+  for (int y = 0; y < 8; ++y) {
+    for (int x = 0; x < 30; ++x) rgb[static_cast<std::size_t>(y * stride + x)] = 20;
+  }
+  params.background = ImageView{rgb.data(), 10, 8, 3, stride};
+  std::vector<std::uint8_t> out;
+  ASSERT_EQ(gpu.renderer->draw_to_image(params, out), "");
+  for (std::size_t p = 0; p < out.size(); p += 4) ASSERT_EQ(out[p], 20) << "pixel " << p / 4;
+  EXPECT_EQ(gpu.renderer->take_gl_error(), "");
+}
+
 }  // namespace
 }  // namespace posable::render

@@ -426,20 +426,26 @@ struct Renderer::Impl {
     // Through a pixel-unpack buffer whose storage is orphaned every frame: the copy into the
     // buffer returns at once and the texture update is queued, so the frame never waits for the
     // GPU to finish with the previous image.
-    const auto bytes = static_cast<GLsizeiptr>(image.width) * image.height * image.channels;
+    const int row = image.width * image.channels;
+    const int stride = image.stride_bytes > 0 ? image.stride_bytes : row;
+    const auto bytes = static_cast<GLsizeiptr>(stride) * (image.height - 1) + row;
     gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, background_pbo);
     gl.BufferData(GL_PIXEL_UNPACK_BUFFER, bytes, nullptr, GL_STREAM_DRAW);
     gl.BufferSubData(GL_PIXEL_UNPACK_BUFFER, 0, bytes, image.pixels);
+    gl.PixelStorei(GL_UNPACK_ROW_LENGTH, stride / image.channels);
     gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, format, GL_UNSIGNED_BYTE,
                      nullptr);
+    gl.PixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
   }
 
   void draw_background(const FrameParams& params) {
     const ImageView& image = *params.background;
     if (image.pixels == nullptr || image.width <= 0 || image.height <= 0 ||
-        (image.channels != 3 && image.channels != 4)) {
-      return;
+        (image.channels != 3 && image.channels != 4) ||
+        (image.stride_bytes != 0 && (image.stride_bytes < image.width * image.channels ||
+                                     image.stride_bytes % image.channels != 0))) {
+      return;  // not an image this path can show; the clear colour stays
     }
     upload_background(image);
     // The view corners (edges of the corner pixels) mapped back into the image give the texture

@@ -21,14 +21,16 @@
 
 namespace posable::render {
 
-/// CPU pixels for the background: tightly packed rows, row 0 at the top (as cameras deliver
-/// them), 3 (RGB8) or 4 (RGBA8) channels. The renderer copies them during draw(); the pointer
+/// CPU pixels for the background: row 0 at the top (as cameras deliver them), 3 (RGB8) or 4
+/// (RGBA8) channels, rows `stride_bytes` apart (0: tightly packed; otherwise a multiple of
+/// `channels`, at least width * channels). The renderer copies them during draw(); the pointer
 /// need only live until draw() returns.
 struct ImageView {
   const std::uint8_t* pixels = nullptr;
   int width = 0;
   int height = 0;
   int channels = 4;
+  int stride_bytes = 0;
 };
 
 /// The frame's light estimate (ARKit/ARCore style): intensity 1 is neutral, colour is a white
