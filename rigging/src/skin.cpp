@@ -5,6 +5,9 @@
 
 namespace posable::rigging {
 
+// Heat reaches every vertex a little; weights below this do not count as influences.
+constexpr float kSignificant = 1e-3f;
+
 Skin4 top_four_skin(const Eigen::MatrixXf& weights, const std::vector<int>& welded_of,
                     WeightStats& stats) {
   assert(weights.cols() <= 65536);
@@ -18,12 +21,12 @@ Skin4 top_four_skin(const Eigen::MatrixXf& weights, const std::vector<int>& weld
     std::array<int, 4> id{0, 0, 0, 0};
     std::array<float, 4> w{0.0f, 0.0f, 0.0f, 0.0f};
     double total = 0.0;
-    int nonzero = 0;
+    int significant = 0;
     for (int j = 0; j < b; ++j) {
       const float x = weights(i, j);
       total += x;
       if (x <= 0.0f) continue;
-      ++nonzero;
+      if (x >= kSignificant) ++significant;
       if (x <= w[3]) continue;
       int k = 3;
       while (k > 0 && x > w[k - 1]) {
@@ -38,7 +41,7 @@ Skin4 top_four_skin(const Eigen::MatrixXf& weights, const std::vector<int>& weld
     const double dropped = total > 0.0 ? std::max(0.0, 1.0 - kept / total) : 0.0;
     stats.max_dropped = std::max(stats.max_dropped, dropped);
     dropped_sum += dropped;
-    if (nonzero > 4) ++stats.vertices_with_more_than_4;
+    if (significant > 4) ++stats.vertices_with_more_than_4;
     for (int k = 0; k < 4; ++k) {
       top[i][k] = kept > 0.0 ? static_cast<float>(w[k] / kept) : (k == 0 ? 1.0f : 0.0f);
       // Unused slots point at the first joint with zero weight, as glTF expects.

@@ -28,7 +28,7 @@ struct WeightStats {
   double min_weight = 0.0;           // most negative solver value before clamping
   double max_dropped = 0.0;          // largest weight mass lost by keeping 4 per vertex
   double mean_dropped = 0.0;
-  int vertices_with_more_than_4 = 0;
+  int vertices_with_more_than_4 = 0;  // with more than 4 weights of at least 0.001
   int unseen_vertices = 0;           // saw no bone from inside; took their nearest one
   int unseen_parts = 0;
 };
