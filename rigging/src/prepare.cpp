@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
 #include <memory>
 #include <unordered_set>
 
@@ -204,20 +203,27 @@ PrepareResult prepare_mesh(std::span<const float> positions,
     ++report.unreferenced_vertices;
   }
 
-  // Connected parts and edge statistics.
+  // Connected parts and edge statistics (edges as sorted 64-bit keys: counting runs is far
+  // cheaper than a map on large meshes).
   UnionFind parts(next);
-  std::map<std::pair<int, int>, int> edge_use;
+  std::vector<std::uint64_t> edges;
+  edges.reserve(static_cast<std::size_t>(3 * mesh.triangles.rows()));
   for (int t = 0; t < mesh.triangles.rows(); ++t) {
     for (int k = 0; k < 3; ++k) {
       const int a = mesh.triangles(t, k);
       const int b = mesh.triangles(t, (k + 1) % 3);
       parts.unite(a, b);
-      ++edge_use[{std::min(a, b), std::max(a, b)}];
+      edges.push_back((static_cast<std::uint64_t>(std::min(a, b)) << 32) |
+                      static_cast<std::uint32_t>(std::max(a, b)));
     }
   }
-  for (const auto& [edge, count] : edge_use) {
-    if (count == 1) ++report.boundary_edges;
-    if (count > 2) ++report.non_manifold_edges;
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    if (j - i == 1) ++report.boundary_edges;
+    if (j - i > 2) ++report.non_manifold_edges;
+    i = j;
   }
   mesh.part_of.assign(static_cast<std::size_t>(next), -1);
   std::vector<int> part_id(static_cast<std::size_t>(next), -1);
