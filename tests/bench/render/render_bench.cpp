@@ -152,8 +152,7 @@ int main() {
               model_only[1]);
   std::printf("%-44s %12.3f %12.3f ms\n", "draw submission (model + handles)", handles[0],
               handles[1]);
-  std::printf("%-44s %12.3f %12.3f ms\n", "draw submission (model + shadow)", shadow[0],
-              shadow[1]);
+  std::printf("%-44s %12.3f %12.3f ms\n", "draw submission (model + shadow)", shadow[0], shadow[1]);
   std::printf("%-44s %12.3f %12.3f ms\n", "draw submission (pose mode, handles, shadow)", submit[0],
               submit[1]);
   std::printf("%-44s %12.3f %12.3f ms\n\n", "total", fk[0] + upload[0] + submit[0],
@@ -162,22 +161,39 @@ int main() {
   // 100k vertices (400 rings x 250 segments), 200k triangles, at 640x480, waited for.
   const scene::Model skinned = make_model(400, 250, 100, true);
   const scene::Model plain = make_model(400, 250, 100, false);
-  auto gpu_ms = [&](const scene::Model& model, scene::SkinningMethod method) {
-    renderer->upload(model);
+  // Rounds interleave the three variants so that load from other processes hits them alike; the
+  // ratio is the median of the per-round ratios.
+  auto timed_draw = [&](scene::SkinningMethod method) {
     params.skinning = method;
-    return median_ms(31, wait, [&] {
-      renderer->draw(params);
-      renderer->finish();
-    });
+    renderer->finish();
+    const auto t0 = Clock::now();
+    renderer->draw(params);
+    renderer->finish();
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   };
-  const double unskinned_ms = gpu_ms(plain, scene::SkinningMethod::Linear);
-  const double lbs_ms = gpu_ms(skinned, scene::SkinningMethod::Linear);
-  const double dqs_ms = gpu_ms(skinned, scene::SkinningMethod::DualQuaternion);
-  std::printf("%-44s %12s %12s\n", "100k-vertex draw, 640x480 (median of 31)", "ms", "ratio");
-  std::printf("%-44s %12.2f %12.2f\n", "unskinned", unskinned_ms, 1.0);
-  std::printf("%-44s %12.2f %12.2f\n", "GPU linear blend skinning", lbs_ms, lbs_ms / unskinned_ms);
-  std::printf("%-44s %12.2f %12.2f\n", "GPU dual-quaternion skinning", dqs_ms,
-              dqs_ms / unskinned_ms);
+  const int rounds = 21;
+  std::vector<double> plain_ms, lbs_ms, dqs_ms, lbs_ratio, dqs_ratio;
+  for (int r = 0; r < rounds; ++r) {
+    renderer->upload(plain);
+    timed_draw(scene::SkinningMethod::Linear);  // warm: first use of new buffers
+    plain_ms.push_back(timed_draw(scene::SkinningMethod::Linear));
+    renderer->upload(skinned);
+    timed_draw(scene::SkinningMethod::Linear);
+    lbs_ms.push_back(timed_draw(scene::SkinningMethod::Linear));
+    dqs_ms.push_back(timed_draw(scene::SkinningMethod::DualQuaternion));
+    lbs_ratio.push_back(lbs_ms.back() / plain_ms.back());
+    dqs_ratio.push_back(dqs_ms.back() / plain_ms.back());
+  }
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  std::printf("%-44s %12s %12s\n", "100k-vertex draw, 640x480 (median of 21)", "ms", "ratio");
+  std::printf("%-44s %12.2f %12.2f\n", "unskinned", median(plain_ms), 1.0);
+  std::printf("%-44s %12.2f %12.2f\n", "GPU linear blend skinning", median(lbs_ms),
+              median(lbs_ratio));
+  std::printf("%-44s %12.2f %12.2f\n", "GPU dual-quaternion skinning", median(dqs_ms),
+              median(dqs_ratio));
   const std::string gl_error = renderer->take_gl_error();
   if (!gl_error.empty()) {
     std::fprintf(stderr, "render_bench: %s\n", gl_error.c_str());
