@@ -2,3 +2,6 @@
 add_subdirectory(posing)
 add_subdirectory(editor)
 add_subdirectory(cli)
+if(POSABLE_DESKTOP)
+  add_subdirectory(simulator)
+endif()
