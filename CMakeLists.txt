@@ -9,6 +9,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 
+# GLM types are exchanged between modules: one set of GLM options for all of them.
+add_compile_definitions(GLM_FORCE_XYZW_ONLY)
+
 option(POSABLE_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(POSABLE_TESTS "Build tests and benchmarks" ON)
 option(POSABLE_DESKTOP "Build the GL renderer, AR replay and desktop simulator" ON)

@@ -6,7 +6,6 @@ add_library(posable_ar ${ar_sources})
 add_library(posable::ar ALIAS posable_ar)
 target_include_directories(posable_ar PUBLIC include PRIVATE src)
 target_link_libraries(posable_ar PUBLIC glm::glm PRIVATE posable_warnings nlohmann_json::nlohmann_json)
-target_compile_definitions(posable_ar PUBLIC GLM_FORCE_XYZW_ONLY)
 
 if(IOS)
   add_subdirectory(arkit)

@@ -9,6 +9,5 @@ target_include_directories(posable_scene PUBLIC include PRIVATE src)
 target_link_libraries(posable_scene PUBLIC glm::glm
   PRIVATE posable_warnings TinyGLTF::TinyGLTF OpenMeshCore nlohmann_json::nlohmann_json
   PkgConfig::stb)
-target_compile_definitions(posable_scene PUBLIC GLM_FORCE_XYZW_ONLY)
 # GCC 12 at -O3 reports false maybe-uninitialized warnings inside OpenMesh's property templates.
 set_source_files_properties(src/mesh_import.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
