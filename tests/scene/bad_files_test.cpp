@@ -91,8 +91,8 @@ TEST(BadFiles, EachGetsItsErrorOrLoads) {
       EXPECT_NE(r.error.find(it->second), std::string::npos) << r.error;
       EXPECT_TRUE(r.model.meshes.empty());
     }
-    std::cout << "  " << name << ": " << (r.ok() ? "loads" : r.error.substr(dir.string().size() + 1))
-              << "\n";
+    std::cout << "  " << name << ": "
+              << (r.ok() ? "loads" : r.error.substr(dir.string().size() + 1)) << "\n";
   }
   EXPECT_EQ(seen, expected().size());
 }

@@ -38,8 +38,8 @@ void add_synthetic_skin(Model& model, int joint_count, int roots = 1) {
     joint.name = std::string("joint_").append(std::to_string(j));
     joint.parent = j % per_chain == 0 ? -1 : j - 1;
     joint.rest_position = (lo + hi) * 0.5f;
-    joint.rest_position[axis] = lo[axis] + size[axis] * (static_cast<float>(j) + 0.5f) /
-                                               static_cast<float>(joint_count);
+    joint.rest_position[axis] =
+        lo[axis] + size[axis] * (static_cast<float>(j) + 0.5f) / static_cast<float>(joint_count);
     joint.radius = size[axis] / static_cast<float>(joint_count);
     model.skeleton.joints.push_back(joint);
   }
@@ -50,7 +50,8 @@ void add_synthetic_skin(Model& model, int joint_count, int roots = 1) {
     for (std::size_t v = 0; v < m.positions.size(); ++v) {
       std::vector<std::pair<float, int>> by_distance;
       for (int j = 0; j < joint_count; ++j) {
-        const glm::vec3 d = m.positions[v] - model.skeleton.joints[static_cast<std::size_t>(j)].rest_position;
+        const glm::vec3 d =
+            m.positions[v] - model.skeleton.joints[static_cast<std::size_t>(j)].rest_position;
         by_distance.emplace_back(glm::dot(d, d) / scale2, j);
       }
       std::partial_sort(by_distance.begin(), by_distance.begin() + std::min(3, joint_count),
@@ -58,7 +59,8 @@ void add_synthetic_skin(Model& model, int joint_count, int roots = 1) {
       float total = 0.0f;
       for (int k = 0; k < std::min(3, joint_count); ++k) {
         const float w = 1.0f / (by_distance[static_cast<std::size_t>(k)].first + 1e-4f);
-        m.joints[v][k] = static_cast<std::uint16_t>(by_distance[static_cast<std::size_t>(k)].second);
+        m.joints[v][k] =
+            static_cast<std::uint16_t>(by_distance[static_cast<std::size_t>(k)].second);
         m.weights[v][k] = w;
         total += w;
       }
@@ -105,10 +107,12 @@ TEST(Export, RoundTripKeepsVerticesWeightsAndJoints) {
   for (std::size_t j = 0; j < 3; ++j) {
     const tinygltf::Node& node = m.nodes.at(static_cast<std::size_t>(skin.joints[j]));
     EXPECT_EQ(node.name, model.skeleton.joints[j].name);
-    const glm::vec3 parent_rest = j == 0 ? glm::vec3(0.0f) : model.skeleton.joints[j - 1].rest_position;
+    const glm::vec3 parent_rest =
+        j == 0 ? glm::vec3(0.0f) : model.skeleton.joints[j - 1].rest_position;
     const glm::vec3 local = model.skeleton.joints[j].rest_position - parent_rest;
     ASSERT_EQ(node.translation.size(), 3u);
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(node.translation[static_cast<std::size_t>(k)], local[k], 1e-6);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(node.translation[static_cast<std::size_t>(k)], local[k], 1e-6);
     if (j > 0) {
       const auto& parent = m.nodes.at(static_cast<std::size_t>(skin.joints[j - 1]));
       ASSERT_EQ(parent.children.size(), 1u);
@@ -167,8 +171,8 @@ TEST(Export, RoundTripKeepsVerticesWeightsAndJoints) {
   EXPECT_EQ(back.model.materials.size(), model.materials.size());
   ASSERT_FALSE(back.model.meshes.empty());
   for (std::size_t v = 0; v < model.meshes[0].positions.size(); ++v) {
-    EXPECT_NEAR(glm::distance(back.model.meshes[0].positions[v], model.meshes[0].positions[v]), 0.0f,
-                1e-5f);
+    EXPECT_NEAR(glm::distance(back.model.meshes[0].positions[v], model.meshes[0].positions[v]),
+                0.0f, 1e-5f);
   }
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
   std::size_t files = 0;
@@ -273,8 +277,8 @@ TEST(Export, CodeBuiltModelGetsPngImageTangentsAndHandleRadii) {
   EXPECT_TRUE(m.materials.at(0).doubleSided);
   const tinygltf::Node& joint = m.nodes.at(static_cast<std::size_t>(m.skins.at(0).joints.at(0)));
   ASSERT_TRUE(joint.extras.Has("posable_radius"));
-  EXPECT_NEAR(joint.extras.Get("posable_radius").GetNumberAsDouble(), model.skeleton.joints[0].radius,
-              1e-6);
+  EXPECT_NEAR(joint.extras.Get("posable_radius").GetNumberAsDouble(),
+              model.skeleton.joints[0].radius, 1e-6);
 
   const std::string missing = testing::validator_missing();
   if (!missing.empty()) GTEST_SKIP() << "glTF-Validator not available: " << missing;
@@ -308,8 +312,10 @@ TEST(Export, EverySampleModelPassesTheValidatorStaticAndSkinned) {
   const tinygltf::Model forest = load_with_tinygltf(written.back());
   EXPECT_EQ(forest.skins.at(0).joints.size(), 300u);
   EXPECT_EQ(forest.nodes.at(static_cast<std::size_t>(forest.skins[0].skeleton)).name, "skeleton");
-  EXPECT_EQ(forest.accessors.at(static_cast<std::size_t>(
-                forest.meshes.at(0).primitives.at(0).attributes.at("JOINTS_0"))).componentType,
+  EXPECT_EQ(forest.accessors
+                .at(static_cast<std::size_t>(
+                    forest.meshes.at(0).primitives.at(0).attributes.at("JOINTS_0")))
+                .componentType,
             TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
 
   std::string report;

@@ -17,8 +17,8 @@
 namespace posable::scene {
 namespace {
 
-using testing::ScratchDir;
 using testing::read_text;
+using testing::ScratchDir;
 using testing::write_file;
 
 struct Counts {
@@ -68,11 +68,14 @@ Counts obj_counts(const std::string& path) {
 void count_node(const tinygltf::Model& m, int n, Counts& c) {
   const tinygltf::Node& node = m.nodes.at(static_cast<std::size_t>(n));
   if (node.mesh >= 0) {
-    for (const tinygltf::Primitive& p : m.meshes.at(static_cast<std::size_t>(node.mesh)).primitives) {
+    for (const tinygltf::Primitive& p :
+         m.meshes.at(static_cast<std::size_t>(node.mesh)).primitives) {
       if (p.mode != TINYGLTF_MODE_TRIANGLES) continue;
-      const std::size_t verts = m.accessors.at(static_cast<std::size_t>(p.attributes.at("POSITION"))).count;
+      const std::size_t verts =
+          m.accessors.at(static_cast<std::size_t>(p.attributes.at("POSITION"))).count;
       c.vertices += verts;
-      c.triangles += (p.indices >= 0 ? m.accessors.at(static_cast<std::size_t>(p.indices)).count : verts) / 3;
+      c.triangles +=
+          (p.indices >= 0 ? m.accessors.at(static_cast<std::size_t>(p.indices)).count : verts) / 3;
     }
   }
   for (int child : node.children) count_node(m, child, c);
@@ -97,8 +100,7 @@ TEST(Import, EverySampleModelLoadsWithIndependentCounts) {
     SCOPED_TRACE(path);
     const LoadResult r = load_model(path);
     ASSERT_TRUE(r.ok()) << r.error;
-    const Counts expected =
-        path.ends_with(".obj") ? obj_counts(path) : gltf_counts(path);
+    const Counts expected = path.ends_with(".obj") ? obj_counts(path) : gltf_counts(path);
     EXPECT_EQ(r.model.triangle_count(), expected.triangles);
     EXPECT_EQ(r.model.vertex_count(), expected.vertices);
     EXPECT_EQ(r.model.source_path, path);
@@ -289,7 +291,8 @@ TEST(Import, OpenMeshFormatsTriangulatePolygons) {
                                 "end_header\n" + cube_vertices + cube_faces;
   write_file(dir.file("ascii.ply"), ascii_ply);
   write_file(dir.file("binary.ply"), binary_ply_cube());
-  write_file(dir.file("cube.off"), std::string("OFF\n# a comment\n8 6 12\n") + cube_vertices + cube_faces);
+  write_file(dir.file("cube.off"),
+             std::string("OFF\n# a comment\n8 6 12\n") + cube_vertices + cube_faces);
   write_file(dir.file("same_line.off"), std::string("OFF 8 6 12\n") + cube_vertices + cube_faces);
   write_file(dir.file("ascii.stl"), stl_triangles(false));
   write_file(dir.file("binary.stl"), stl_triangles(true));
@@ -322,7 +325,8 @@ std::string external_gltf(const std::string& image_uri) {
     "meshes":[{"primitives":[{"attributes":{"POSITION":0,"TEXCOORD_0":1},"material":0}]}],
     "materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}],
     "textures":[{"source":0,"sampler":0}],"samplers":[{"magFilter":9728,"wrapS":33071}],
-    "images":[{"uri":")" + image_uri + R"("}],
+    "images":[{"uri":")" +
+         image_uri + R"("}],
     "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"},
                  {"bufferView":0,"byteOffset":36,"componentType":5126,"count":3,"type":"VEC2"}],
     "bufferViews":[{"buffer":0,"byteLength":60}],
@@ -389,12 +393,10 @@ TEST(Import, SparseAccessorOverridesValues) {
 }
 
 TEST(Import, ConcurrentLoadsGiveTheSameModels) {
-  const std::vector<std::string> files = {POSABLE_TEST_DATA "/meshes/torus.obj",
-                                          POSABLE_TEST_DATA "/bad/control_cube.ply",
-                                          POSABLE_TEST_DATA "/meshes/spot.obj",
-                                          POSABLE_TEST_DATA "/bad/control_cube_ascii.ply",
-                                          POSABLE_TEST_DATA "/meshes/fox.glb",
-                                          POSABLE_TEST_DATA "/bad/control_cube.off"};
+  const std::vector<std::string> files = {
+      POSABLE_TEST_DATA "/meshes/torus.obj", POSABLE_TEST_DATA "/bad/control_cube.ply",
+      POSABLE_TEST_DATA "/meshes/spot.obj",  POSABLE_TEST_DATA "/bad/control_cube_ascii.ply",
+      POSABLE_TEST_DATA "/meshes/fox.glb",   POSABLE_TEST_DATA "/bad/control_cube.off"};
   std::vector<LoadResult> serial;
   for (const std::string& f : files) serial.push_back(load_model(f));
   std::vector<LoadResult> parallel(files.size());

@@ -47,8 +47,8 @@ class GlbBuilder {
 
   int add_accessor(int view, int component_type, std::size_t count, const char* type,
                    json extra = json::object()) {
-    json a = {{"bufferView", view}, {"componentType", component_type}, {"count", count},
-              {"type", type}};
+    json a = {
+        {"bufferView", view}, {"componentType", component_type}, {"count", count}, {"type", type}};
     a.update(extra);
     accessors_.push_back(std::move(a));
     return static_cast<int>(accessors_.size() - 1);
@@ -176,13 +176,15 @@ std::vector<glm::vec4> tangents(const Mesh& mesh, const std::vector<glm::vec3>& 
   return out;
 }
 
-json texture_info(const TextureRef& ref, const std::vector<int>& texture_map, const char* scale_key) {
+json texture_info(const TextureRef& ref, const std::vector<int>& texture_map,
+                  const char* scale_key) {
   json info = {{"index", texture_map[static_cast<std::size_t>(ref.texture)]}};
   if (scale_key != nullptr && ref.scale != 1.0f) info[scale_key] = ref.scale;
   return info;
 }
 
-std::string build(const Model& model, const ExportOptions& options, std::vector<std::uint8_t>& glb) {
+std::string build(const Model& model, const ExportOptions& options,
+                  std::vector<std::uint8_t>& glb) {
   const Skeleton& skeleton = model.skeleton;
   const std::size_t joint_count = skeleton.joints.size();
   const bool rigged = !skeleton.empty();
@@ -216,8 +218,8 @@ std::string build(const Model& model, const ExportOptions& options, std::vector<
     const std::vector<std::uint8_t>* bytes = &image.encoded;
     std::string mime = image.mime_type;
     if (image.encoded.empty() || (mime != "image/png" && mime != "image/jpeg")) {
-      if (image.rgba.size() != static_cast<std::size_t>(image.width) *
-                                   static_cast<std::size_t>(image.height) * 4 ||
+      if (image.rgba.size() !=
+              static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4 ||
           image.width <= 0 ||
           !stbi_write_png_to_func(&append_bytes, &png, image.width, image.height, 4,
                                   image.rgba.data(), image.width * 4)) {
@@ -260,25 +262,29 @@ std::string build(const Model& model, const ExportOptions& options, std::vector<
   json materials = json::array();
   for (const Material& m : model.materials) {
     // Only TEXCOORD_0 is written, so every texture reads set 0.
-    json pbr = {{"baseColorFactor", {m.base_color.x, m.base_color.y, m.base_color.z, m.base_color.w}},
-                {"metallicFactor", m.metallic},
-                {"roughnessFactor", m.roughness}};
+    json pbr = {
+        {"baseColorFactor", {m.base_color.x, m.base_color.y, m.base_color.z, m.base_color.w}},
+        {"metallicFactor", m.metallic},
+        {"roughnessFactor", m.roughness}};
     if (usable(m.base_color_texture)) {
       pbr["baseColorTexture"] = texture_info(m.base_color_texture, texture_map, nullptr);
     }
     if (usable(m.metallic_roughness_texture)) {
-      pbr["metallicRoughnessTexture"] = texture_info(m.metallic_roughness_texture, texture_map, nullptr);
+      pbr["metallicRoughnessTexture"] =
+          texture_info(m.metallic_roughness_texture, texture_map, nullptr);
     }
     json entry = {{"pbrMetallicRoughness", pbr}};
     if (!m.name.empty()) entry["name"] = m.name;
-    if (usable(m.normal_texture)) entry["normalTexture"] = texture_info(m.normal_texture, texture_map, "scale");
+    if (usable(m.normal_texture))
+      entry["normalTexture"] = texture_info(m.normal_texture, texture_map, "scale");
     if (usable(m.occlusion_texture)) {
       entry["occlusionTexture"] = texture_info(m.occlusion_texture, texture_map, "strength");
     }
     if (usable(m.emissive_texture)) {
       entry["emissiveTexture"] = texture_info(m.emissive_texture, texture_map, nullptr);
     }
-    if (m.emissive != glm::vec3(0.0f)) entry["emissiveFactor"] = json::array({m.emissive.x, m.emissive.y, m.emissive.z});
+    if (m.emissive != glm::vec3(0.0f))
+      entry["emissiveFactor"] = json::array({m.emissive.x, m.emissive.y, m.emissive.z});
     if (m.alpha_mode == AlphaMode::Mask) {
       entry["alphaMode"] = "MASK";
       entry["alphaCutoff"] = m.alpha_cutoff;
@@ -312,8 +318,9 @@ std::string build(const Model& model, const ExportOptions& options, std::vector<
       hi = glm::max(hi, p);
     }
     json attributes;
-    attributes["POSITION"] = b.add_attribute(mesh.positions, gl_float, "VEC3",
-                                             {{"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}});
+    attributes["POSITION"] =
+        b.add_attribute(mesh.positions, gl_float, "VEC3",
+                        {{"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}});
     if (mesh.normals.size() == n) {
       std::vector<glm::vec3> normals(n);
       for (std::size_t v = 0; v < n; ++v) {
@@ -341,7 +348,8 @@ std::string build(const Model& model, const ExportOptions& options, std::vector<
       std::vector<glm::vec4> colors(n);
       for (std::size_t v = 0; v < n; ++v) {
         glm::vec4 c = mesh.colors[v];
-        for (int k = 0; k < 4; ++k) c[k] = std::isfinite(c[k]) ? std::clamp(c[k], 0.0f, 1.0f) : 1.0f;
+        for (int k = 0; k < 4; ++k)
+          c[k] = std::isfinite(c[k]) ? std::clamp(c[k], 0.0f, 1.0f) : 1.0f;
         colors[v] = c;
       }
       attributes["COLOR_0"] = b.add_attribute(colors, gl_float, "VEC4");
@@ -379,7 +387,8 @@ std::string build(const Model& model, const ExportOptions& options, std::vector<
       const int view = b.add_view(idx.data(), idx.size() * 2, gl_element_array_buffer);
       index_accessor = b.add_accessor(view, gl_unsigned_short, idx.size(), "SCALAR");
     } else {
-      const int view = b.add_view(mesh.indices.data(), mesh.indices.size() * 4, gl_element_array_buffer);
+      const int view =
+          b.add_view(mesh.indices.data(), mesh.indices.size() * 4, gl_element_array_buffer);
       index_accessor = b.add_accessor(view, gl_unsigned_int, mesh.indices.size(), "SCALAR");
     }
     json primitive = {{"attributes", attributes}, {"indices", index_accessor}, {"mode", 4}};
@@ -464,7 +473,8 @@ std::string build(const Model& model, const ExportOptions& options, std::vector<
   if (!textures.empty()) doc["textures"] = textures;
   if (!samplers.empty()) doc["samplers"] = samplers;
   if (!images.empty()) doc["images"] = images;
-  if (b.size() > std::numeric_limits<std::uint32_t>::max() - 4096) return "the model is too large for GLB";
+  if (b.size() > std::numeric_limits<std::uint32_t>::max() - 4096)
+    return "the model is too large for GLB";
   glb = b.finish(std::move(doc));
   return {};
 }
@@ -477,7 +487,8 @@ std::string write_atomically(const std::string& path, const std::vector<std::uin
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     if (!out) return "can't create " + temp.string();
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
     out.flush();
     if (!out) {
       out.close();

@@ -136,7 +136,8 @@ std::string check_json(const char* text, std::size_t size) {
       const std::string name = e.get<std::string>();
       const bool readable = name == "KHR_mesh_quantization" || name == "KHR_texture_transform" ||
                             name.rfind("KHR_materials_", 0) == 0;
-      if (!readable) return "the file requires the extension " + name + ", which Posable can't read";
+      if (!readable)
+        return "the file requires the extension " + name + ", which Posable can't read";
     }
   }
   return {};
@@ -188,8 +189,8 @@ std::optional<fs::path> inside(const Sandbox& box, const std::string& path) {
   std::error_code ec;
   const fs::path resolved = fs::weakly_canonical(fs::path(path), ec);
   if (ec) return std::nullopt;
-  const auto mismatch = std::mismatch(box.root.begin(), box.root.end(), resolved.begin(),
-                                      resolved.end());
+  const auto mismatch =
+      std::mismatch(box.root.begin(), box.root.end(), resolved.begin(), resolved.end());
   if (mismatch.first != box.root.end()) return std::nullopt;
   return resolved;
 }
@@ -224,16 +225,15 @@ bool sandbox_read(std::vector<unsigned char>* out, std::string* err, const std::
   }
   std::ifstream in(*resolved, std::ios::binary);
   out->resize(static_cast<std::size_t>(size));
-  if (!in || (size > 0 && !in.read(reinterpret_cast<char*>(out->data()),
-                                   static_cast<std::streamsize>(size)))) {
+  if (!in || (size > 0 &&
+              !in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size)))) {
     if (err) *err += "can't read " + path + "\n";
     return false;
   }
   return true;
 }
 
-bool sandbox_write(std::string* err, const std::string&, const std::vector<unsigned char>&,
-                   void*) {
+bool sandbox_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
   if (err) *err += "writing is not allowed while importing\n";
   return false;
 }
@@ -263,8 +263,8 @@ bool decode_image(tinygltf::Image* image, const int index, std::string*, std::st
   }
   unsigned char* pixels = stbi_load_from_memory(bytes, size, &w, &h, &c, 4);
   if (!pixels) {
-    stash->warnings.push_back(label + " can't be decoded (" +
-                              std::string(stbi_failure_reason()) + "); its texture is left out");
+    stash->warnings.push_back(label + " can't be decoded (" + std::string(stbi_failure_reason()) +
+                              "); its texture is left out");
     return true;
   }
   image->width = w;
@@ -272,7 +272,8 @@ bool decode_image(tinygltf::Image* image, const int index, std::string*, std::st
   image->component = 4;
   image->bits = 8;
   image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-  image->image.assign(pixels, pixels + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+  image->image.assign(pixels,
+                      pixels + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
   stbi_image_free(pixels);
   return true;
 }
@@ -290,12 +291,16 @@ struct AccessorView {
 int component_size(int type) {
   switch (type) {
     case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return 1;
     case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return 2;
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return 4;
+    default:
+      return 0;
   }
 }
 
@@ -306,7 +311,8 @@ double component_value(const std::uint8_t* p, int type, bool normalized) {
       std::memcpy(&v, p, 1);
       return normalized ? std::max(v / 127.0, -1.0) : v;
     }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0 : *p;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return normalized ? *p / 255.0 : *p;
     case TINYGLTF_COMPONENT_TYPE_SHORT: {
       std::int16_t v;
       std::memcpy(&v, p, 2);
@@ -376,7 +382,8 @@ std::string check_accessor(const tinygltf::Model& m, int index, AccessorView& ou
   out.component_type = a.componentType;
   out.normalized = a.normalized;
   out.count = a.count;
-  const std::uint64_t element = static_cast<std::uint64_t>(csize) * static_cast<std::uint64_t>(comps);
+  const std::uint64_t element =
+      static_cast<std::uint64_t>(csize) * static_cast<std::uint64_t>(comps);
   if (a.bufferView >= 0) {
     const std::uint8_t* begin = nullptr;
     std::uint64_t length = 0;
@@ -401,6 +408,9 @@ std::string check_accessor(const tinygltf::Model& m, int index, AccessorView& ou
     if (a.sparse.count < 0 || static_cast<std::uint64_t>(a.sparse.count) > a.count) {
       return label + " has a sparse count larger than its count";
     }
+    if (a.sparse.indices.byteOffset < 0 || a.sparse.values.byteOffset < 0) {
+      return label + " has a negative sparse byteOffset";
+    }
     const int isize = component_size(a.sparse.indices.componentType);
     if (isize == 0 || a.sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
         a.sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
@@ -411,13 +421,13 @@ std::string check_accessor(const tinygltf::Model& m, int index, AccessorView& ou
     std::uint64_t length = 0;
     std::uint64_t stride = 0;
     const auto n = static_cast<std::uint64_t>(a.sparse.count);
-    std::string problem =
-        view_range(m, a.sparse.indices.bufferView, static_cast<std::uint64_t>(std::max(0, a.sparse.indices.byteOffset)),
-                   n * static_cast<std::uint64_t>(isize), begin, length, stride);
+    std::string problem = view_range(m, a.sparse.indices.bufferView,
+                                     static_cast<std::uint64_t>(a.sparse.indices.byteOffset),
+                                     n * static_cast<std::uint64_t>(isize), begin, length, stride);
     if (problem.empty()) {
       problem = view_range(m, a.sparse.values.bufferView,
-                           static_cast<std::uint64_t>(std::max(0, a.sparse.values.byteOffset)),
-                           n * element, begin, length, stride);
+                           static_cast<std::uint64_t>(a.sparse.values.byteOffset), n * element,
+                           begin, length, stride);
     }
     if (!problem.empty()) return label + " (sparse) " + problem;
   }
@@ -459,9 +469,10 @@ std::string read_accessor(const tinygltf::Model& m, int index, std::vector<doubl
       }
       for (int c = 0; c < v.components; ++c) {
         values[target * static_cast<std::size_t>(v.components) + static_cast<std::size_t>(c)] =
-            component_value(vp + (s * static_cast<std::size_t>(v.components) +
-                                  static_cast<std::size_t>(c)) * static_cast<std::size_t>(csize),
-                            v.component_type, v.normalized);
+            component_value(
+                vp + (s * static_cast<std::size_t>(v.components) + static_cast<std::size_t>(c)) *
+                         static_cast<std::size_t>(csize),
+                v.component_type, v.normalized);
       }
     }
   }
@@ -472,7 +483,8 @@ glm::dmat4 local_matrix(const tinygltf::Node& node) {
   if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());
   glm::dmat4 t(1.0);
   if (node.translation.size() == 3) {
-    t = glm::translate(t, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+    t = glm::translate(t,
+                       glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
   }
   if (node.rotation.size() == 4) {
     glm::dquat q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
@@ -523,7 +535,8 @@ class Converter {
     if (!problem.empty()) return problem;
     std::vector<int> roots;
     int scene = m_.defaultScene;
-    if (scene < 0 || static_cast<std::size_t>(scene) >= m_.scenes.size()) scene = m_.scenes.empty() ? -1 : 0;
+    if (scene < 0 || static_cast<std::size_t>(scene) >= m_.scenes.size())
+      scene = m_.scenes.empty() ? -1 : 0;
     if (scene >= 0) {
       roots = m_.scenes[static_cast<std::size_t>(scene)].nodes;
     } else {
@@ -569,7 +582,8 @@ class Converter {
                  ", which does not exist";
         }
         if (parent_[static_cast<std::size_t>(c)] >= 0 || static_cast<std::size_t>(c) == p) {
-          return "node " + std::to_string(c) + " has more than one parent (the node graph is not a "
+          return "node " + std::to_string(c) +
+                 " has more than one parent (the node graph is not a "
                  "tree)";
         }
         parent_[static_cast<std::size_t>(c)] = static_cast<int>(p);
@@ -616,7 +630,8 @@ class Converter {
       }
       if (image.encoded.size() >= 4 && image.encoded[0] == 0x89 && image.encoded[1] == 'P') {
         image.mime_type = "image/png";
-      } else if (image.encoded.size() >= 3 && image.encoded[0] == 0xFF && image.encoded[1] == 0xD8) {
+      } else if (image.encoded.size() >= 3 && image.encoded[0] == 0xFF &&
+                 image.encoded[1] == 0xD8) {
         image.mime_type = "image/jpeg";
       }
       if (image.rgba.empty() || image.mime_type.empty()) continue;  // warned in decode_image
@@ -663,13 +678,14 @@ class Converter {
       mat.roughness = static_cast<float>(pbr.roughnessFactor);
       mat.metallic_roughness_texture =
           ref(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord, 1.0);
-      mat.normal_texture = ref(src.normalTexture.index, src.normalTexture.texCoord,
-                               src.normalTexture.scale);
+      mat.normal_texture =
+          ref(src.normalTexture.index, src.normalTexture.texCoord, src.normalTexture.scale);
       mat.occlusion_texture = ref(src.occlusionTexture.index, src.occlusionTexture.texCoord,
                                   src.occlusionTexture.strength);
       mat.emissive_texture = ref(src.emissiveTexture.index, src.emissiveTexture.texCoord, 1.0);
       if (src.emissiveFactor.size() == 3) {
-        mat.emissive = glm::vec3(src.emissiveFactor[0], src.emissiveFactor[1], src.emissiveFactor[2]);
+        mat.emissive =
+            glm::vec3(src.emissiveFactor[0], src.emissiveFactor[1], src.emissiveFactor[2]);
       }
       mat.alpha_mode = src.alphaMode == "MASK"    ? AlphaMode::Mask
                        : src.alphaMode == "BLEND" ? AlphaMode::Blend
@@ -715,8 +731,8 @@ class Converter {
     for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
       const tinygltf::Primitive& prim = mesh.primitives[p];
       const std::string label = "mesh " + std::to_string(node.mesh) +
-                                (mesh.name.empty() ? "" : " ('" + mesh.name + "')") + " primitive " +
-                                std::to_string(p);
+                                (mesh.name.empty() ? "" : " ('" + mesh.name + "')") +
+                                " primitive " + std::to_string(p);
       if (!prim.targets.empty()) has_morph_targets_ = true;
       if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
           prim.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
@@ -737,9 +753,10 @@ class Converter {
       if (n > std::numeric_limits<std::uint32_t>::max()) return label + " has too many vertices";
       Mesh out;
       out.name = mesh.name.empty() ? node.name : mesh.name;
-      out.material = prim.material >= 0 && static_cast<std::size_t>(prim.material) < m_.materials.size()
-                         ? prim.material
-                         : -1;
+      out.material =
+          prim.material >= 0 && static_cast<std::size_t>(prim.material) < m_.materials.size()
+              ? prim.material
+              : -1;
       out.positions.resize(n);
       for (std::size_t v = 0; v < n; ++v) {
         out.positions[v] = glm::vec3(values[3 * v], values[3 * v + 1], values[3 * v + 2]);
@@ -750,7 +767,8 @@ class Converter {
         if (it == prim.attributes.end()) return 0;
         int c = 0;
         const std::string why = read_accessor(m_, it->second, data, c);
-        if (!why.empty() || c < want_min || c > want_max || data.size() / static_cast<std::size_t>(c) != n) {
+        if (!why.empty() || c < want_min || c > want_max ||
+            data.size() / static_cast<std::size_t>(c) != n) {
           out_.warnings.push_back(label + ": " + name + " is unusable and was left out" +
                                   (why.empty() ? "" : " (" + why + ")"));
           return 0;
@@ -765,7 +783,8 @@ class Converter {
       }
       if (attribute("TEXCOORD_0", 2, 2, values) == 2) {
         out.uvs.resize(n);
-        for (std::size_t v = 0; v < n; ++v) out.uvs[v] = glm::vec2(values[2 * v], values[2 * v + 1]);
+        for (std::size_t v = 0; v < n; ++v)
+          out.uvs[v] = glm::vec2(values[2 * v], values[2 * v + 1]);
       }
       if (const int c = attribute("COLOR_0", 3, 4, values); c > 0) {
         out.colors.resize(n);
@@ -823,8 +842,9 @@ class Converter {
       int jc = 0;
       int wc = 0;
       if (ji != prim.attributes.end() && wi != prim.attributes.end() &&
-          read_accessor(m_, ji->second, jv, jc).empty() && read_accessor(m_, wi->second, wv, wc).empty() &&
-          jc == 4 && wc == 4 && jv.size() == 4 * n && wv.size() == 4 * n) {
+          read_accessor(m_, ji->second, jv, jc).empty() &&
+          read_accessor(m_, wi->second, wv, wc).empty() && jc == 4 && wc == 4 &&
+          jv.size() == 4 * n && wv.size() == 4 * n) {
         per_vertex.resize(n);
         for (std::size_t v = 0; v < n && !per_vertex.empty(); ++v) {
           glm::dmat4 blend(0.0);
@@ -834,8 +854,9 @@ class Converter {
             const double j = jv[4 * v + k];
             if (!(w > 0.0)) continue;
             if (j >= static_cast<double>(joints.size())) {
-              return label + ": JOINTS_0 refers to joint " + std::to_string(static_cast<std::uint64_t>(j)) +
-                     " of a skin with " + std::to_string(joints.size());
+              return label + ": JOINTS_0 refers to joint " +
+                     std::to_string(static_cast<std::uint64_t>(j)) + " of a skin with " +
+                     std::to_string(joints.size());
             }
             blend += joints[static_cast<std::size_t>(j)] * w;
             total += w;
@@ -852,12 +873,12 @@ class Converter {
       const glm::dmat4& m = matrix(v);
       mesh.positions[v] = glm::vec3(m * glm::dvec4(glm::dvec3(mesh.positions[v]), 1.0));
       if (!mesh.normals.empty()) {
-        const glm::dmat3 nm = per_vertex.empty() ? world_normal
-                                                 : glm::transpose(glm::inverse(glm::dmat3(m)));
+        const glm::dmat3 nm =
+            per_vertex.empty() ? world_normal : glm::transpose(glm::inverse(glm::dmat3(m)));
         glm::dvec3 normal = nm * glm::dvec3(mesh.normals[v]);
         const double len = glm::length(normal);
-        mesh.normals[v] = len > 0.0 && std::isfinite(len) ? glm::vec3(normal / len)
-                                                           : glm::vec3(0.0f, 0.0f, 1.0f);
+        mesh.normals[v] =
+            len > 0.0 && std::isfinite(len) ? glm::vec3(normal / len) : glm::vec3(0.0f, 0.0f, 1.0f);
       }
     }
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -927,7 +948,8 @@ void read_gltf(const std::string& path, const Bytes& bytes, bool binary, LoadRes
     while (start < warn.size()) {
       std::size_t end = warn.find('\n', start);
       if (end == std::string::npos) end = warn.size();
-      if (end > start) out.warnings.push_back(warn.substr(start, std::min<std::size_t>(end - start, 300)));
+      if (end > start)
+        out.warnings.push_back(warn.substr(start, std::min<std::size_t>(end - start, 300)));
       start = end + 1;
     }
   }

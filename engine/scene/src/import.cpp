@@ -37,8 +37,8 @@ std::string read_file(const std::string& path, detail::Bytes& bytes) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return "the file can't be opened for reading";
   bytes.resize(static_cast<std::size_t>(size));
-  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()),
-                           static_cast<std::streamsize>(size))) {
+  if (size > 0 &&
+      !in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size))) {
     return "reading the file failed";
   }
   return {};
@@ -86,8 +86,8 @@ LoadResult load(const std::string& path) {
     return result;
   }
   const std::string ext = lower(fs::path(path).extension().string());
-  const bool glb_magic = bytes.size() >= 4 && bytes[0] == 'g' && bytes[1] == 'l' &&
-                         bytes[2] == 'T' && bytes[3] == 'F';
+  const bool glb_magic =
+      bytes.size() >= 4 && bytes[0] == 'g' && bytes[1] == 'l' && bytes[2] == 'T' && bytes[3] == 'F';
   if (glb_magic) {
     detail::read_gltf(path, bytes, true, result);
   } else if (ext == ".glb") {
@@ -98,8 +98,8 @@ LoadResult load(const std::string& path) {
   } else if (ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl") {
     detail::read_polygon_mesh(bytes, ext.substr(1), result);
   } else {
-    result.error = "unknown file type '" + ext +
-                   "' (Posable reads .gltf, .glb, .obj, .ply, .off and .stl)";
+    result.error =
+        "unknown file type '" + ext + "' (Posable reads .gltf, .glb, .obj, .ply, .off and .stl)";
   }
   for (std::size_t m = 0; m < result.model.meshes.size(); ++m) {
     if (result.model.meshes[m].name.empty()) {

@@ -89,7 +89,8 @@ std::string check_obj(std::string_view text, std::string& canonical) {
     if (t.empty()) continue;
     if (t[0] == "v") {
       ++vertices;
-      if (t.size() < 4) return "line " + std::to_string(line_number) + ": a vertex needs 3 coordinates";
+      if (t.size() < 4)
+        return "line " + std::to_string(line_number) + ": a vertex needs 3 coordinates";
       for (std::size_t c = 1; c < 4; ++c) {
         double x = 0.0;
         if (!parse_double(t[c], x)) {
@@ -142,11 +143,11 @@ struct PlyElement {
 
 bool ply_type(std::string_view t, PlyProperty& p) {
   static const std::map<std::string_view, std::tuple<int, bool, bool>> types = {
-      {"char", {1, false, true}},   {"int8", {1, false, true}},    {"uchar", {1, false, false}},
-      {"uint8", {1, false, false}}, {"short", {2, false, true}},   {"int16", {2, false, true}},
+      {"char", {1, false, true}},    {"int8", {1, false, true}},    {"uchar", {1, false, false}},
+      {"uint8", {1, false, false}},  {"short", {2, false, true}},   {"int16", {2, false, true}},
       {"ushort", {2, false, false}}, {"uint16", {2, false, false}}, {"int", {4, false, true}},
-      {"int32", {4, false, true}},  {"uint", {4, false, false}},   {"uint32", {4, false, false}},
-      {"float", {4, true, true}},   {"float32", {4, true, true}},  {"double", {8, true, true}},
+      {"int32", {4, false, true}},   {"uint", {4, false, false}},   {"uint32", {4, false, false}},
+      {"float", {4, true, true}},    {"float32", {4, true, true}},  {"double", {8, true, true}},
       {"float64", {8, true, true}}};
   const auto it = types.find(t);
   if (it == types.end()) return false;
@@ -178,9 +179,12 @@ double ply_value(const std::uint8_t* p, const PlyProperty& prop, int size, bool 
 const char* ply_type_name(const PlyProperty& p, int size) {
   if (p.is_float) return size == 4 ? "float" : "double";
   switch (size) {
-    case 1: return p.is_signed ? "char" : "uchar";
-    case 2: return p.is_signed ? "short" : "ushort";
-    default: return p.is_signed ? "int" : "uint";
+    case 1:
+      return p.is_signed ? "char" : "uchar";
+    case 2:
+      return p.is_signed ? "short" : "ushort";
+    default:
+      return p.is_signed ? "int" : "uint";
   }
 }
 
@@ -202,7 +206,8 @@ std::string check_ply(const Bytes& bytes, std::string& canonical) {
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     const std::vector<std::string_view> t = split_ws(line);
     if (first) {
-      if (t.size() != 1 || (t[0] != "ply" && t[0] != "PLY")) return "not a PLY file (no 'ply' line)";
+      if (t.size() != 1 || (t[0] != "ply" && t[0] != "PLY"))
+        return "not a PLY file (no 'ply' line)";
       first = false;
       continue;
     }
@@ -276,7 +281,8 @@ std::string check_ply(const Bytes& bytes, std::string& canonical) {
         if (p.count_size > 0) {
           double c = 0.0;
           if (ascii) {
-            if (next_token >= tokens.size() || !parse_double(tokens[next_token], c)) return truncated;
+            if (next_token >= tokens.size() || !parse_double(tokens[next_token], c))
+              return truncated;
             ascii_body.append(tokens[next_token++]).push_back(' ');
           } else {
             if (size - at < static_cast<std::size_t>(p.count_size)) return truncated;
@@ -291,14 +297,16 @@ std::string check_ply(const Bytes& bytes, std::string& canonical) {
         for (std::uint64_t k = 0; k < n; ++k) {
           double v = 0.0;
           if (ascii) {
-            if (next_token >= tokens.size() || !parse_double(tokens[next_token], v)) return truncated;
+            if (next_token >= tokens.size() || !parse_double(tokens[next_token], v))
+              return truncated;
             ascii_body.append(tokens[next_token++]).push_back(' ');
           } else {
             if (size - at < static_cast<std::size_t>(p.size)) return truncated;
             v = ply_value(bytes.data() + at, p, p.size, big);
             at += static_cast<std::size_t>(p.size);
           }
-          if (is_face && (v < 0.0 || v >= static_cast<double>(vertex_count) || v != std::floor(v))) {
+          if (is_face &&
+              (v < 0.0 || v >= static_cast<double>(vertex_count) || v != std::floor(v))) {
             return "PLY: face " + std::to_string(item) + " has vertex index " +
                    std::to_string(static_cast<long long>(v)) + " out of range (" +
                    std::to_string(vertex_count) + " vertices)";
@@ -352,7 +360,8 @@ std::string check_off(std::string_view text, std::string& canonical) {
   if (color) flags.remove_prefix(1);
   const bool normal = !flags.empty() && flags[0] == 'N';
   if (normal) flags.remove_prefix(1);
-  if (!flags.empty()) return "OFF variant '" + std::string(magic.substr(0, 10)) + "' is not supported";
+  if (!flags.empty())
+    return "OFF variant '" + std::string(magic.substr(0, 10)) + "' is not supported";
   std::size_t next = 1;
   head.erase(head.begin());
   if (!head.empty() && head[0] == "BINARY") return "binary OFF files are not supported";
@@ -435,7 +444,8 @@ std::string check_stl(const Bytes& bytes, bool& binary) {
       return {};
     }
   } else if (!says_solid) {
-    return "truncated binary STL: " + std::to_string(bytes.size()) + " bytes, shorter than its header";
+    return "truncated binary STL: " + std::to_string(bytes.size()) +
+           " bytes, shorter than its header";
   }
   binary = false;
   return {};

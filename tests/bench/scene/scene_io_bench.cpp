@@ -48,15 +48,18 @@ void add_chain_skin(scene::Model& model, int joints) {
   for (int j = 0; j < joints; ++j) {
     scene::Joint joint;
     joint.parent = j - 1;
-    joint.rest_position = glm::mix(lo, hi, (static_cast<float>(j) + 0.5f) / static_cast<float>(joints));
+    joint.rest_position =
+        glm::mix(lo, hi, (static_cast<float>(j) + 0.5f) / static_cast<float>(joints));
     model.skeleton.joints.push_back(joint);
   }
   for (scene::Mesh& m : model.meshes) {
     m.joints.assign(m.positions.size(), glm::u16vec4(0));
     m.weights.assign(m.positions.size(), glm::vec4(1.0f, 0.0f, 0.0f, 0.0f));
     for (std::size_t v = 0; v < m.positions.size(); ++v) {
-      const float t = glm::clamp((m.positions[v].x - lo.x) / std::max(hi.x - lo.x, 1e-12f), 0.0f, 1.0f);
-      m.joints[v][0] = static_cast<std::uint16_t>(std::min(joints - 1, static_cast<int>(t * static_cast<float>(joints))));
+      const float t =
+          glm::clamp((m.positions[v].x - lo.x) / std::max(hi.x - lo.x, 1e-12f), 0.0f, 1.0f);
+      m.joints[v][0] = static_cast<std::uint16_t>(
+          std::min(joints - 1, static_cast<int>(t * static_cast<float>(joints))));
     }
   }
 }

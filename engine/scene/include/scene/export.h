@@ -38,6 +38,7 @@ struct ExportOptions {
 /// under one extra node, "skeleton", which is then skin.skeleton.
 ///
 /// Returns an empty string on success, otherwise a message naming the file and the problem.
-std::string save_glb(const Model& model, const std::string& path, const ExportOptions& options = {});
+std::string save_glb(const Model& model, const std::string& path,
+                     const ExportOptions& options = {});
 
 }  // namespace posable::scene
