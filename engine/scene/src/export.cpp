@@ -233,13 +233,21 @@ std::string build(const Model& model, const ExportOptions& options,
     image_map[i] = static_cast<int>(images.size());
     images.push_back(std::move(entry));
   }
+  // Samplers are written when a written texture uses them, so none is left unused.
   json samplers = json::array();
-  for (const Sampler& s : model.samplers) {
-    json entry = {{"wrapS", s.wrap_s}, {"wrapT", s.wrap_t}};
-    if (s.mag_filter >= 0) entry["magFilter"] = s.mag_filter;
-    if (s.min_filter >= 0) entry["minFilter"] = s.min_filter;
-    samplers.push_back(std::move(entry));
-  }
+  std::vector<int> sampler_map(model.samplers.size(), -1);
+  const auto sampler_index = [&](int s) {
+    auto& mapped = sampler_map[static_cast<std::size_t>(s)];
+    if (mapped < 0) {
+      const Sampler& sampler = model.samplers[static_cast<std::size_t>(s)];
+      json entry = {{"wrapS", sampler.wrap_s}, {"wrapT", sampler.wrap_t}};
+      if (sampler.mag_filter >= 0) entry["magFilter"] = sampler.mag_filter;
+      if (sampler.min_filter >= 0) entry["minFilter"] = sampler.min_filter;
+      mapped = static_cast<int>(samplers.size());
+      samplers.push_back(std::move(entry));
+    }
+    return mapped;
+  };
   json textures = json::array();
   std::vector<int> texture_map(model.textures.size(), -1);
   for (std::size_t t = 0; t < model.textures.size(); ++t) {
@@ -250,7 +258,7 @@ std::string build(const Model& model, const ExportOptions& options,
     }
     json entry = {{"source", image_map[static_cast<std::size_t>(tex.image)]}};
     if (tex.sampler >= 0 && static_cast<std::size_t>(tex.sampler) < model.samplers.size()) {
-      entry["sampler"] = tex.sampler;
+      entry["sampler"] = sampler_index(tex.sampler);
     }
     texture_map[t] = static_cast<int>(textures.size());
     textures.push_back(std::move(entry));
