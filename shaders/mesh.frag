@@ -27,6 +27,10 @@ vec3 heat_ramp(float t) {
 }
 
 void main() {
+  vec4 albedo = u_base_color * v_color;
+  if (u_has_texture != 0) albedo *= texture(u_base_texture, v_uv);
+  // Alpha-masked holes stay holes in the depth pre-pass too.
+  if (u_alpha_cutoff >= 0.0 && albedo.a < u_alpha_cutoff) discard;
   if (u_shade == 3) {
     o_color = vec4(0.0);
     return;
@@ -34,9 +38,6 @@ void main() {
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;
   float diffuse = max(dot(n, u_light_dir), 0.0);
-  vec4 albedo = u_base_color * v_color;
-  if (u_has_texture != 0) albedo *= texture(u_base_texture, v_uv);
-  if (u_alpha_cutoff >= 0.0 && albedo.a < u_alpha_cutoff) discard;
   vec3 rgb;
   if (u_shade == 1) {
     rgb = v_bone_color * (0.55 + 0.45 * diffuse);

@@ -23,7 +23,7 @@ scene::Camera framing_camera(const glm::vec3& box_min, const glm::vec3& box_max,
   const glm::vec3 centre = 0.5f * (box_min + box_max);
   const float radius = std::max(0.5f * glm::length(box_max - box_min), 1e-4f);
   const float half_fov = std::atan(0.5f * static_cast<float>(std::min(size.x, size.y)) / fy);
-  const float distance = 1.15f * radius / std::sin(half_fov);
+  const float distance = 1.05f * radius / std::sin(half_fov);
   const float yaw = glm::radians(yaw_degrees);
   const float pitch = glm::radians(pitch_degrees);
   const glm::vec3 back(std::sin(yaw) * std::cos(pitch), std::sin(pitch),
