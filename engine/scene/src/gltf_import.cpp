@@ -568,6 +568,11 @@ class Converter {
       out_.warnings.push_back(std::to_string(m_.animations.size()) + " animation(s) dropped");
     }
     if (has_morph_targets_) out_.warnings.push_back("morph targets dropped");
+    for (const std::string& extension : m_.extensionsUsed) {
+      if (extension != "KHR_mesh_quantization") {
+        out_.warnings.push_back("the extension " + extension + " is not kept");
+      }
+    }
     return {};
   }
 
