@@ -6,13 +6,14 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <glm/gtc/quaternion.hpp>
@@ -492,18 +493,28 @@ std::string write_atomically(const std::string& path, const std::vector<std::uin
   const fs::path target(path);
   fs::path temp = target;
   temp += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) return "can't create " + temp.string();
-    out.write(reinterpret_cast<const char*>(bytes.data()),
-              static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ec;
-      fs::remove(temp, ec);
-      return "writing " + temp.string() + " failed (disk full?)";
-    }
+  // Written and flushed to disk before the rename, so the target is either the old file or the
+  // whole new one, also after a power cut.
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return "can't create " + temp.string() + " (" + std::strerror(errno) + ")";
+  std::size_t written = 0;
+  while (written < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    written += static_cast<std::size_t>(n);
+  }
+  bool ok = written == bytes.size();
+  int write_errno = errno;
+  if (ok && ::fsync(fd) != 0) {
+    ok = false;
+    write_errno = errno;
+  }
+  ::close(fd);
+  if (!ok) {
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+    return "writing " + temp.string() + " failed (" + std::strerror(write_errno) + ")";
   }
   std::error_code ec;
   fs::rename(temp, target, ec);
