@@ -55,12 +55,12 @@ bool parse_int(std::string_view s, long long& value) {
   return ec == std::errc() && end == s.data() + s.size();
 }
 
-// strtod, not from_chars: it reads "nan" and "inf" so that they can be reported as such.
+// from_chars reads "nan" and "inf" too, so that they can be reported as such; it does not take
+// the leading '+' that some writers emit.
 bool parse_double(std::string_view s, double& value) {
-  const std::string copy(s);
-  char* end = nullptr;
-  value = std::strtod(copy.c_str(), &end);
-  return end == copy.c_str() + copy.size() && !copy.empty();
+  if (!s.empty() && s[0] == '+') s.remove_prefix(1);
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  return ec == std::errc() && end == s.data() + s.size() && !s.empty();
 }
 
 std::string check_obj(std::string_view text, std::string& canonical) {
