@@ -41,19 +41,33 @@ struct LaterFirst {
   }
 };
 
-// Half the distance through the solid along the inward normal, or +inf where the ray leaves an
-// open surface: no sphere at this vertex should be wider than the shape is thick, and the middle of
-// that chord is where a sphere touching the surface here would sit.
+// The radius of the largest ball inside the shape that touches the surface at each vertex, or
+// +inf where the rays leave an open surface. A ball of radius r tangent at p meets a ray leaving p
+// at angle a from the inward normal after 2 r cos(a), and nothing of the shape may come sooner, so
+// r <= t / (2 cos(a)) for every ray; the minimum over the normal and a cone of rays around it
+// estimates r without being fooled, as the normal's chord alone is, at the pole of a long shape.
+// No sphere should be wider than this, and its centre, r along the inward normal, is where a
+// sphere touching the surface here would sit.
 std::vector<double> local_half_widths(const PreparedMesh& mesh, const Eigen::MatrixX3d& normals) {
+  constexpr int kConeRays = 6;
+  constexpr double kConeAngle = 0.6;  // radians from the inward normal
   const RayScene rays(mesh.positions, mesh.triangles);
-  std::vector<double> widths(static_cast<std::size_t>(mesh.positions.rows()));
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> widths(static_cast<std::size_t>(mesh.positions.rows()), inf);
   for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v) {
     const Eigen::Vector3d n = normals.row(v);
-    const double hit = n.squaredNorm() > 0.0
-                           ? rays.first_hit(mesh.positions.row(v).transpose(), -n, 1e-6,
-                                            std::numeric_limits<double>::infinity())
-                           : std::numeric_limits<double>::infinity();
-    widths[v] = 0.5 * hit;
+    if (!(n.squaredNorm() > 0.0)) continue;
+    const Eigen::Vector3d p = mesh.positions.row(v);
+    const Eigen::Vector3d u = n.unitOrthogonal();
+    const Eigen::Vector3d w = n.cross(u);
+    double best = 0.5 * rays.first_hit(p, -n, 1e-6, inf);
+    for (int k = 0; k < kConeRays; ++k) {
+      const double phi = 2.0 * 3.14159265358979323846 * k / kConeRays;
+      const Eigen::Vector3d d = (-std::cos(kConeAngle) * n + std::sin(kConeAngle) *
+                                 (std::cos(phi) * u + std::sin(phi) * w)).normalized();
+      best = std::min(best, rays.first_hit(p, d, 1e-6, inf) / (2.0 * std::cos(kConeAngle)));
+    }
+    widths[v] = best;
   }
   return widths;
 }
