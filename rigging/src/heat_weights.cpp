@@ -7,7 +7,10 @@
 #include <numeric>
 
 #include <Eigen/Geometry>
-#include <Eigen/CholmodSupport>
+#include <iostream>  // Eigen's METIS support reports through std::cerr
+
+#include <Eigen/MetisSupport>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include "ray_scene.h"
@@ -42,6 +45,28 @@ Eigen::SparseMatrix<double> cotangent_stiffness(const Eigen::MatrixX3d& v,
   return stiffness;
 }
 
+// Solves L Lᵀ x = b for a block of right-hand sides stored row by row (one row per vertex), so
+// that each entry of the factor is read once per block and applied to all columns at once.
+// `x` holds the permuted right-hand sides on entry and the permuted solutions on return.
+template <int Width>
+void solve_block(const Eigen::SparseMatrix<double>& factor,
+                 Eigen::Matrix<double, Eigen::Dynamic, Width, Eigen::RowMajor>& x) {
+  const auto n = factor.cols();
+  const int* outer = factor.outerIndexPtr();
+  const int* inner = factor.innerIndexPtr();
+  const double* value = factor.valuePtr();
+  for (Eigen::Index j = 0; j < n; ++j) {  // L y = b, column by column
+    const int first = outer[j];
+    x.row(j) /= value[first];              // the diagonal comes first in each column
+    for (int p = first + 1; p < outer[j + 1]; ++p) x.row(inner[p]) -= value[p] * x.row(j);
+  }
+  for (Eigen::Index j = n - 1; j >= 0; --j) {  // Lᵀ x = y
+    const int first = outer[j];
+    for (int p = first + 1; p < outer[j + 1]; ++p) x.row(j) -= value[p] * x.row(inner[p]);
+    x.row(j) /= value[first];
+  }
+}
+
 }  // namespace
 
 struct HeatSolver::Impl {
@@ -52,7 +77,7 @@ struct HeatSolver::Impl {
   std::vector<Eigen::Index> diagonal;  // position of each diagonal entry in system's values
   Eigen::VectorXd areas;
   RayScene rays;
-  Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::MetisOrdering<int>> solver;
 
   Impl(const PreparedMesh& m, const HeatOptions& o)
       : mesh(m), options(o), rays(m.positions, m.triangles) {
@@ -154,19 +179,26 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const Progress& 
   // the dense block stays small next to the mesh.
   out.weights.resize(n, b);
   constexpr int kBlock = 16;
-  Eigen::MatrixXd rhs(n, kBlock);
+  const Eigen::SparseMatrix<double>& factor = s.solver.matrixL().nestedExpression();
+  const auto& permutation = s.solver.permutationP();
+  Eigen::Matrix<double, Eigen::Dynamic, kBlock, Eigen::RowMajor> block(n, kBlock);
   for (int first = 0; first < b; first += kBlock) {
     const int width = std::min(kBlock, b - first);
-    rhs.setZero();
+    block.setZero();
     for (int i = 0; i < n; ++i) {
       for (int k = 0; k < tied[i]; ++k) {
         const int j = nearest[i][k] - first;
-        if (j >= 0 && j < width) rhs(i, j) = mh(i) / tied[i];
+        if (j >= 0 && j < width) block(permutation.indices()(i), j) = mh(i) / tied[i];
       }
     }
-    const Eigen::MatrixXd w = s.solver.solve(rhs.leftCols(width));
-    out.weights.middleCols(first, width) = w.cast<float>();
-    out.stats.min_weight = std::min(out.stats.min_weight, w.minCoeff());
+    solve_block(factor, block);
+    for (int i = 0; i < n; ++i) {
+      const auto row = block.row(permutation.indices()(i));
+      for (int j = 0; j < width; ++j) {
+        out.weights(i, first + j) = static_cast<float>(row(j));
+        out.stats.min_weight = std::min(out.stats.min_weight, row(j));
+      }
+    }
     if (progress && !progress(0.1 + 0.9 * (first + width) / b)) {
       out.cancelled = true;
       return out;
