@@ -26,9 +26,17 @@ vec3 heat_ramp(float t) {
   return clamp(vec3(1.5) - abs(vec3(4.0 * t) - vec3(3.0, 2.0, 1.0)), 0.0, 1.0);
 }
 
+// glTF colour textures are sRGB-encoded while factors and vertex colours are linear; lighting
+// works in linear light and the result is encoded for the (non-sRGB) framebuffer.
+vec3 srgb_to_linear(vec3 c) { return pow(c, vec3(2.2)); }
+vec3 linear_to_srgb(vec3 c) { return pow(c, vec3(1.0 / 2.2)); }
+
 void main() {
   vec4 albedo = u_base_color * v_color;
-  if (u_has_texture != 0) albedo *= texture(u_base_texture, v_uv);
+  if (u_has_texture != 0) {
+    vec4 texel = texture(u_base_texture, v_uv);
+    albedo *= vec4(srgb_to_linear(texel.rgb), texel.a);
+  }
   // Alpha-masked holes stay holes in the depth pre-pass too.
   if (u_alpha_cutoff >= 0.0 && albedo.a < u_alpha_cutoff) discard;
   if (u_shade == 3) {
@@ -44,7 +52,7 @@ void main() {
   } else if (u_shade == 2) {
     rgb = heat_ramp(v_heat) * (0.55 + 0.45 * diffuse);
   } else {
-    rgb = albedo.rgb * u_light_color * (u_ambient + (1.0 - u_ambient) * diffuse);
+    rgb = linear_to_srgb(albedo.rgb * u_light_color * (u_ambient + (1.0 - u_ambient) * diffuse));
   }
   o_color = vec4(clamp(rgb, 0.0, 1.0), albedo.a * u_opacity);
 }
