@@ -13,11 +13,17 @@ function(posable_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(module rigging scene render ar posing editor cli app)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+# Each test folder with the target it tests; folders whose target this build leaves out (the GL
+# renderer and the simulator without POSABLE_DESKTOP) are skipped.
+set(tested_targets rigging posable::rigging scene posable::scene render posable::render
+  ar posable::ar posing posable::posing editor posable::editor cli posable-rig
+  app posable::simulator)
+while(tested_targets)
+  list(POP_FRONT tested_targets module target)
+  if(TARGET ${target} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
-endforeach()
+endwhile()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
