@@ -22,12 +22,11 @@ struct CliRun {
   std::string output;  // stdout and stderr together
 };
 
-// Runs posable-rig with arguments (already quoted where needed), with a time limit so a hang
-// fails the test instead of stalling it.
-CliRun rig(const std::string& arguments) {
+// Runs a shell command line with a time limit, so a hang fails the test instead of stalling it.
+CliRun command(const std::string& line) {
   CliRun run;
-  const std::string command = "timeout 120 '" POSABLE_RIG "' " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
+  const std::string limited = "timeout 120 " + line + " 2>&1";
+  FILE* pipe = popen(limited.c_str(), "r");
   if (!pipe) return run;
   char chunk[4096];
   std::size_t n = 0;
@@ -36,6 +35,9 @@ CliRun rig(const std::string& arguments) {
   run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
 }
+
+// Runs posable-rig with arguments (already quoted where needed).
+CliRun rig(const std::string& arguments) { return command("'" POSABLE_RIG "' " + arguments); }
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
@@ -80,6 +82,16 @@ TEST(PosableRig, EverySampleRigsToAValidGlbWithAReport) {
   if (!missing.empty()) GTEST_SKIP() << missing;
   std::string report;
   EXPECT_EQ(scene::testing::run_validator(outputs, report), 0) << report;
+
+  // three.js loads each file as a web viewer would and poses it.
+  if (!std::filesystem::exists(POSABLE_SOURCE_DIR "/tests/tools/node_modules/three/package.json")) {
+    GTEST_SKIP() << "three is not installed (run .ci/setup or npm ci in tests/tools)";
+  }
+  for (const std::string& out : outputs) {
+    const CliRun three = command("node '" POSABLE_SOURCE_DIR "/tests/tools/pose_with_three.mjs' " +
+                                 quoted(out));
+    EXPECT_EQ(three.code, 0) << three.output;
+  }
 }
 
 TEST(PosableRig, BrokenFilesGetAnErrorNamingTheFile) {
