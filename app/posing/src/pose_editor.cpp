@@ -305,7 +305,7 @@ void PoseEditor::set_current(const scene::Pose& pose) {
   ++pose_version_;
 }
 
-bool PoseEditor::undo() {
+bool PoseEditor::step_history(bool (PoseHistory::*step)(scene::Pose&)) {
   if (state_ != State::Idle) {
     commit_gesture();
     state_ = State::Inert;
@@ -313,25 +313,15 @@ bool PoseEditor::undo() {
     status_.clear();
   }
   scene::Pose pose = pose_;
-  if (!history_.undo(pose)) return false;
+  if (!(history_.*step)(pose)) return false;
   set_current(pose);
   gesture_start_ = pose_;
   return true;
 }
 
-bool PoseEditor::redo() {
-  if (state_ != State::Idle) {
-    commit_gesture();
-    state_ = State::Inert;
-    paused_ = false;
-    status_.clear();
-  }
-  scene::Pose pose = pose_;
-  if (!history_.redo(pose)) return false;
-  set_current(pose);
-  gesture_start_ = pose_;
-  return true;
-}
+bool PoseEditor::undo() { return step_history(&PoseHistory::undo); }
+
+bool PoseEditor::redo() { return step_history(&PoseHistory::redo); }
 
 void PoseEditor::reset_pose() {
   // set_pose only refuses poses that do not fit the rig, and the rest pose always fits.

@@ -124,6 +124,8 @@ class PoseEditor {
   void apply(const GestureView& view);
   void anchor(const GestureView& view);  // (re)starts the drag from the current pose
   void commit_gesture();
+  // Ends any gesture in progress as its own step, then undoes or redoes one step.
+  bool step_history(bool (PoseHistory::*step)(scene::Pose&));
   void cancel_gesture();
   void set_current(const scene::Pose& pose);
   [[nodiscard]] float pivot_angle(const GestureView& view, const glm::vec2& finger,
