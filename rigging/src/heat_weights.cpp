@@ -49,8 +49,10 @@ Eigen::SparseMatrix<double> cotangent_stiffness(const Eigen::MatrixX3d& v,
 // that each entry of the factor is read once per block and applied to all columns at once.
 // `x` holds the permuted right-hand sides on entry and the permuted solutions on return.
 template <int Width>
-void solve_block(const Eigen::SparseMatrix<double>& factor,
-                 Eigen::Matrix<double, Eigen::Dynamic, Width, Eigen::RowMajor>& x) {
+using RowBlock = Eigen::Matrix<double, Eigen::Dynamic, Width, Eigen::RowMajor>;
+
+template <int Width>
+void solve_block(const Eigen::SparseMatrix<double>& factor, RowBlock<Width>& x) {
   const auto n = factor.cols();
   const int* outer = factor.outerIndexPtr();
   const int* inner = factor.innerIndexPtr();
@@ -120,27 +122,41 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const Progress& 
   std::vector<int> tied(static_cast<std::size_t>(n), 0);
   Eigen::VectorXd heat(n);
   std::vector<char> seen_vertex(static_cast<std::size_t>(n), 0);
+  const auto visible = [&](const Eigen::Vector3d& p, int j) {
+    const Eigen::Vector3d to = bones[j].center - p;
+    const double length = to.norm();
+    return length <= 1e-9 || !s.rays.occluded(p, to / length, 1e-5, length * (1.0 - 1e-6));
+  };
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d p = v.row(i);
-    for (int j = 0; j < b; ++j) gap[j] = (bones[j].center - p).norm() - bones[j].radius;
-    std::iota(order.begin(), order.end(), 0);
-    std::partial_sort(order.begin(), order.begin() + tests, order.end(),
-                      [&](int x, int y) { return gap[x] < gap[y] || (gap[x] == gap[y] && x < y); });
+    int closest = 0;
+    for (int j = 0; j < b; ++j) {
+      gap[j] = (bones[j].center - p).norm() - bones[j].radius;
+      if (gap[j] < gap[closest]) closest = j;
+    }
     int count = 0;
-    double found_gap = 0.0;
-    for (int k = 0; k < tests; ++k) {
-      const int j = order[k];
-      if (count > 0 && gap[j] > found_gap + 1e-9) break;
-      const Eigen::Vector3d to = bones[j].center - p;
-      const double length = to.norm();
-      const bool visible =
-          length <= 1e-9 || !s.rays.occluded(p, to / length, 1e-5, length * (1.0 - 1e-6));
-      if (!visible) continue;
-      if (count == 0) found_gap = gap[j];
-      if (count < 4) nearest[i][count++] = j;
+    // Most vertices see their closest bone, alone: one ray and no sorting.
+    const double limit = gap[closest] + 1e-9;
+    const bool alone =
+        std::count_if(gap.begin(), gap.end(), [&](double g) { return g <= limit; }) == 1;
+    if (alone && visible(p, closest)) {
+      nearest[i][count++] = closest;
+    } else {
+      std::iota(order.begin(), order.end(), 0);
+      std::partial_sort(order.begin(), order.begin() + tests, order.end(), [&](int x, int y) {
+        return gap[x] < gap[y] || (gap[x] == gap[y] && x < y);
+      });
+      double found_gap = 0.0;
+      for (int k = 0; k < tests; ++k) {
+        const int j = order[k];
+        if (count > 0 && gap[j] > found_gap + 1e-9) break;
+        if (!visible(p, j)) continue;
+        if (count == 0) found_gap = gap[j];
+        if (count < 4) nearest[i][count++] = j;
+      }
     }
     if (count == 0) {
-      nearest[i][0] = order[0];
+      nearest[i][0] = closest;
       count = 1;
       ++out.stats.unseen_vertices;
     } else {
@@ -176,14 +192,12 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const Progress& 
   }
 
   // Right-hand sides in blocks: the factor is traversed once per block rather than per bone, and
-  // the dense block stays small next to the mesh.
+  // the dense block stays small next to the mesh. The last block is only as wide as it must be.
   out.weights.resize(n, b);
-  constexpr int kBlock = 16;
   const Eigen::SparseMatrix<double>& factor = s.solver.matrixL().nestedExpression();
   const auto& permutation = s.solver.permutationP();
-  Eigen::Matrix<double, Eigen::Dynamic, kBlock, Eigen::RowMajor> block(n, kBlock);
-  for (int first = 0; first < b; first += kBlock) {
-    const int width = std::min(kBlock, b - first);
+  const auto solve_bones = [&](int first, auto& block) {
+    const auto width = std::min<int>(static_cast<int>(block.cols()), b - first);
     block.setZero();
     for (int i = 0; i < n; ++i) {
       for (int k = 0; k < tied[i]; ++k) {
@@ -199,7 +213,16 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const Progress& 
         out.stats.min_weight = std::min(out.stats.min_weight, row(j));
       }
     }
-    if (progress && !progress(0.1 + 0.9 * (first + width) / b)) {
+    return width;
+  };
+  RowBlock<16> wide(n, 16);
+  RowBlock<8> half(n, 8);
+  RowBlock<4> quarter(n, 4);
+  for (int first = 0; first < b;) {
+    const int left = b - first;
+    first += left > 8 ? solve_bones(first, wide)
+                      : left > 4 ? solve_bones(first, half) : solve_bones(first, quarter);
+    if (progress && !progress(0.1 + 0.9 * first / b)) {
       out.cancelled = true;
       return out;
     }
