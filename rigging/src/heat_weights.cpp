@@ -127,21 +127,45 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const Progress& 
     const double length = to.norm();
     return length <= 1e-9 || !s.rays.occluded(p, to / length, 1e-5, length * (1.0 - 1e-6));
   };
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d p = v.row(i);
+  const auto gaps_to = [&](const Eigen::Vector3d& p) {
     int closest = 0;
     for (int j = 0; j < b; ++j) {
       gap[j] = (bones[j].center - p).norm() - bones[j].radius;
       if (gap[j] < gap[closest]) closest = j;
     }
-    int count = 0;
-    // Most vertices see their closest bone, alone: one ray and no sorting.
+    return closest;
+  };
+  // Most vertices see their closest bone, alone: one ray and no sorting. Those rays go to Embree
+  // as one stream; the other vertices take the sorted search below.
+  std::vector<int> closest_of(static_cast<std::size_t>(n));
+  std::vector<int> segment_of(static_cast<std::size_t>(n), -1);
+  std::vector<char> alone(static_cast<std::size_t>(n), 0);
+  std::vector<RayScene::Segment> segments;
+  segments.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d p = v.row(i);
+    const int closest = gaps_to(p);
+    closest_of[i] = closest;
     const double limit = gap[closest] + 1e-9;
-    const bool alone =
-        std::count_if(gap.begin(), gap.end(), [&](double g) { return g <= limit; }) == 1;
-    if (alone && visible(p, closest)) {
+    alone[i] = std::count_if(gap.begin(), gap.end(), [&](double g) { return g <= limit; }) == 1;
+    const Eigen::Vector3d to = bones[closest].center - p;
+    const double length = to.norm();
+    if (alone[i] && length > 1e-9) {
+      segment_of[i] = static_cast<int>(segments.size());
+      segments.push_back({p, to / length, 1e-5, length * (1.0 - 1e-6)});
+    }
+  }
+  std::vector<char> blocked;
+  s.rays.occluded(segments, blocked);
+
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d p = v.row(i);
+    const int closest = closest_of[i];
+    int count = 0;
+    if (alone[i] && (segment_of[i] < 0 || !blocked[segment_of[i]])) {
       nearest[i][count++] = closest;
     } else {
+      gaps_to(p);
       std::iota(order.begin(), order.end(), 0);
       std::partial_sort(order.begin(), order.begin() + tests, order.end(), [&](int x, int y) {
         return gap[x] < gap[y] || (gap[x] == gap[y] && x < y);

@@ -86,4 +86,22 @@ bool RayScene::occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& di
   return std::isinf(ray.tfar) && ray.tfar < 0.0f;
 }
 
+void RayScene::occluded(const std::vector<Segment>& segments, std::vector<char>& blocked) const {
+  std::vector<RTCRay> rays(segments.size());
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    const Segment& s = segments[k];
+    rays[k] = make_ray(s.origin, s.direction, s.t_near, s.t_far);
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  if (!rays.empty()) {
+    rtcOccluded1M(impl_->scene, &context, rays.data(), static_cast<unsigned>(rays.size()),
+                  sizeof(RTCRay));
+  }
+  blocked.resize(segments.size());
+  for (std::size_t k = 0; k < rays.size(); ++k) {
+    blocked[k] = std::isinf(rays[k].tfar) && rays[k].tfar < 0.0f;
+  }
+}
+
 }  // namespace posable::rigging

@@ -1,6 +1,8 @@
 #pragma once
 // Ray queries against a triangle mesh through Embree: first-hit distance and occlusion.
 
+#include <vector>
+
 #include <Eigen/Core>
 
 namespace posable::rigging {
@@ -20,6 +22,17 @@ class RayScene {
   /// Whether any surface lies strictly between origin + t_near * dir and origin + t_far * dir.
   [[nodiscard]] bool occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                               double t_near, double t_far) const;
+
+  struct Segment {
+    Eigen::Vector3d origin;
+    Eigen::Vector3d direction;  // unit length
+    double t_near;
+    double t_far;
+  };
+
+  /// occluded() for many segments in one call, which lets Embree trace them as a stream;
+  /// blocked[k] is set for segment k.
+  void occluded(const std::vector<Segment>& segments, std::vector<char>& blocked) const;
 
  private:
   struct Impl;

@@ -8,7 +8,7 @@ namespace posable::rigging {
 // Heat reaches every vertex a little; weights below this do not count as influences.
 constexpr float kSignificant = 1e-3f;
 
-Skin4 top_four_skin(const Eigen::MatrixXf& weights, const std::vector<int>& welded_of,
+Skin4 top_four_skin(const WeightMatrix& weights, const std::vector<int>& welded_of,
                     WeightStats& stats) {
   assert(weights.cols() <= 65536);
   const auto n = static_cast<int>(weights.rows());

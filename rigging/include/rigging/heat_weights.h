@@ -26,8 +26,11 @@ struct HeatOptions {
   double min_distance = 1e-3;
 };
 
+/// One row per vertex, one column per bone; rows are what skinning reads, so they are contiguous.
+using WeightMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 struct HeatWeights {
-  Eigen::MatrixXf weights;  // welded vertices x bones; non-negative, rows sum to 1
+  WeightMatrix weights;  // welded vertices x bones; non-negative, rows sum to 1
   WeightStats stats;
   std::string error;
   bool cancelled = false;

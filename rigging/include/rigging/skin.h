@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <rigging/heat_weights.h>
 #include <rigging/report.h>
 
 namespace posable::rigging {
@@ -19,7 +20,7 @@ struct Skin4 {
 /// Keeps the 4 largest weights of every welded vertex, renormalized, and hands them to every
 /// input vertex through `welded_of`. Records what the truncation cost in `stats`. Weight columns
 /// are joint indices (at most 65536 joints).
-Skin4 top_four_skin(const Eigen::MatrixXf& weights, const std::vector<int>& welded_of,
+Skin4 top_four_skin(const WeightMatrix& weights, const std::vector<int>& welded_of,
                     WeightStats& stats);
 
 }  // namespace posable::rigging
