@@ -58,13 +58,7 @@ TEST_P(SampleRig, SkinOnTheModelsOwnVerticesIsValid) {
   }
   // Joints sit where the model is: inside its bounding box, grown by the joint's radius and 1% of
   // the diagonal (spheres fitted to the open end of a leg may sit just past it).
-  glm::vec3 lo(1e30f), hi(-1e30f);
-  for (const scene::Mesh& mesh : model.meshes) {
-    for (const glm::vec3& p : mesh.positions) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
-  }
+  const auto [lo, hi] = model.bounds();
   const float slack = 0.01f * glm::length(hi - lo);
   for (const scene::Joint& j : model.skeleton.joints) {
     EXPECT_TRUE(glm::all(glm::greaterThanEqual(j.rest_position, lo - j.radius - slack)));

@@ -105,7 +105,7 @@ scene::Pose bent_pose(const scene::Model& model, int joint) {
 }
 
 float model_size(const scene::Model& model) {
-  const auto [lo, hi] = editor::model_bounds(model);
+  const auto [lo, hi] = model.bounds();
   return glm::length(hi - lo);
 }
 

@@ -17,14 +17,7 @@ namespace {
 // A chain of `count` joints along the box's longest axis; every vertex gets its 4 nearest
 // joints with inverse-distance weights (smooth, overlapping influences like a real skin).
 void add_synthetic_skin(scene::Model& model, int count) {
-  glm::vec3 lo(1e30f);
-  glm::vec3 hi(-1e30f);
-  for (const scene::Mesh& m : model.meshes) {
-    for (const glm::vec3& p : m.positions) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
-  }
+  const auto [lo, hi] = model.bounds();
   const glm::vec3 extent = hi - lo;
   int axis = 0;
   if (extent.y > extent[axis]) axis = 1;

@@ -21,14 +21,7 @@ using testing::ScratchDir;
 // Gives a model `joint_count` joints spread along the longest axis of its bounds, in `roots`
 // chains, and weights from inverse squared distance to the 3 nearest joints (4th slot unused).
 void add_synthetic_skin(Model& model, int joint_count, int roots = 1) {
-  glm::vec3 lo(1e30f);
-  glm::vec3 hi(-1e30f);
-  for (const Mesh& m : model.meshes) {
-    for (const glm::vec3& p : m.positions) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
-  }
+  const auto [lo, hi] = model.bounds();
   const glm::vec3 size = hi - lo;
   const int axis = size.x >= size.y && size.x >= size.z ? 0 : (size.y >= size.z ? 1 : 2);
   model.skeleton.joints.clear();

@@ -7,23 +7,8 @@
 
 namespace posable::editor {
 
-std::pair<glm::vec3, glm::vec3> model_bounds(const scene::Model& model) {
-  glm::vec3 lo(std::numeric_limits<float>::max());
-  glm::vec3 hi(-std::numeric_limits<float>::max());
-  bool any = false;
-  for (const scene::Mesh& mesh : model.meshes) {
-    for (const glm::vec3& p : mesh.positions) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-      any = true;
-    }
-  }
-  if (!any) return {glm::vec3(0.0f), glm::vec3(0.0f)};
-  return {lo, hi};
-}
-
 glm::vec3 base_centre(const scene::Model& model) {
-  const auto [lo, hi] = model_bounds(model);
+  const auto [lo, hi] = model.bounds();
   return {0.5f * (lo.x + hi.x), lo.y, 0.5f * (lo.z + hi.z)};
 }
 
@@ -35,7 +20,7 @@ glm::mat4 placement_matrix(const Placement& placement, const glm::vec3& base) {
 }
 
 float fit_scale(const scene::Model& model, float size_metres) {
-  const auto [lo, hi] = model_bounds(model);
+  const auto [lo, hi] = model.bounds();
   const glm::vec3 size = hi - lo;
   const float largest = std::max({size.x, size.y, size.z});
   return largest > 0.0f ? size_metres / largest : 1.0f;

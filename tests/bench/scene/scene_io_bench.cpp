@@ -37,14 +37,7 @@ double median_ms(F&& f, int runs = 7) {
 
 // A chain of joints along x through the model's bounds; each vertex bound to its nearest joint.
 void add_chain_skin(scene::Model& model, int joints) {
-  glm::vec3 lo(1e30f);
-  glm::vec3 hi(-1e30f);
-  for (const scene::Mesh& m : model.meshes) {
-    for (const glm::vec3& p : m.positions) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
-  }
+  const auto [lo, hi] = model.bounds();
   for (int j = 0; j < joints; ++j) {
     scene::Joint joint;
     joint.parent = j - 1;

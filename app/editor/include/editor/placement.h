@@ -19,9 +19,6 @@ struct Placement {
 /// the box's lowest Y. The point that Placement::position puts on the ground.
 glm::vec3 base_centre(const scene::Model& model);
 
-/// Model-space bounding box (min, max) of every mesh's positions; both zero for an empty model.
-std::pair<glm::vec3, glm::vec3> model_bounds(const scene::Model& model);
-
 /// The model-to-world transform of a placement: translate(position) * rotateY(yaw) *
 /// scale(scale) * translate(-base). A similarity, as posing needs.
 glm::mat4 placement_matrix(const Placement& placement, const glm::vec3& base);

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -102,6 +103,8 @@ struct Model {
 
   [[nodiscard]] std::size_t vertex_count() const;
   [[nodiscard]] std::size_t triangle_count() const;
+  /// Bounding box (min, max) of every mesh's positions; both zero for a model without vertices.
+  [[nodiscard]] std::pair<glm::vec3, glm::vec3> bounds() const;
 };
 
 }  // namespace posable::scene
