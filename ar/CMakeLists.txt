@@ -1,11 +1,13 @@
-# posable::ar: camera frames as plain data, the PoseSource interface, session format, conventions.
-# GLM and nlohmann_json only; OpenCV lives in the replay and marker targets, device SDKs in the
-# bridges, which only the iOS and Android builds compile.
+# posable::ar: camera frames as plain data, the PoseSource interface, session format, conventions,
+# the hit test onto planes. The camera model, GLM and nlohmann_json only; OpenCV lives in the
+# replay and marker targets, device SDKs in the bridges, which only the iOS and Android builds
+# compile.
 file(GLOB ar_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(posable_ar ${ar_sources})
 add_library(posable::ar ALIAS posable_ar)
 target_include_directories(posable_ar PUBLIC include PRIVATE src)
-target_link_libraries(posable_ar PUBLIC glm::glm PRIVATE posable_warnings nlohmann_json::nlohmann_json)
+target_link_libraries(posable_ar PUBLIC posable::camera glm::glm
+  PRIVATE posable_warnings nlohmann_json::nlohmann_json)
 
 if(IOS)
   add_subdirectory(arkit)

@@ -1,3 +1,4 @@
+add_subdirectory(camera)
 add_subdirectory(scene)
 if(POSABLE_DESKTOP)
   add_subdirectory(render)

@@ -15,7 +15,8 @@ endfunction()
 
 # Each test folder with the target it tests; folders whose target this build leaves out (the GL
 # renderer and the simulator without POSABLE_DESKTOP) are skipped.
-set(tested_targets rigging posable::rigging scene posable::scene render posable::render
+set(tested_targets rigging posable::rigging camera posable::camera scene posable::scene
+  render posable::render
   ar posable::ar posing posable::posing editor posable::editor cli posable-rig
   app posable::simulator)
 while(tested_targets)

@@ -30,32 +30,6 @@ glm::dmat4 pose_from_opencv_extrinsics(const glm::dvec3& rvec, const glm::dvec3&
   return opencv_to_gl_camera(glm::inverse(world_to_camera));
 }
 
-glm::vec2 project(const Intrinsics& k, const glm::vec3& p) {
-  const float w = -p.z;
-  return {k.fx * p.x / w + k.cx, -k.fy * p.y / w + k.cy};
-}
-
-glm::vec3 unproject(const Intrinsics& k, const glm::vec2& pixel) {
-  return {(pixel.x - k.cx) / k.fx, -(pixel.y - k.cy) / k.fy, -1.0f};
-}
-
-glm::mat4 projection_matrix(const Intrinsics& k, float near_plane, float far_plane) {
-  // Pixel centres sit at integers, so the image spans [-0.5, size - 0.5]; NDC works on edges.
-  const auto w = static_cast<float>(k.width);
-  const auto h = static_cast<float>(k.height);
-  const float n = near_plane;
-  const float f = far_plane;
-  glm::mat4 p(0.0f);
-  p[0][0] = 2.0f * k.fx / w;
-  p[1][1] = 2.0f * k.fy / h;
-  p[2][0] = 1.0f - 2.0f * (k.cx + 0.5f) / w;
-  p[2][1] = 2.0f * (k.cy + 0.5f) / h - 1.0f;
-  p[2][2] = -(f + n) / (f - n);
-  p[2][3] = -1.0f;
-  p[3][2] = -2.0f * f * n / (f - n);
-  return p;
-}
-
 glm::dmat4 pose_from(const glm::dvec3& translation, const glm::dquat& rotation) {
   glm::dmat4 m = glm::mat4_cast(glm::normalize(rotation));
   m[3] = glm::dvec4(translation, 1.0);

@@ -18,5 +18,5 @@ add_library(posable_render ${render_sources} ${render_generated})
 add_library(posable::render ALIAS posable_render)
 target_include_directories(posable_render PUBLIC include
   PRIVATE src ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(posable_render PUBLIC posable::scene
+target_link_libraries(posable_render PUBLIC posable::scene posable::camera
   PRIVATE posable_warnings OpenGL::EGL ${POSABLE_STB_LIBRARY})

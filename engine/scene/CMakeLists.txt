@@ -1,4 +1,4 @@
-# posable::scene: model, skeleton, skin, pose and camera math as plain data; import and export.
+# posable::scene: model, skeleton, skin and pose as plain data; CPU skinning; import and export.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
 

@@ -1,6 +1,6 @@
-# ar_tests: conventions, session format, display and hit test (GLM only); with the desktop build
+# ar_tests: conventions, session format and hit test (GLM only); with the desktop build
 # also replay, marker tracking, recording and the session generator (OpenCV).
-set(ar_test_sources conventions_test.cpp display_test.cpp session_test.cpp)
+set(ar_test_sources conventions_test.cpp hit_test_test.cpp session_test.cpp)
 set(ar_test_libs posable::ar)
 if(TARGET posable::ar_replay AND TARGET posable::ar_marker)
   find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d aruco)

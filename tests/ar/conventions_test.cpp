@@ -1,6 +1,7 @@
 #include <ar/conventions.h>
 #include <ar/pose_track.h>
 #include <ar/session.h>
+#include <camera/intrinsics.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -42,8 +43,8 @@ TEST(Conventions, OpenCvAndGlCameraAxesRoundTrip) {
 
 TEST(Conventions, OpenCvExtrinsicsGiveTheSamePixels) {
   // An OpenCV world-to-camera (rvec, tvec) projects points as K [R|t] X; the GL pose built from
-  // it, with project(), must land on the same pixels.
-  const Intrinsics k{600.0f, 610.0f, 322.0f, 236.0f, 640, 480};
+  // it, with camera::project(), must land on the same pixels.
+  const camera::Intrinsics k{600.0f, 610.0f, 322.0f, 236.0f, 640, 480};
   const glm::dvec3 rvec(0.2, -0.3, 0.1);
   const glm::dvec3 tvec(0.05, -0.02, 0.8);
   const glm::dmat4 camera_to_world = pose_from_opencv_extrinsics(rvec, tvec);
@@ -54,35 +55,12 @@ TEST(Conventions, OpenCvExtrinsicsGiveTheSamePixels) {
     const glm::dvec3 c = r * x + tvec;  // OpenCV camera space
     const glm::dvec2 expected(k.fx * c.x / c.z + k.cx, k.fy * c.y / c.z + k.cy);
     const glm::vec3 gl_point(glm::inverse(camera_to_world) * glm::dvec4(x, 1.0));
-    const glm::vec2 got = project(k, gl_point);
+    const glm::vec2 got = camera::project(k, gl_point);
     EXPECT_NEAR(got.x, expected.x, 1e-3);
     EXPECT_NEAR(got.y, expected.y, 1e-3);
-    const glm::vec3 back = unproject(k, got) * -gl_point.z;
+    const glm::vec3 back = camera::unproject(k, got) * -gl_point.z;
     EXPECT_NEAR(glm::length(back - gl_point), 0.0f, 1e-5f);
   }
-}
-
-TEST(Conventions, GlProjectionMatchesThePinhole) {
-  const Intrinsics k{500.0f, 520.0f, 300.5f, 250.25f, 640, 480};
-  const glm::mat4 p = projection_matrix(k, 0.05f, 50.0f);
-  for (const glm::vec3 c :
-       {glm::vec3(0, 0, -1), glm::vec3(0.2f, -0.1f, -0.9f), glm::vec3(-0.5f, 0.3f, -2.5f)}) {
-    const glm::vec4 clip = p * glm::vec4(c, 1.0f);
-    const glm::vec3 ndc = glm::vec3(clip) / clip.w;
-    // NDC -1..1 spans pixel edges -0.5..size-0.5, with +y up in NDC and down in the image.
-    const float u = (ndc.x + 1.0f) * 0.5f * 640.0f - 0.5f;
-    const float v = (1.0f - ndc.y) * 0.5f * 480.0f - 0.5f;
-    const glm::vec2 expected = project(k, c);
-    EXPECT_NEAR(u, expected.x, 1e-3f);
-    EXPECT_NEAR(v, expected.y, 1e-3f);
-    EXPECT_GT(ndc.z, -1.0f);
-    EXPECT_LT(ndc.z, 1.0f);
-  }
-  // Depth: the near plane maps to -1, the far plane to +1.
-  const glm::vec4 n = p * glm::vec4(0, 0, -0.05f, 1);
-  const glm::vec4 f = p * glm::vec4(0, 0, -50.0f, 1);
-  EXPECT_NEAR(n.z / n.w, -1.0f, 1e-4f);
-  EXPECT_NEAR(f.z / f.w, 1.0f, 1e-4f);
 }
 
 TEST(Conventions, TumTrajectoryConvertsAtTheFileBoundary) {

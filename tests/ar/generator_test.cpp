@@ -42,7 +42,7 @@ TEST(Generator, SessionReproducesItsOwnVideo) {
       for (std::size_t c = 0; c < 4; ++c) {
         const glm::dvec4 world = to_world * glm::dvec4(glm::dvec3(corners[c]), 1.0);
         const glm::vec2 expected =
-            project(g.calibration.intrinsics, glm::vec3(world_to_camera * world));
+            camera::project(g.calibration.intrinsics, glm::vec3(world_to_camera * world));
         const double e = std::hypot(found[m][c].x - expected.x, found[m][c].y - expected.y);
         worst = std::max(worst, e);
         sum += e;

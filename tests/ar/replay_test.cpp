@@ -314,7 +314,7 @@ TEST(Replay, BundledSessionOverlaysTheBoardOnItsVideo) {
           board.value().corners[static_cast<std::size_t>(it - board.value().ids.begin())];
       for (std::size_t c = 0; c < 4; ++c) {
         const glm::dvec4 world = to_world * glm::dvec4(glm::dvec3(corners[c]), 1.0);
-        const glm::vec2 p = project(frame.intrinsics, glm::vec3(world_to_camera * world));
+        const glm::vec2 p = camera::project(frame.intrinsics, glm::vec3(world_to_camera * world));
         errors.push_back(std::hypot(found[m][c].x - p.x, found[m][c].y - p.y));
       }
     }

@@ -142,7 +142,7 @@ Result<GeneratedSession> generate_session(const fs::path& folder, const fs::path
     }
   }
 
-  Intrinsics k;
+  camera::Intrinsics k;
   k.width = o.width;
   k.height = o.height;
   k.fx = k.fy = o.focal;

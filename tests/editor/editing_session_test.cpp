@@ -37,7 +37,7 @@ posing::GestureView front_view(const editor::EditingSession& session) {
       glm::lookAt(glm::vec3(0.05f, 0.15f, 0.6f), glm::vec3(0.0f, 0.08f, 0.0f), glm::vec3(0, 1, 0));
   view.camera.camera_to_world = glm::inverse(world_to_camera);
   view.camera.intrinsics = {600.0f, 600.0f, 320.0f, 240.0f, 640, 480};
-  view.camera.view.size = {640, 480};
+  view.camera.display.view_size = {640, 480};
   view.model_to_world = session.model_to_world();
   return view;
 }
@@ -46,7 +46,7 @@ glm::vec2 handle_pixel(const editor::EditingSession& session, const posing::Gest
                        int joint) {
   const glm::vec3 world =
       posing::joint_world_position(session.poser().globals(), view.model_to_world, joint);
-  return glm::vec2(scene::project_to_view(view.camera, world));
+  return glm::vec2(camera::project_to_view(view.camera, world));
 }
 
 posing::TouchEvent touch(posing::TouchPhase phase, glm::vec2 at, std::int64_t id = 1) {

@@ -19,10 +19,10 @@ std::vector<glm::mat4> rest_globals(const scene::Skeleton& s) {
 TEST(HandlePick, SmallHandleGetsANineMillimetreTarget) {
   scene::Skeleton s;
   s.joints.push_back({"a", -1, {0.0f, 0.0f, 0.0f}, 0.005f});
-  const scene::Camera camera = camera_at({0.0f, 0.0f, 1.0f});
+  const camera::Camera camera = camera_at({0.0f, 0.0f, 1.0f});
   const auto globals = rest_globals(s);
   const glm::vec2 centre(319.5f, 239.5f);
-  EXPECT_NEAR(projected_radius(camera, 0.005f, 1.0f), 2.5f, 1e-5f);
+  EXPECT_NEAR(camera::projected_size(camera, 0.005f, 1.0f), 2.5f, 1e-5f);
 
   const Pick inside =
       pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(26.5f, 0));
@@ -34,7 +34,7 @@ TEST(HandlePick, SmallHandleGetsANineMillimetreTarget) {
       pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(0, 27.5f)).hit());
 
   // A denser screen makes the same 9 mm more pixels.
-  scene::Camera dense = camera;
+  camera::Camera dense = camera;
   dense.pixels_per_mm = 12.0f;
   EXPECT_TRUE(pick_handle(s, globals, glm::mat4(1.0f), dense, centre + glm::vec2(0, 53.5f)).hit());
   EXPECT_FALSE(pick_handle(s, globals, glm::mat4(1.0f), dense, centre + glm::vec2(0, 54.5f)).hit());
@@ -43,7 +43,7 @@ TEST(HandlePick, SmallHandleGetsANineMillimetreTarget) {
 TEST(HandlePick, LargeHandleIsHitWhereverItIsDrawn) {
   scene::Skeleton s;
   s.joints.push_back({"a", -1, {0.0f, 0.0f, 0.0f}, 0.1f});  // 50 px radius at 1 m
-  const scene::Camera camera = camera_at({0.0f, 0.0f, 1.0f});
+  const camera::Camera camera = camera_at({0.0f, 0.0f, 1.0f});
   const auto globals = rest_globals(s);
   const glm::vec2 centre(319.5f, 239.5f);
   EXPECT_TRUE(pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(49.5f, 0)).hit());
@@ -60,7 +60,7 @@ TEST(HandlePick, OverlapsResolveByScreenDistanceThenDepth) {
   s.joints.push_back({"front", -1, {0.0f, 0.0f, 0.0f}, 0.005f});
   s.joints.push_back({"behind", -1, {0.0f, 0.0f, -0.5f}, 0.005f});  // same pixel, further
   s.joints.push_back({"beside", -1, {0.03f, 0.0f, 0.0f}, 0.005f});  // 15 px to the right
-  const scene::Camera camera = camera_at({0.0f, 0.0f, 1.0f});
+  const camera::Camera camera = camera_at({0.0f, 0.0f, 1.0f});
   const auto globals = rest_globals(s);
   const glm::vec2 centre(319.5f, 239.5f);
 
@@ -79,11 +79,11 @@ TEST(HandlePick, OverlapsResolveByScreenDistanceThenDepth) {
 TEST(HandlePick, IgnoresHandlesBehindTheCameraAndMismatchedInput) {
   scene::Skeleton s;
   s.joints.push_back({"behind", -1, {0.0f, 0.0f, 2.0f}, 0.005f});
-  const scene::Camera camera = camera_at({0.0f, 0.0f, 1.0f});
+  const camera::Camera camera = camera_at({0.0f, 0.0f, 1.0f});
   EXPECT_FALSE(pick_handle(s, rest_globals(s), glm::mat4(1.0f), camera, {319.5f, 239.5f}).hit());
   EXPECT_FALSE(pick_handle(s, {}, glm::mat4(1.0f), camera, {319.5f, 239.5f}).hit());
-  scene::Camera no_view = camera;
-  no_view.view.size = {0, 0};
+  camera::Camera no_view = camera;
+  no_view.display.view_size = {0, 0};
   s.joints[0].rest_position.z = 0.0f;
   EXPECT_FALSE(pick_handle(s, rest_globals(s), glm::mat4(1.0f), no_view, {319.5f, 239.5f}).hit());
 }
@@ -94,15 +94,12 @@ TEST(HandlePick, RotatedAndCroppedViews) {
   scene::Skeleton s;
   s.joints.push_back({"a", -1, {0.05f, 0.02f, 0.0f}, 0.005f});
   for (const Fit fit : {Fit::Crop, Fit::Portrait}) {
-    const scene::Camera camera = camera_at({0.0f, 0.0f, 1.0f}, fit);
+    const camera::Camera camera = camera_at({0.0f, 0.0f, 1.0f}, fit);
     const auto globals = rest_globals(s);
-    const glm::vec2 at(scene::project_to_view(camera, s.joints[0].rest_position));
+    const glm::vec2 at(camera::project_to_view(camera, s.joints[0].rest_position));
     EXPECT_TRUE(pick_handle(s, globals, glm::mat4(1.0f), camera, at + glm::vec2(0, 26.5f)).hit());
     EXPECT_FALSE(pick_handle(s, globals, glm::mat4(1.0f), camera, at + glm::vec2(27.5f, 0)).hit());
   }
-  // Crop fills 800x400 from 640x480: scale 1.25. Portrait fills 390x844 from 480x640: 1.31875.
-  EXPECT_NEAR(projected_radius(camera_at({}, Fit::Crop), 0.1f, 1.0f), 62.5f, 1e-3f);
-  EXPECT_NEAR(projected_radius(camera_at({}, Fit::Portrait), 0.1f, 1.0f), 65.9375f, 1e-3f);
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ TEST(JointDrag, SweptAngleIsCounterClockwiseOnScreen) {
 }
 
 TEST(JointDrag, ViewAxesFollowTheCamera) {
-  scene::Camera camera = camera_at({1.0f, 2.0f, 3.0f});
+  camera::Camera camera = camera_at({1.0f, 2.0f, 3.0f});
   EXPECT_EQ(towards_camera(camera), glm::vec3(0.0f, 0.0f, 1.0f));
   EXPECT_EQ(view_direction(camera), glm::vec3(0.0f, 0.0f, -1.0f));
   camera.camera_to_world =
@@ -93,10 +93,10 @@ TEST(JointDrag, RotateTurnsAboutTheParentAndKeepsTheBoneLength) {
 
 TEST(JointDrag, DragTargetKeepsTheDepthUnderThePixel) {
   for (const auto fit : {testing::Fit::Identity, testing::Fit::Crop, testing::Fit::Portrait}) {
-    const scene::Camera camera = camera_at({0.3f, -0.2f, 1.0f}, fit);
+    const camera::Camera camera = camera_at({0.3f, -0.2f, 1.0f}, fit);
     const glm::vec2 pixel(123.25f, 301.5f);
     const glm::vec3 p = drag_target(camera, pixel, 0.8f);
-    const glm::vec3 back = scene::project_to_view(camera, p);
+    const glm::vec3 back = camera::project_to_view(camera, p);
     EXPECT_NEAR(back.x, pixel.x, 1e-3f);
     EXPECT_NEAR(back.y, pixel.y, 1e-3f);
     EXPECT_NEAR(back.z, 0.8f, 1e-6f);

@@ -76,7 +76,7 @@ TEST_P(Gestures, TranslateKeepsTheHandleUnderTheFingerAtItsLockedDepth) {
   PoseEditor editor = rest_editor();
   const GestureView v = view();
   const glm::vec2 start = screen_of(editor, v, 1);
-  const float depth = scene::project_to_view(v.camera, world_of(editor, v.model_to_world, 1)).z;
+  const float depth = camera::project_to_view(v.camera, world_of(editor, v.model_to_world, 1)).z;
   const glm::vec3 tip_offset =
       world_of(editor, v.model_to_world, 2) - world_of(editor, v.model_to_world, 1);
   const glm::vec3 root = world_of(editor, v.model_to_world, 0);
@@ -89,7 +89,7 @@ TEST_P(Gestures, TranslateKeepsTheHandleUnderTheFingerAtItsLockedDepth) {
     EXPECT_TRUE(editor.dragging());
     const glm::vec2 at = screen_of(editor, v, 1);
     EXPECT_LE(glm::distance(at, finger), 0.5f) << "move " << i;
-    const float d = scene::project_to_view(v.camera, world_of(editor, v.model_to_world, 1)).z;
+    const float d = camera::project_to_view(v.camera, world_of(editor, v.model_to_world, 1)).z;
     EXPECT_NEAR(d, depth, 1e-5f);
     // The subtree follows rigidly; the parent stays.
     const glm::vec3 offset =

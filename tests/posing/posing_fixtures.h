@@ -9,9 +9,9 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <camera/camera.h>
 #include <posing/joint_drag.h>
 #include <posing/pose_editor.h>
-#include <scene/camera.h>
 #include <scene/model.h>
 #include <scene/pose.h>
 
@@ -30,26 +30,26 @@ inline scene::Skeleton chain_rig() {
 enum class Fit { Identity, Crop, Portrait };
 
 // A 640x480 sensor with square pixels, 1 m in front of the origin, looking down -Z.
-inline scene::Camera camera_at(const glm::vec3& eye, Fit fit = Fit::Identity) {
-  scene::Camera c;
+inline camera::Camera camera_at(const glm::vec3& eye, Fit fit = Fit::Identity) {
+  camera::Camera c;
   c.camera_to_world = glm::translate(glm::mat4(1.0f), eye);
   c.intrinsics = {500.0f, 500.0f, 319.5f, 239.5f, 640, 480};
   switch (fit) {
     case Fit::Identity:
-      c.view = {{640, 480}, 0};
+      c.display = {{640, 480}, 0};
       break;
     case Fit::Crop:  // wider than the image: scaled by 1.25 with the top and bottom cut off
-      c.view = {{800, 400}, 0};
+      c.display = {{800, 400}, 0};
       break;
     case Fit::Portrait:  // a phone in portrait shows the landscape sensor turned by 90 degrees
-      c.view = {{390, 844}, 90};
+      c.display = {{390, 844}, 90};
       break;
   }
   c.pixels_per_mm = 6.0f;
   return c;
 }
 
-inline GestureView view_of(const scene::Camera& camera,
+inline GestureView view_of(const camera::Camera& camera,
                            const glm::mat4& model_to_world = glm::mat4(1.0f),
                            bool tracking = true) {
   return {camera, model_to_world, tracking};
@@ -61,7 +61,7 @@ inline glm::vec3 world_of(const PoseEditor& editor, const glm::mat4& model_to_wo
 
 inline glm::vec2 screen_of(const PoseEditor& editor, const GestureView& view, int joint) {
   return glm::vec2(
-      scene::project_to_view(view.camera, world_of(editor, view.model_to_world, joint)));
+      camera::project_to_view(view.camera, world_of(editor, view.model_to_world, joint)));
 }
 
 inline TouchEvent touch_event(std::int64_t id, TouchPhase phase, glm::vec2 p, double t = 0.0) {

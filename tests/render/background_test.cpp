@@ -36,7 +36,7 @@ TEST_P(Background, EveryViewPixelShowsTheImagePixelThatTheProjectionPutsThere) {
   }
   FrameParams params;
   params.camera.intrinsics = {200.0f, 200.0f, 127.5f, 63.5f, w, h};
-  params.camera.view = {GetParam().view, GetParam().rotation};
+  params.camera.display = {GetParam().view, GetParam().rotation};
   params.background = ImageView{rgba.data(), w, h, 4};
   params.draw_model = false;
   std::vector<std::uint8_t> out;
@@ -44,7 +44,7 @@ TEST_P(Background, EveryViewPixelShowsTheImagePixelThatTheProjectionPutsThere) {
   EXPECT_EQ(gpu.renderer->take_gl_error(), "");
 
   const glm::mat3 view_to_image =
-      glm::inverse(scene::image_to_view(params.camera.intrinsics, params.camera.view));
+      glm::inverse(camera::image_to_view(params.camera.intrinsics, params.camera.display));
   const glm::ivec2 size = GetParam().view;
   double worst = 0.0;
   for (int y = 2; y < size.y - 2; y += 3) {
@@ -73,7 +73,7 @@ TEST(Background, ANewFrameOfTheSameSizeReplacesTheOld) {
   ASSERT_TRUE(gpu.renderer) << gpu.error;
   FrameParams params;
   params.camera.intrinsics = {50.0f, 50.0f, 15.5f, 11.5f, 32, 24};
-  params.camera.view = {{32, 24}, 0};
+  params.camera.display = {{32, 24}, 0};
   params.draw_model = false;
   for (std::uint8_t value : {std::uint8_t{40}, std::uint8_t{200}, std::uint8_t{90}}) {
     const std::vector<std::uint8_t> rgb(32 * 24 * 3, value);
@@ -90,7 +90,7 @@ TEST(Background, RowsWithPaddingAreRead) {
   ASSERT_TRUE(gpu.renderer) << gpu.error;
   FrameParams params;
   params.camera.intrinsics = {50.0f, 50.0f, 4.5f, 3.5f, 10, 8};
-  params.camera.view = {{10, 8}, 0};
+  params.camera.display = {{10, 8}, 0};
   params.draw_model = false;
   const int stride = 10 * 3 + 6;  // 6 bytes of padding per row, filled with a wrong colour
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(stride) * 8, 255);

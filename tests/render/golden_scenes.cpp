@@ -5,8 +5,8 @@
 namespace posable::render::testing {
 namespace {
 
-scene::Intrinsics camera_intrinsics() {
-  scene::Intrinsics k;
+camera::Intrinsics camera_intrinsics() {
+  camera::Intrinsics k;
   k.width = 320;
   k.height = 240;
   k.fx = 300.0f;

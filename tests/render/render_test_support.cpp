@@ -95,16 +95,17 @@ Gpu make_gpu(ContextApi api) {
   return gpu;
 }
 
-scene::Camera look_at_camera(const glm::vec3& eye, const glm::vec3& target,
-                             const scene::Intrinsics& intrinsics, const scene::ViewFit& view) {
-  scene::Camera camera;
+camera::Camera look_at_camera(const glm::vec3& eye, const glm::vec3& target,
+                              const camera::Intrinsics& intrinsics,
+                              const camera::DisplayTransform& display) {
+  camera::Camera camera;
   const glm::vec3 z = glm::normalize(eye - target);
   const glm::vec3 x = glm::normalize(glm::cross(glm::vec3(0.0f, 1.0f, 0.0f), z));
   const glm::vec3 y = glm::cross(z, x);
   camera.camera_to_world =
       glm::mat4(glm::vec4(x, 0.0f), glm::vec4(y, 0.0f), glm::vec4(z, 0.0f), glm::vec4(eye, 1.0f));
   camera.intrinsics = intrinsics;
-  camera.view = view;
+  camera.display = display;
   camera.near_plane = 0.05f;
   camera.far_plane = 50.0f;
   return camera;

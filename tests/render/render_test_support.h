@@ -33,8 +33,9 @@ struct Gpu {
 Gpu make_gpu(ContextApi api);
 
 /// A camera at `eye` looking at `target` with +Y up, with the given intrinsics and view.
-scene::Camera look_at_camera(const glm::vec3& eye, const glm::vec3& target,
-                             const scene::Intrinsics& intrinsics, const scene::ViewFit& view);
+camera::Camera look_at_camera(const glm::vec3& eye, const glm::vec3& target,
+                              const camera::Intrinsics& intrinsics,
+                              const camera::DisplayTransform& display);
 
 /// A horizontal gradient with a few coloured bars, RGB8, as a camera image.
 std::vector<std::uint8_t> make_background(int width, int height);

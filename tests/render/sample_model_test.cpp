@@ -99,7 +99,7 @@ TEST(SampleModel, PosedFoxSkinsTheSameOnGpuAndCpu) {
     FrameParams params;
     params.camera = testing::look_at_camera(
         centre + glm::vec3(0.0f, 0.3f, 1.6f) * glm::length(hi - lo), centre,
-        scene::Intrinsics{300.0f, 300.0f, 79.5f, 59.5f, 160, 120}, {{160, 120}, 0});
+        camera::Intrinsics{300.0f, 300.0f, 79.5f, 59.5f, 160, 120}, {{160, 120}, 0});
     params.camera.near_plane = 0.05f * glm::length(hi - lo);
     params.camera.far_plane = 20.0f * glm::length(hi - lo);
     params.plane = GroundPlane{glm::vec3(0.0f, lo.y, 0.0f)};

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <utility>
 
+#include <ar/hit_test.h>
 #include <editor/pose_transfer.h>
 #include <scene/export.h>
 #include <scene/import.h>
@@ -261,7 +262,7 @@ glm::mat4 EditingSession::model_to_world() const {
   return placement_matrix(placement_, base_point_);
 }
 
-bool EditingSession::place_at(const ar::CameraFrame& frame, const ar::DisplayTransform& display,
+bool EditingSession::place_at(const ar::CameraFrame& frame, const camera::DisplayTransform& display,
                               const glm::vec2& view_pixel) {
   const std::optional<ar::HitResult> hit = ar::hit_test(frame, display, view_pixel);
   if (!hit) return false;

@@ -6,20 +6,13 @@
 
 namespace posable::posing {
 
-float projected_radius(const scene::Camera& camera, float world_radius, float depth) {
-  const glm::mat3 fit = scene::image_to_view(camera.intrinsics, camera.view);
-  // The fit is a rotation by a multiple of 90 degrees times a uniform scale.
-  const float scale = glm::length(glm::vec2(fit[0]));
-  const float focal = 0.5f * (camera.intrinsics.fx + camera.intrinsics.fy);
-  return scale * focal * world_radius / depth;
-}
-
 Pick pick_handle(const scene::Skeleton& skeleton, const std::vector<glm::mat4>& globals,
-                 const glm::mat4& model_to_world, const scene::Camera& camera,
+                 const glm::mat4& model_to_world, const camera::Camera& camera,
                  const glm::vec2& view_pixel, const PickOptions& options) {
   Pick best;
-  if (globals.size() != skeleton.joints.size() || camera.view.size.x <= 0 ||
-      camera.view.size.y <= 0 || camera.intrinsics.width <= 0 || camera.intrinsics.height <= 0) {
+  if (globals.size() != skeleton.joints.size() || camera.display.view_size.x <= 0 ||
+      camera.display.view_size.y <= 0 || camera.intrinsics.width <= 0 ||
+      camera.intrinsics.height <= 0) {
     return best;
   }
   const float world_scale = std::cbrt(std::abs(glm::determinant(glm::mat3(model_to_world))));
@@ -35,13 +28,13 @@ Pick pick_handle(const scene::Skeleton& skeleton, const std::vector<glm::mat4>& 
   float nearest = INFINITY;
   const auto candidate = [&](std::size_t j, Candidate& out) {
     const glm::vec3 world = joint_world_position(globals, model_to_world, static_cast<int>(j));
-    const glm::vec3 projected = scene::project_to_view(camera, world);
+    const glm::vec3 projected = camera::project_to_view(camera, world);
     if (!(projected.z > camera.near_plane) || !std::isfinite(projected.x) ||
         !std::isfinite(projected.y)) {
       return false;
     }
     const float drawn =
-        projected_radius(camera, skeleton.joints[j].radius * world_scale, projected.z);
+        camera::projected_size(camera, skeleton.joints[j].radius * world_scale, projected.z);
     const float distance = glm::length(glm::vec2(projected) - view_pixel);
     if (!(distance <= std::max(drawn, min_radius))) return false;
     out = {static_cast<int>(j), distance, projected.z};

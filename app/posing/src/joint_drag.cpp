@@ -18,11 +18,11 @@ int rotation_pivot(const scene::Skeleton& skeleton, int joint) {
   return parent < 0 ? joint : parent;
 }
 
-glm::vec3 towards_camera(const scene::Camera& camera) {
+glm::vec3 towards_camera(const camera::Camera& camera) {
   return glm::normalize(glm::vec3(camera.camera_to_world[2]));
 }
 
-glm::vec3 view_direction(const scene::Camera& camera) { return -towards_camera(camera); }
+glm::vec3 view_direction(const camera::Camera& camera) { return -towards_camera(camera); }
 
 float swept_angle(const glm::vec2& pivot, const glm::vec2& from, const glm::vec2& to) {
   // View pixels have +y down; flip y so that counter-clockwise on screen is positive.
@@ -66,8 +66,8 @@ void rotate_joint(const scene::Skeleton& skeleton, const std::vector<glm::mat4>&
   scene::set_global_transform(skeleton, pose, globals, joint, in_model * globals[j]);
 }
 
-glm::vec3 drag_target(const scene::Camera& camera, const glm::vec2& view_pixel, float depth) {
-  return scene::unproject_from_view(camera, view_pixel, depth);
+glm::vec3 drag_target(const camera::Camera& camera, const glm::vec2& view_pixel, float depth) {
+  return camera::unproject_from_view(camera, view_pixel, depth);
 }
 
 }  // namespace posable::posing

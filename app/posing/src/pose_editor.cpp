@@ -225,7 +225,7 @@ float PoseEditor::pivot_angle(const GestureView& view, const glm::vec2& finger, 
   } else {
     const glm::vec3 pivot = joint_world_position(base_globals_, view.model_to_world,
                                                  rotation_pivot(skeleton_, selected_));
-    const glm::vec3 projected = scene::project_to_view(view.camera, pivot);
+    const glm::vec3 projected = camera::project_to_view(view.camera, pivot);
     if (!(projected.z > view.camera.near_plane)) return 0.0f;
     d = finger - glm::vec2(projected);
   }
@@ -253,7 +253,7 @@ void PoseEditor::anchor(const GestureView& view) {
   }
   if (state_ == State::Translate) {
     const glm::vec3 handle = joint_world_position(base_globals_, view.model_to_world, selected_);
-    const glm::vec3 projected = scene::project_to_view(view.camera, handle);
+    const glm::vec3 projected = camera::project_to_view(view.camera, handle);
     if (!(projected.z > view.camera.near_plane)) {
       state_ = State::Inert;  // behind the camera: nothing sensible to drag
       return;

@@ -6,22 +6,17 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include <ar/display.h>
 #include <ar/marker_source.h>
 #include <ar/pose_source.h>
 #include <ar/replay_source.h>
+#include <camera/camera.h>
 #include <posing/joint_drag.h>
-#include <scene/camera.h>
 
 namespace posable::simulator {
 namespace {
 
 constexpr float free_camera_speed = 0.3f;   // metres per second at full key
 constexpr float free_camera_turn = 1.0f;    // radians per second at full key
-
-scene::Intrinsics to_scene(const ar::Intrinsics& i) {
-  return {i.fx, i.fy, i.cx, i.cy, i.width, i.height};
-}
 
 std::string tracking_text(const ar::Tracking& tracking) {
   std::string s = ar::to_string(tracking.state);
@@ -144,11 +139,11 @@ void App::synthetic_frame(glm::ivec2 view_size) {
   have_frame_ = true;
 }
 
-scene::Camera App::camera(const FrameInput& input) const {
-  scene::Camera camera;
+camera::Camera App::camera(const FrameInput& input) const {
+  camera::Camera camera;
   camera.camera_to_world = free_camera_ ? free_pose_ : frame_.camera_to_world;
-  camera.intrinsics = to_scene(frame_.intrinsics);
-  camera.view.size = input.view_size;
+  camera.intrinsics = frame_.intrinsics;
+  camera.display.view_size = input.view_size;
   camera.pixels_per_mm = input.pixels_per_mm;
   return camera;
 }
@@ -182,7 +177,7 @@ void App::upload_if_changed() {
   }
 }
 
-void App::apply_touches(const posing::GestureView& view, const ar::DisplayTransform& display) {
+void App::apply_touches(const posing::GestureView& view, const camera::DisplayTransform& display) {
   for (const posing::TouchEvent& event : touches_) {
     if (place_tool_) {
       if (event.phase == posing::TouchPhase::Began || event.phase == posing::TouchPhase::Moved) {
@@ -211,7 +206,7 @@ void App::fill_report(const posing::GestureView& view) {
   for (std::size_t j = 0; j < globals.size(); ++j) {
     const glm::vec3 world =
         posing::joint_world_position(globals, view.model_to_world, static_cast<int>(j));
-    const glm::vec3 p = scene::project_to_view(view.camera, world);
+    const glm::vec3 p = camera::project_to_view(view.camera, world);
     report_.handle_pixels.emplace_back(p.x, p.y);
     if (static_cast<int>(j) == report_.selected) {
       report_.selected_pixel = {p.x, p.y};
@@ -268,9 +263,7 @@ void App::frame(const FrameInput& input) {
   view.camera = camera(input);
   view.model_to_world = session_.model_to_world();
   view.tracking_normal = free_camera_ || frame_.tracking.state == ar::TrackingState::Normal;
-  const ar::DisplayTransform display =
-      ar::display_transform(frame_.intrinsics, input.view_size, 0);
-  apply_touches(view, display);
+  apply_touches(view, view.camera.display);
   session_.frame(view);
   view.model_to_world = session_.model_to_world();
   upload_if_changed();
@@ -355,8 +348,7 @@ std::string App::command(const std::string& verb, const std::string& text, doubl
     ar::CameraFrame hit_frame = frame_;
     hit_frame.camera_to_world = free_camera_ ? free_pose_ : frame_.camera_to_world;
     const glm::ivec2 size = config_.size;
-    if (!session_.place_at(hit_frame, ar::display_transform(frame_.intrinsics, size, 0),
-                           position)) {
+    if (!session_.place_at(hit_frame, camera::DisplayTransform{size, 0}, position)) {
       return "place: no plane under that point";
     }
   } else if (verb == "export") {

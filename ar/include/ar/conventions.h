@@ -1,10 +1,8 @@
 #pragma once
-// The one place where camera conventions meet: OpenCV/TUM camera axes (+X right, +Y down, looking
-// down +Z) against the project's GL camera axes (+X right, +Y up, looking down -Z), the pinhole
-// projection of the intrinsics, its GL projection matrix, and TUM trajectory poses. Thread-safe:
-// pure functions.
-
-#include <ar/frame.h>
+// The one place where pose conventions meet at the file and SDK boundary: OpenCV/TUM camera axes
+// (+X right, +Y down, looking down +Z) against the project's GL camera axes (+X right, +Y up,
+// looking down -Z), and TUM trajectory poses. The pinhole projection and its GL projection matrix
+// are the camera model's (camera/camera.h). Thread-safe: pure functions.
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -19,16 +17,6 @@ glm::dmat4 gl_to_opencv_camera(const glm::dmat4& camera_to_world_gl);
 /// Camera-to-world (GL axes) from OpenCV's world-to-camera rvec/tvec as solvePnP returns them
 /// (rotation as a Rodrigues vector).
 glm::dmat4 pose_from_opencv_extrinsics(const glm::dvec3& rvec, const glm::dvec3& tvec);
-
-/// Image pixel of a camera-space point (GL axes, in front of the camera: z < 0).
-glm::vec2 project(const Intrinsics& intrinsics, const glm::vec3& camera_point);
-
-/// Camera-space direction (GL axes, z = -1) through an image pixel.
-glm::vec3 unproject(const Intrinsics& intrinsics, const glm::vec2& pixel);
-
-/// GL projection (clip from camera space) that maps camera points to NDC such that the full
-/// image spans [-1, 1] (left edge -1, top edge +1) and project() agrees with the viewport mapping.
-glm::mat4 projection_matrix(const Intrinsics& intrinsics, float near_plane, float far_plane);
 
 /// Rigid pose from a translation and a unit quaternion, and back.
 glm::dmat4 pose_from(const glm::dvec3& translation, const glm::dquat& rotation);

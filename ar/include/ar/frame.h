@@ -4,9 +4,11 @@
 // tracking state with its reason, light estimate and detected planes.
 //
 // Conventions: world right-handed, metres, +Y up. Camera +X right, +Y up, looking down -Z
-// (OpenGL). Intrinsics in pixels of the camera image, origin at the top left, +y down, pixel
-// centres at integer coordinates (OpenCV). Images are pinhole: any lens distortion has been
-// removed before a frame leaves a source.
+// (OpenGL). Intrinsics (camera::Intrinsics) in pixels of the camera image, origin at the top left,
+// +y down, pixel centres at integer coordinates (OpenCV). Images are pinhole: any lens distortion
+// has been removed before a frame leaves a source.
+
+#include <camera/intrinsics.h>
 
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -14,15 +16,6 @@
 #include <vector>
 
 namespace posable::ar {
-
-struct Intrinsics {
-  float fx = 0.0f;
-  float fy = 0.0f;
-  float cx = 0.0f;
-  float cy = 0.0f;
-  int width = 0;  // image size in pixels
-  int height = 0;
-};
 
 /// OpenCV's distortion model (k1, k2, p1, p2, k3); all zero for a pinhole image.
 struct Distortion {
@@ -91,7 +84,7 @@ struct CameraFrame {
   std::int64_t index = -1;  // position in the source's stream, from 0
   double timestamp = 0.0;   // seconds on the source's clock
   CpuImage image;
-  Intrinsics intrinsics;  // of `image`
+  camera::Intrinsics intrinsics;  // of `image`
   glm::mat4 camera_to_world{1.0f};
   Tracking tracking;
   LightEstimate light;

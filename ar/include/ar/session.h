@@ -20,7 +20,7 @@ enum class CameraAxes { Gl, OpenCv };
 /// session.json, parsed and checked. Paths are relative to the session folder.
 struct SessionDescription {
   int version = 1;
-  Intrinsics intrinsics;  // of the stored images (width, height = image size)
+  camera::Intrinsics intrinsics;  // of the stored images (width, height = image size)
   Distortion distortion;  // of the stored images; replay removes it
   double fps = 30.0;
   double start_time = 0.0;  // timestamp of frame 0 when no frame-time file is given

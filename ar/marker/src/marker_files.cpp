@@ -208,7 +208,7 @@ Status write_calibration(const Calibration& c, const fs::path& file) {
   try {
     cv::FileStorage out(temp.string(), cv::FileStorage::WRITE);
     if (!out.isOpened()) return Status::failure(file.string() + ": cannot be written");
-    const Intrinsics& k = c.intrinsics;
+    const camera::Intrinsics& k = c.intrinsics;
     out << "image_width" << k.width << "image_height" << k.height;
     out << "camera_matrix" << cv::Mat(cv::Matx33d(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1));
     out << "distortion_coefficients"

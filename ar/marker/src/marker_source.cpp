@@ -118,7 +118,7 @@ struct MarkerSource::Impl {
 
   Status init() {
     const Calibration& c = options.calibration;
-    const Intrinsics& k = c.intrinsics;
+    const camera::Intrinsics& k = c.intrinsics;
     if (k.fx <= 0.0f || k.fy <= 0.0f || k.width <= 0 || k.height <= 0) {
       return Status::failure("marker source: the calibration has no valid intrinsics");
     }
@@ -352,7 +352,7 @@ Result<std::unique_ptr<MarkerSource>> MarkerSource::open_video(const fs::path& v
     impl->fps = fps > 0.0 && fps < 1000.0 ? fps : 30.0;
     const int w = static_cast<int>(impl->capture.get(cv::CAP_PROP_FRAME_WIDTH));
     const int h = static_cast<int>(impl->capture.get(cv::CAP_PROP_FRAME_HEIGHT));
-    const Intrinsics& k = options.calibration.intrinsics;
+    const camera::Intrinsics& k = options.calibration.intrinsics;
     if (w > 0 && h > 0 && (w != k.width || h != k.height)) {
       return R::failure(video.string() + ": frames are " + std::to_string(w) + "x" +
                         std::to_string(h) + " but the calibration is for " +
@@ -377,7 +377,7 @@ Result<std::unique_ptr<MarkerSource>> MarkerSource::open_camera(int index,
     if (!impl->capture.open(index) || !impl->capture.isOpened()) {
       return R::failure(name + ": cannot be opened (not connected, or in use)");
     }
-    const Intrinsics& k = options.calibration.intrinsics;
+    const camera::Intrinsics& k = options.calibration.intrinsics;
     impl->capture.set(cv::CAP_PROP_FRAME_WIDTH, k.width);
     impl->capture.set(cv::CAP_PROP_FRAME_HEIGHT, k.height);
     return std::unique_ptr<MarkerSource>(new MarkerSource(std::move(impl)));
@@ -411,7 +411,7 @@ Update MarkerSource::update(CameraFrame& frame) {
       m.smoother.reset();
       if (!m.capture.read(m.bgr) || m.bgr.empty()) return {FrameStatus::Ended, {}};
     }
-    const Intrinsics& k = m.options.calibration.intrinsics;
+    const camera::Intrinsics& k = m.options.calibration.intrinsics;
     if (m.bgr.cols != k.width || m.bgr.rows != k.height || m.bgr.type() != CV_8UC3) {
       ++m.index;
       return {FrameStatus::Failed, m.name + ": frame is " + std::to_string(m.bgr.cols) + "x" +

@@ -78,7 +78,7 @@ struct ReplaySource::Impl {
                std::to_string(count()) + " cannot be decoded";
       }
     }
-    const Intrinsics& k = description.intrinsics;
+    const camera::Intrinsics& k = description.intrinsics;
     if (decoded.cols != k.width || decoded.rows != k.height) {
       return frame_name(index) + ": frame is " + std::to_string(decoded.cols) + "x" +
              std::to_string(decoded.rows) + " but session.json says " + std::to_string(k.width) +
@@ -245,7 +245,7 @@ Result<std::unique_ptr<ReplaySource>> ReplaySource::open(const fs::path& folder,
     impl->track = PoseTrack(std::move(poses.value()), gap);
 
     if (!d.distortion.is_zero()) {
-      const Intrinsics& k = d.intrinsics;
+      const camera::Intrinsics& k = d.intrinsics;
       const cv::Matx33d camera(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
       const cv::Matx<double, 1, 5> dist(d.distortion.k1, d.distortion.k2, d.distortion.p1,
                                         d.distortion.p2, d.distortion.k3);

@@ -8,9 +8,9 @@
 
 namespace posable::render {
 
-scene::Camera framing_camera(const glm::vec3& box_min, const glm::vec3& box_max, glm::ivec2 size,
-                             float yaw_degrees, float pitch_degrees) {
-  scene::Camera camera;
+camera::Camera framing_camera(const glm::vec3& box_min, const glm::vec3& box_max, glm::ivec2 size,
+                              float yaw_degrees, float pitch_degrees) {
+  camera::Camera camera;
   camera.intrinsics.width = size.x;
   camera.intrinsics.height = size.y;
   // A 40-degree vertical field of view, square pixels, centred principal point.
@@ -19,7 +19,7 @@ scene::Camera framing_camera(const glm::vec3& box_min, const glm::vec3& box_max,
   camera.intrinsics.fy = fy;
   camera.intrinsics.cx = 0.5f * static_cast<float>(size.x) - 0.5f;
   camera.intrinsics.cy = 0.5f * static_cast<float>(size.y) - 0.5f;
-  camera.view.size = size;
+  camera.display.view_size = size;
   const glm::vec3 centre = 0.5f * (box_min + box_max);
   const float radius = std::max(0.5f * glm::length(box_max - box_min), 1e-4f);
   const float half_fov = std::atan(0.5f * static_cast<float>(std::min(size.x, size.y)) / fy);

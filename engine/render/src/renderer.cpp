@@ -450,12 +450,12 @@ struct Renderer::Impl {
     upload_background(image);
     // The view corners (edges of the corner pixels) mapped back into the image give the texture
     // coordinates; the mapping is affine, so interpolating them across the quad is exact.
-    scene::Intrinsics k = params.camera.intrinsics;
+    camera::Intrinsics k = params.camera.intrinsics;
     k.width = image.width;
     k.height = image.height;
-    const glm::mat3 view_to_image = glm::inverse(scene::image_to_view(k, params.camera.view));
-    const auto vw = static_cast<float>(params.camera.view.size.x);
-    const auto vh = static_cast<float>(params.camera.view.size.y);
+    const glm::mat3 view_to_image = camera::view_to_image(k, params.camera.display);
+    const auto vw = static_cast<float>(params.camera.display.view_size.x);
+    const auto vh = static_cast<float>(params.camera.display.view_size.y);
     const glm::vec2 corners[4] = {
         {-0.5f, vh - 0.5f}, {vw - 0.5f, vh - 0.5f}, {-0.5f, -0.5f}, {vw - 0.5f, -0.5f}};
     glm::vec2 uv[4];
@@ -482,18 +482,19 @@ struct Renderer::Impl {
   // Handle sphere centres (world) and radii (world), with the on-screen minimum.
   void handle_geometry(const FrameParams& params, std::vector<glm::vec4>& out) const {
     out.clear();
-    const scene::Camera& cam = params.camera;
-    const glm::mat3 fit = scene::image_to_view(cam.intrinsics, cam.view);
-    const float view_scale = std::sqrt(std::abs(fit[0][0] * fit[1][1] - fit[1][0] * fit[0][1]));
-    const float focal = 0.5f * (cam.intrinsics.fx + cam.intrinsics.fy) * view_scale;
+    const camera::Camera& cam = params.camera;
+    // View pixels per metre at unit depth: the one on-screen size that picking uses too.
+    const float pixels_per_metre = camera::projected_size(cam, 1.0f, 1.0f);
     const float min_px = params.handle_min_radius_mm * cam.pixels_per_mm;
-    const glm::mat4 view = scene::view_matrix(cam);
+    const glm::mat4 view = camera::view_matrix(cam);
     const float scale = model_scale(params.model_to_world);
     for (std::size_t j = 0; j < skeleton.joints.size() && j < joint_positions.size(); ++j) {
       const glm::vec3 c = glm::vec3(params.model_to_world * glm::vec4(joint_positions[j], 1.0f));
       const float depth = -(view * glm::vec4(c, 1.0f)).z;
       float r = skeleton.joints[j].radius * scale * params.handle_shrink;
-      if (depth > 0.0f && focal > 0.0f) r = std::max(r, min_px * depth / focal);
+      if (depth > 0.0f && pixels_per_metre > 0.0f) {
+        r = std::max(r, min_px * depth / pixels_per_metre);
+      }
       out.emplace_back(c, r);
     }
   }
@@ -722,7 +723,7 @@ struct Renderer::Impl {
 
   void draw(const FrameParams& params) {
     stats = DrawStats{};
-    const glm::ivec2 size = params.camera.view.size;
+    const glm::ivec2 size = params.camera.display.view_size;
     if (size.x <= 0 || size.y <= 0 || params.camera.intrinsics.width <= 0 ||
         params.camera.intrinsics.height <= 0) {
       return;
@@ -736,7 +737,7 @@ struct Renderer::Impl {
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     if (params.background) draw_background(params);
     const glm::mat4 view_proj =
-        scene::projection_matrix(params.camera) * scene::view_matrix(params.camera);
+        camera::projection_matrix(params.camera) * camera::view_matrix(params.camera);
     if (params.plane) draw_shadow(params, view_proj);
     if (params.draw_model) draw_model(params, view_proj);
     if (params.draw_handles) draw_handles(params, view_proj);
@@ -987,7 +988,7 @@ std::string Renderer::draw_to_image(const FrameParams& params, std::vector<std::
   Gl& gl = impl_->gl;
   GLint previous = 0;
   gl.GetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
-  std::string e = bind_offscreen(params.camera.view.size);
+  std::string e = bind_offscreen(params.camera.display.view_size);
   if (e.empty()) {
     impl_->draw(params);
     e = read_offscreen(rgba);

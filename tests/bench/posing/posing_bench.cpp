@@ -12,9 +12,9 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <camera/camera.h>
 #include <posing/joint_drag.h>
 #include <posing/pose_editor.h>
-#include <scene/camera.h>
 #include <scene/pose.h>
 
 namespace {
@@ -41,11 +41,11 @@ scene::Skeleton hundred_joint_rig() {
   return s;
 }
 
-scene::Camera phone_camera() {
-  scene::Camera c;
+camera::Camera phone_camera() {
+  camera::Camera c;
   c.camera_to_world = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.1f, 0.5f));
   c.intrinsics = {1400.0f, 1400.0f, 959.5f, 539.5f, 1920, 1080};
-  c.view = {{1170, 2532}, 90};
+  c.display = {{1170, 2532}, 90};
   c.pixels_per_mm = 18.0f;
   return c;
 }
@@ -100,7 +100,7 @@ int main() {
       return 1;
     }
     editor.set_mode(mode);
-    const glm::vec2 at(scene::project_to_view(
+    const glm::vec2 at(camera::project_to_view(
         view.camera, posing::joint_world_position(editor.globals(), glm::mat4(1.0f), joint)));
     editor.touch({1, posing::TouchPhase::Began, at, 0.0}, view);
     if (editor.selected() != joint) {
@@ -127,7 +127,7 @@ int main() {
   {
     posing::PoseEditor editor;
     (void)editor.set_rig(rig, scene::rest_pose(rig));
-    const glm::vec2 at(scene::project_to_view(
+    const glm::vec2 at(camera::project_to_view(
         view.camera, posing::joint_world_position(editor.globals(), glm::mat4(1.0f), joint)));
     editor.touch({1, posing::TouchPhase::Began, at, 0.0}, view);
     editor.touch({2, posing::TouchPhase::Began, at + glm::vec2(200.0f, 0.0f), 0.0}, view);

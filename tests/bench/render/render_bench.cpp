@@ -75,14 +75,14 @@ scene::Model make_model(int rings, int segments, int joints, bool skinned) {
 
 render::FrameParams frame(glm::ivec2 size) {
   render::FrameParams params;
-  scene::Camera& c = params.camera;
+  camera::Camera& c = params.camera;
   c.intrinsics = {0.9f * static_cast<float>(size.y),
                   0.9f * static_cast<float>(size.y),
                   0.5f * static_cast<float>(size.x) - 0.5f,
                   0.5f * static_cast<float>(size.y) - 0.5f,
                   size.x,
                   size.y};
-  c.view.size = size;
+  c.display.view_size = size;
   c.camera_to_world[3] = glm::vec4(0.0f, 1.0f, 3.2f, 1.0f);
   return params;
 }

@@ -26,8 +26,8 @@
 
 #include <glm/glm.hpp>
 
-#include <ar/display.h>
 #include <ar/frame.h>
+#include <camera/display.h>
 #include <editor/model_rig.h>
 #include <editor/placement.h>
 #include <editor/session_file.h>
@@ -96,7 +96,7 @@ class EditingSession {
   [[nodiscard]] glm::mat4 model_to_world() const;
   /// Stands the model on the plane hit under `view_pixel`, keeping its turn and scale. False
   /// (nothing changed) when no plane is there.
-  bool place_at(const ar::CameraFrame& frame, const ar::DisplayTransform& display,
+  bool place_at(const ar::CameraFrame& frame, const camera::DisplayTransform& display,
                 const glm::vec2& view_pixel);
 
   /// Posing. A rigged model only; without a rig these do nothing.

@@ -2,13 +2,17 @@
 // Choosing the handle under a finger. Handles are the joints of a skeleton, drawn as spheres of
 // Joint::radius around their posed positions; the touch target of each is at least a disc of a
 // fixed diameter in millimetres on screen, however small the sphere is drawn, so small or distant
-// handles stay easy to hit. Thread-safe: pure functions.
+// handles stay easy to hit. The drawn radius on screen is camera::projected_size, the same the
+// renderer uses. The renderer's own on-screen minimum (FrameParams::handle_min_radius_mm, a few
+// millimetres so a handle stays visible) is smaller than this touch target on purpose: a finger
+// covers more than the eye needs to see, and drawing 9 mm discs would hide the model.
+// Thread-safe: pure functions.
 
 #include <vector>
 
 #include <glm/glm.hpp>
 
-#include <scene/camera.h>
+#include <camera/camera.h>
 #include <scene/model.h>
 
 namespace posable::posing {
@@ -31,11 +35,6 @@ struct Pick {
   [[nodiscard]] bool hit() const { return joint >= 0; }
 };
 
-/// On-screen radius in view pixels of a sphere of world radius `world_radius` at camera depth
-/// `depth` (metres), using the mean focal length scaled by the view's aspect fill.
-/// Precondition: depth > 0 and the camera has valid intrinsics and view size.
-float projected_radius(const scene::Camera& camera, float world_radius, float depth);
-
 /// The handle under `view_pixel`. `globals` are the model-space joint transforms of the current
 /// pose (scene::global_transforms); `model_to_world` places the model in the world and must be a
 /// similarity (rotation, uniform scale, translation). A handle is a candidate when it lies in
@@ -44,7 +43,7 @@ float projected_radius(const scene::Camera& camera, float world_radius, float de
 /// Returns a Pick with joint -1 when there is none, or when the inputs do not match
 /// (globals.size() != skeleton.joints.size()).
 Pick pick_handle(const scene::Skeleton& skeleton, const std::vector<glm::mat4>& globals,
-                 const glm::mat4& model_to_world, const scene::Camera& camera,
+                 const glm::mat4& model_to_world, const camera::Camera& camera,
                  const glm::vec2& view_pixel, const PickOptions& options = {});
 
 }  // namespace posable::posing

@@ -17,7 +17,7 @@
 
 #include <glm/glm.hpp>
 
-#include <scene/camera.h>
+#include <camera/camera.h>
 #include <scene/model.h>
 #include <scene/pose.h>
 
@@ -32,10 +32,10 @@ int rotation_pivot(const scene::Skeleton& skeleton, int joint);
 
 /// Unit world vector along the camera's view axis pointing back towards the camera (the camera's
 /// +Z). A positive rotation about it is counter-clockwise as seen by the camera and on screen.
-glm::vec3 towards_camera(const scene::Camera& camera);
+glm::vec3 towards_camera(const camera::Camera& camera);
 
 /// Unit world vector the camera looks along (its -Z).
-glm::vec3 view_direction(const scene::Camera& camera);
+glm::vec3 view_direction(const camera::Camera& camera);
 
 /// Signed angle in radians, in (-pi, pi], from `from` to `to` as seen around `pivot`, all in view
 /// pixels (+y down); positive is counter-clockwise on screen. Zero when either point coincides
@@ -60,6 +60,6 @@ void rotate_joint(const scene::Skeleton& skeleton, const std::vector<glm::mat4>&
 
 /// The world point a translate drag puts the handle at: under `view_pixel`, at camera depth
 /// `depth` (metres along the view axis) of the current camera.
-glm::vec3 drag_target(const scene::Camera& camera, const glm::vec2& view_pixel, float depth);
+glm::vec3 drag_target(const camera::Camera& camera, const glm::vec2& view_pixel, float depth);
 
 }  // namespace posable::posing

@@ -25,10 +25,10 @@
 
 #include <glm/glm.hpp>
 
+#include <camera/camera.h>
 #include <posing/handle_pick.h>
 #include <posing/pose_history.h>
 #include <posing/touch.h>
-#include <scene/camera.h>
 #include <scene/model.h>
 #include <scene/pose.h>
 
@@ -40,7 +40,7 @@ enum class DragMode { Translate, Rotate };
 /// where the model stands in the world, and whether tracking is normal (ARKit's "normal",
 /// ARCore's "tracking"); when it is not, the camera pose may jump and drags pause.
 struct GestureView {
-  scene::Camera camera;
+  camera::Camera camera;
   glm::mat4 model_to_world{1.0f};  // a similarity: rotation, uniform scale, translation
   bool tracking_normal = true;
 };

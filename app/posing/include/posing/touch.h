@@ -1,7 +1,7 @@
 #pragma once
 // Touch input as the platform layer delivers it: one event per finger and phase, positions in
-// view pixels (origin top left, +y down, the same pixels as scene::ViewFit::size), so that touch
-// targets can be sized in millimetres through scene::Camera::pixels_per_mm.
+// view pixels (origin top left, +y down, the same pixels as camera::DisplayTransform::view_size),
+// so that touch targets can be sized in millimetres through camera::Camera::pixels_per_mm.
 
 #include <cstdint>
 

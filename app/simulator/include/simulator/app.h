@@ -95,9 +95,9 @@ class App {
   App() = default;
   std::string open_source(const std::string& session_dir);
   void synthetic_frame(glm::ivec2 view_size);
-  scene::Camera camera(const FrameInput& input) const;
+  camera::Camera camera(const FrameInput& input) const;
   void upload_if_changed();
-  void apply_touches(const posing::GestureView& view, const ar::DisplayTransform& display);
+  void apply_touches(const posing::GestureView& view, const camera::DisplayTransform& display);
   void update_free_camera(const FrameInput& input, double dt);
   void build_panel();
   void fill_report(const posing::GestureView& view);

@@ -48,7 +48,7 @@ int dictionary_from_name(const std::string& name);
 glm::dmat4 board_to_world(const MarkerBoard& board);
 
 struct Calibration {
-  Intrinsics intrinsics;  // with the image size it was made for
+  camera::Intrinsics intrinsics;  // with the image size it was made for
   Distortion distortion;
 };
 

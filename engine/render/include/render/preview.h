@@ -6,7 +6,7 @@
 // Threads: creates, uses and destroys its own EGL context on the calling thread; call it from a
 // thread with no GL context current (or one whose context may be replaced).
 
-#include <scene/camera.h>
+#include <camera/camera.h>
 #include <scene/model.h>
 #include <scene/pose.h>
 
@@ -31,7 +31,7 @@ std::string render_rig_preview(const scene::Model& model, const std::string& png
 
 /// The default camera for a view of `size` pixels that looks at a bounding box (model units)
 /// from the given azimuth and elevation, fitting the box's bounding sphere with a margin.
-scene::Camera framing_camera(const glm::vec3& box_min, const glm::vec3& box_max, glm::ivec2 size,
-                             float yaw_degrees, float pitch_degrees);
+camera::Camera framing_camera(const glm::vec3& box_min, const glm::vec3& box_max, glm::ivec2 size,
+                              float yaw_degrees, float pitch_degrees);
 
 }  // namespace posable::render

@@ -8,7 +8,7 @@
 // FrameParams and the data passed in are plain values that another thread may build. Destroy the
 // renderer before its context: its destructor deletes GL objects in the current context.
 
-#include <scene/camera.h>
+#include <camera/camera.h>
 #include <scene/model.h>
 #include <scene/skinning.h>
 
@@ -55,7 +55,7 @@ enum class ShadeMode {
 };
 
 struct FrameParams {
-  scene::Camera camera;                 // view size = viewport size in pixels
+  camera::Camera camera;                // view size = viewport size in pixels
   glm::mat4 model_to_world{1.0f};       // placement of the model (may scale uniformly)
   std::optional<ImageView> background;  // none: clear to clear_color
   glm::vec4 clear_color{0.12f, 0.12f, 0.14f, 1.0f};
@@ -68,7 +68,9 @@ struct FrameParams {
   float pose_mode_opacity = 0.45f;
   bool draw_handles = false;
   int selected_handle = -1;
-  float handle_min_radius_mm = 2.5f;  // on-screen minimum, via camera.pixels_per_mm
+  /// On-screen minimum radius, via camera.pixels_per_mm. Smaller than posing's 9 mm touch target
+  /// on purpose: it keeps a far handle visible without covering the model.
+  float handle_min_radius_mm = 2.5f;
   float handle_shrink = 0.6f;         // sphere radius factor, so neighbours do not overlap
   /// Ground shadow: one soft blob per handle (or one for an unrigged model) on this plane,
   /// darkening what is behind by up to `shadow_strength`, fading with height above the plane.
@@ -107,7 +109,8 @@ class Renderer {
   std::string set_palette(const std::vector<glm::mat4>& palette);
 
   /// Draws one frame into the currently bound framebuffer (0 or the caller's FBO), viewport
-  /// (0, 0, camera.view.size). The framebuffer needs a depth buffer. Never blocks on the GPU.
+  /// (0, 0, camera.display.view_size). The framebuffer needs a depth buffer. Never blocks on the
+  /// GPU.
   void draw(const FrameParams& params);
 
   /// Skins mesh `mesh` of the uploaded model on the GPU with the current palette and reads the
