@@ -23,10 +23,10 @@ target_compile_options(posable_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
   $<$<BOOL:${POSABLE_WERROR}>:-Werror>)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenMesh REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(FastFloat REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 

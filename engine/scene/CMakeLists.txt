@@ -7,7 +7,5 @@ add_library(posable_scene ${scene_sources})
 add_library(posable::scene ALIAS posable_scene)
 target_include_directories(posable_scene PUBLIC include PRIVATE src)
 target_link_libraries(posable_scene PUBLIC glm::glm
-  PRIVATE posable_warnings TinyGLTF::TinyGLTF OpenMeshCore nlohmann_json::nlohmann_json
+  PRIVATE posable_warnings TinyGLTF::TinyGLTF FastFloat::fast_float nlohmann_json::nlohmann_json
   PkgConfig::stb)
-# GCC 12 at -O3 reports false maybe-uninitialized warnings inside OpenMesh's property templates.
-set_source_files_properties(src/mesh_import.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

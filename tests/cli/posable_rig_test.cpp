@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -105,9 +106,12 @@ TEST(PosableRig, BrokenFilesGetAnErrorNamingTheFile) {
     if (ext == ".md" || ext == ".py" || ext == ".bin" || ext == ".png" || ext == ".jpg") continue;
     const CliRun r = rig(quoted(path) + " -n 4 -q -o " + quoted(dir.file(name + ".glb")));
     // Legal but awkward meshes rig; everything else is refused with code 3 and the file's name.
-    const bool legal = name.starts_with("control_") || name == "islands.obj" ||
-                       name == "non_manifold.obj" || name == "texcoord_out_of_range.obj" ||
-                       name == "undecodable_image.gltf" || name == "uri_percent_encoded.gltf";
+    static const std::set<std::string> odd_but_legal = {
+        "islands.obj",           "non_manifold.obj",        "texcoord_out_of_range.obj",
+        "undecodable_image.gltf", "uri_percent_encoded.gltf", "tristrips.ply",
+        "big_endian_doubles.ply", "corner_texcoords.ply",    "negative_indices.obj",
+        "binary_says_solid.stl", "ascii_two_solids.stl",    "colour_cube.off"};
+    const bool legal = name.starts_with("control_") || odd_but_legal.count(name) > 0;
     if (legal) continue;
     ++broken;
     EXPECT_EQ(r.code, 3) << name << "\n" << r.output;
@@ -119,7 +123,9 @@ TEST(PosableRig, BrokenFilesGetAnErrorNamingTheFile) {
 
 TEST(PosableRig, AwkwardButLegalMeshesRig) {
   ScratchDir dir("cli_legal");
-  for (const char* name : {"islands.obj", "non_manifold.obj"}) {
+  for (const char* name : {"islands.obj", "non_manifold.obj", "tristrips.ply",
+                           "big_endian_doubles.ply", "negative_indices.obj",
+                           "binary_says_solid.stl", "ascii_two_solids.stl", "colour_cube.off"}) {
     const CliRun r = rig(quoted(std::string(POSABLE_TEST_DATA "/bad/") + name) + " -n 4 -q -o " +
                       quoted(dir.file("out.glb")));
     EXPECT_EQ(r.code, 0) << name << "\n" << r.output;

@@ -62,6 +62,19 @@ const std::map<std::string, std::string>& expected() {
       {"control_cube.off", ""},
       {"control_tetra.stl", ""},
       {"control_triangle.gltf", ""},
+      {"tristrips.ply", ""},
+      {"big_endian_doubles.ply", ""},
+      {"corner_texcoords.ply", ""},
+      {"negative_indices.obj", ""},
+      {"binary_says_solid.stl", ""},
+      {"ascii_two_solids.stl", ""},
+      {"colour_cube.off", ""},
+      {"strip_index_out_of_range.ply", "out of range"},
+      {"list_past_end.ply", "truncated"},
+      {"unknown_type.ply", "float128"},
+      {"vertex_count_past_end.ply", "truncated"},
+      {"zero_index.obj", "out of range"},
+      {"bad_vertex.stl", "3 numbers"},
   };
   return table;
 }

@@ -228,7 +228,7 @@ TEST(Import, StripsFansTransformsAndNormalizedColours) {
   EXPECT_TRUE(said_lines);
 }
 
-// A unit cube's 8 corners and 6 quads, written in each OpenMesh format; 12 triangles each.
+// A unit cube's 8 corners and 6 quads, written in each polygon format; 12 triangles each.
 const char* const cube_vertices = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n";
 const char* const cube_faces = "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
 
@@ -283,7 +283,7 @@ std::string stl_triangles(bool binary) {
   return s;
 }
 
-TEST(Import, OpenMeshFormatsTriangulatePolygons) {
+TEST(Import, PolygonFormatsTriangulatePolygons) {
   ScratchDir dir("import_formats");
   const std::string ascii_ply = std::string("ply\nformat ascii 1.0\nelement vertex 8\n") +
                                 "property float x\nproperty float y\nproperty float z\n" +
@@ -311,13 +311,129 @@ TEST(Import, OpenMeshFormatsTriangulatePolygons) {
     for (const glm::vec3& p : r.model.meshes.at(0).positions) hi = glm::max(hi, p);
     EXPECT_GE(hi.x, 1.0f);
   }
-  // The cube keeps its 8 corners. OpenMesh's STL reader merges most shared corners but not
-  // always all (here 5 of the 12 corners survive, not 4); rigging welds positions anyway.
+  // The cube keeps its 8 corners; STL's 12 separate corners become the tetrahedron's 4.
   EXPECT_EQ(load_model(dir.file("binary.ply")).model.vertex_count(), 8u);
   EXPECT_EQ(load_model(dir.file("cube.off")).model.vertex_count(), 8u);
-  const std::size_t stl_vertices = load_model(dir.file("binary.stl")).model.vertex_count();
-  EXPECT_GE(stl_vertices, 4u);
-  EXPECT_LT(stl_vertices, 12u);
+  EXPECT_EQ(load_model(dir.file("binary.stl")).model.vertex_count(), 4u);
+  EXPECT_EQ(load_model(dir.file("ascii.stl")).model.vertex_count(), 4u);
+}
+
+glm::vec3 face_normal(const Mesh& m, std::size_t t) {
+  const glm::vec3 a = m.positions[m.indices[3 * t]];
+  return glm::cross(m.positions[m.indices[3 * t + 1]] - a, m.positions[m.indices[3 * t + 2]] - a);
+}
+
+// The odd but legal files of tests/data/bad/ (see its README), checked for what they hold.
+TEST(Import, PlyTriangleStripsRestartAndAlternateWinding) {
+  const LoadResult r = load_model(POSABLE_TEST_DATA "/bad/tristrips.ply");
+  ASSERT_TRUE(r.ok()) << r.error;
+  const Mesh& m = r.model.meshes.at(0);
+  ASSERT_EQ(m.indices.size(), 36u);  // 2 rows of 3 quads; the padding degenerate is dropped
+  EXPECT_EQ(m.positions.size(), 12u);
+  for (std::size_t t = 0; t < 12; ++t) {
+    const glm::vec3 n = face_normal(m, t);
+    EXPECT_NEAR(n.z, 1.0f, 1e-6f) << "triangle " << t;  // half a unit square: |n| = 1
+  }
+}
+
+TEST(Import, PlyBigEndianDoublesAndUnusedElements) {
+  const LoadResult r = load_model(POSABLE_TEST_DATA "/bad/big_endian_doubles.ply");
+  ASSERT_TRUE(r.ok()) << r.error;
+  const Mesh& m = r.model.meshes.at(0);
+  EXPECT_EQ(m.indices.size(), 36u);
+  ASSERT_EQ(m.colors.size(), m.positions.size());
+  const auto [lo, hi] = r.model.bounds();
+  EXPECT_EQ(lo, glm::vec3(0.0f));
+  EXPECT_EQ(hi, glm::vec3(1.0f));
+  for (std::size_t v = 0; v < m.positions.size(); ++v) {
+    // red is 65535 x, blue 65535, green 0 (16-bit colours scaled to 0-1).
+    EXPECT_FLOAT_EQ(m.colors[v].x, m.positions[v].x);
+    EXPECT_FLOAT_EQ(m.colors[v].y, 0.0f);
+    EXPECT_FLOAT_EQ(m.colors[v].z, 1.0f);
+  }
+  // Every face points out of the cube, as the file winds it.
+  for (std::size_t t = 0; t < 12; ++t) {
+    const glm::vec3 centre = (m.positions[m.indices[3 * t]] + m.positions[m.indices[3 * t + 1]] +
+                              m.positions[m.indices[3 * t + 2]]) /
+                             3.0f;
+    EXPECT_GT(glm::dot(face_normal(m, t), centre - glm::vec3(0.5f)), 0.0f);
+  }
+  const LoadResult off = load_model(POSABLE_TEST_DATA "/bad/colour_cube.off");
+  ASSERT_TRUE(off.ok()) << off.error;
+  for (std::size_t v = 0; v < off.model.meshes[0].positions.size(); ++v) {
+    EXPECT_FLOAT_EQ(off.model.meshes[0].colors[v].x, off.model.meshes[0].positions[v].x);
+    EXPECT_FLOAT_EQ(off.model.meshes[0].colors[v].w, 1.0f);
+  }
+}
+
+TEST(Import, PlyCornerTexcoordsSplitVertices) {
+  const LoadResult r = load_model(POSABLE_TEST_DATA "/bad/corner_texcoords.ply");
+  ASSERT_TRUE(r.ok()) << r.error;
+  const Mesh& m = r.model.meshes.at(0);
+  ASSERT_EQ(m.indices.size(), 6u);
+  // Corners 0 and 2 carry different (u, v) in the two faces: 4 + 2 vertices.
+  EXPECT_EQ(m.positions.size(), 6u);
+  ASSERT_EQ(m.uvs.size(), 6u);
+  EXPECT_EQ(m.uvs[m.indices[1]], glm::vec2(0.5f, 0.0f));
+  EXPECT_EQ(m.uvs[m.indices[5]], glm::vec2(0.5f, 1.0f));
+}
+
+TEST(Import, ObjNegativeIndicesContinuationsAndSpacedLibraryNames) {
+  const LoadResult r = load_model(POSABLE_TEST_DATA "/bad/negative_indices.obj");
+  ASSERT_TRUE(r.ok()) << r.error;
+  const Mesh& m = r.model.meshes.at(0);
+  ASSERT_EQ(m.indices.size(), 12u);  // the continued quad (2) and the second object's 2
+  // The quad is the unit square at x < 2; the second object's triangles lie at x >= 5.
+  for (std::size_t t = 0; t < 4; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const float x = m.positions[m.indices[3 * t + static_cast<std::size_t>(k)]].x;
+      EXPECT_TRUE(t < 2 ? x <= 1.0f : x >= 5.0f) << "triangle " << t;
+    }
+  }
+  ASSERT_EQ(m.normals.size(), m.positions.size());
+  EXPECT_EQ(m.normals[m.indices[0]], glm::vec3(0.0f, 0.0f, 1.0f));
+  EXPECT_EQ(m.uvs[m.indices[1]], glm::vec2(1.0f, 0.0f));
+}
+
+TEST(Import, StlBinaryOrAsciiByContentNotHeader) {
+  const LoadResult binary = load_model(POSABLE_TEST_DATA "/bad/binary_says_solid.stl");
+  ASSERT_TRUE(binary.ok()) << binary.error;
+  EXPECT_EQ(binary.model.triangle_count(), 4u);
+  EXPECT_EQ(binary.model.vertex_count(), 4u);
+  const LoadResult ascii = load_model(POSABLE_TEST_DATA "/bad/ascii_two_solids.stl");
+  ASSERT_TRUE(ascii.ok()) << ascii.error;
+  EXPECT_EQ(ascii.model.triangle_count(), 8u);
+  EXPECT_EQ(ascii.model.vertex_count(), 8u);
+  EXPECT_EQ(ascii.model.bounds().second, glm::vec3(6.0f, 1.0f, 1.0f));
+}
+
+// Files beyond the limits are refused with the limit in the message, before their data is read.
+TEST(Import, LimitsRefuseLargeModelsWithAMessage) {
+  ImportLimits small;
+  small.max_vertices = 7;
+  const LoadResult ply = load_model(POSABLE_TEST_DATA "/bad/control_cube.ply", small);
+  ASSERT_FALSE(ply.ok());
+  EXPECT_NE(ply.error.find("more than the 7"), std::string::npos) << ply.error;
+  const LoadResult off = load_model(POSABLE_TEST_DATA "/bad/control_cube.off", small);
+  EXPECT_NE(off.error.find("more than the 7"), std::string::npos) << off.error;
+  small = {};
+  small.max_triangles = 100;
+  for (const char* name : {"/meshes/torus.obj", "/bad/control_cube.ply"}) {
+    SCOPED_TRACE(name);
+    small.max_triangles = std::string(name).ends_with(".ply") ? 5 : 100;
+    const LoadResult r = load_model(std::string(POSABLE_TEST_DATA) + name, small);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error.find("triangles"), std::string::npos) << r.error;
+  }
+  small.max_triangles = 3;
+  const LoadResult stl = load_model(POSABLE_TEST_DATA "/bad/control_tetra.stl", small);
+  ASSERT_FALSE(stl.ok());
+  EXPECT_NE(stl.error.find("more than the 3"), std::string::npos) << stl.error;
+  small = {};
+  small.max_file_bytes = 100;
+  const LoadResult big = load_model(POSABLE_TEST_DATA "/meshes/torus.obj", small);
+  ASSERT_FALSE(big.ok());
+  EXPECT_NE(big.error.find("more than the 100"), std::string::npos) << big.error;
 }
 
 std::string external_gltf(const std::string& image_uri) {

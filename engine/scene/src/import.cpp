@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <new>
+#include <string_view>
 
 #include "import_formats.h"
 
@@ -15,17 +16,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Larger files are refused before reading: no sample model comes close, and a GLB can't exceed
-// 4 GiB anyway.
-constexpr std::uintmax_t max_file_bytes = std::uintmax_t{1} << 30;
-
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
-std::string read_file(const std::string& path, detail::Bytes& bytes) {
+std::string read_file(const std::string& path, std::uint64_t max_bytes, detail::Bytes& bytes) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (ec || !fs::exists(status)) return "the file does not exist";
@@ -33,7 +30,10 @@ std::string read_file(const std::string& path, detail::Bytes& bytes) {
   if (!fs::is_regular_file(status)) return "this is not a regular file";
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec) return "can't read the file size (" + ec.message() + ")";
-  if (size > max_file_bytes) return "the file is larger than 1 GiB";
+  if (size > max_bytes) {
+    return "the file has " + std::to_string(size) + " bytes, more than the " +
+           std::to_string(max_bytes) + " Posable reads";
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) return "the file can't be opened for reading";
   bytes.resize(static_cast<std::size_t>(size));
@@ -53,7 +53,16 @@ bool starts_like_json(const detail::Bytes& bytes) {
 }
 
 // Checks what every reader must guarantee, so the rest of the program may rely on it.
-std::string check_model(const Model& model) {
+std::string check_model(const Model& model, const ImportLimits& limits) {
+  if (model.vertex_count() > limits.max_vertices) {
+    return "the model has " + std::to_string(model.vertex_count()) + " vertices, more than the " +
+           std::to_string(limits.max_vertices) + " Posable opens (its memory budget on a phone)";
+  }
+  if (model.triangle_count() > limits.max_triangles) {
+    return "the model has " + std::to_string(model.triangle_count()) +
+           " triangles, more than the " + std::to_string(limits.max_triangles) +
+           " Posable opens (its memory budget on a phone)";
+  }
   std::size_t triangles = 0;
   for (const Mesh& mesh : model.meshes) {
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
@@ -76,16 +85,17 @@ std::string check_model(const Model& model) {
   return {};
 }
 
-LoadResult load(const std::string& path) {
+LoadResult load(const std::string& path, const ImportLimits& limits) {
   LoadResult result;
   detail::Bytes bytes;
-  result.error = read_file(path, bytes);
+  result.error = read_file(path, limits.max_file_bytes, bytes);
   if (!result.ok()) return result;
   if (bytes.empty()) {
     result.error = "the file is empty";
     return result;
   }
   const std::string ext = lower(fs::path(path).extension().string());
+  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   const bool glb_magic =
       bytes.size() >= 4 && bytes[0] == 'g' && bytes[1] == 'l' && bytes[2] == 'T' && bytes[3] == 'F';
   if (glb_magic) {
@@ -95,8 +105,14 @@ LoadResult load(const std::string& path) {
   } else if (ext == ".gltf" || (starts_like_json(bytes) && ext != ".obj" && ext != ".off" &&
                                 ext != ".ply" && ext != ".stl")) {
     detail::read_gltf(path, bytes, false, result);
-  } else if (ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl") {
-    detail::read_polygon_mesh(bytes, ext.substr(1), result);
+  } else if (ext == ".obj") {
+    detail::read_obj(text, limits, result);
+  } else if (ext == ".ply") {
+    detail::read_ply(bytes, limits, result);
+  } else if (ext == ".off") {
+    detail::read_off(text, limits, result);
+  } else if (ext == ".stl") {
+    detail::read_stl(bytes, limits, result);
   } else {
     result.error =
         "unknown file type '" + ext + "' (Posable reads .gltf, .glb, .obj, .ply, .off and .stl)";
@@ -106,16 +122,16 @@ LoadResult load(const std::string& path) {
       result.model.meshes[m].name = "mesh_" + std::to_string(m);
     }
   }
-  if (result.ok()) result.error = check_model(result.model);
+  if (result.ok()) result.error = check_model(result.model, limits);
   return result;
 }
 
 }  // namespace
 
-LoadResult load_model(const std::string& path) {
+LoadResult load_model(const std::string& path, const ImportLimits& limits) {
   LoadResult result;
   try {
-    result = load(path);
+    result = load(path, limits);
   } catch (const std::bad_alloc&) {
     result = {};
     result.error = "ran out of memory while reading (the file claims more data than fits)";

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <scene/import.h>
@@ -15,7 +16,10 @@ using Bytes = std::vector<std::uint8_t>;
 /// glTF 2.0, JSON (`binary` false) or GLB. `path` locates the folder external URIs resolve in.
 void read_gltf(const std::string& path, const Bytes& bytes, bool binary, LoadResult& out);
 
-/// OBJ, PLY, OFF or STL (`format` is the lower-case extension without the dot) through OpenMesh.
-void read_polygon_mesh(const Bytes& bytes, const std::string& format, LoadResult& out);
+/// The polygon formats, one mesh each.
+void read_obj(std::string_view text, const ImportLimits& limits, LoadResult& out);
+void read_ply(const Bytes& bytes, const ImportLimits& limits, LoadResult& out);
+void read_off(std::string_view text, const ImportLimits& limits, LoadResult& out);
+void read_stl(const Bytes& bytes, const ImportLimits& limits, LoadResult& out);
 
 }  // namespace posable::scene::detail

@@ -135,3 +135,89 @@ for t in [(0, 2, 1), (0, 1, 3), (1, 2, 3), (2, 0, 3)]:
     stl += struct.pack('<3f', 0, 0, 0) + b''.join(struct.pack('<3f', *tetra[k]) for k in t) + b'\0\0'
 write('control_tetra.stl', stl)
 write('control_triangle.gltf', json.dumps(triangle_gltf(indices=[0, 1, 2, 0])))
+
+# Odd but legal files as real writers produce them.
+# Cyberware-style strips: one `tristrips` item, -1 restarting a strip, the second strip ending
+# in a repeated vertex (a degenerate triangle that only pads). A 4 x 3 grid in the z = 0 plane,
+# every triangle facing +z when the winding alternates as it should: 12 triangles.
+grid = [(i, j, 0) for j in range(3) for i in range(4)]
+def g(i, j):
+    return 4 * j + i
+strips = []
+for r in range(2):
+    for i in range(4):
+        strips += [g(i, r + 1), g(i, r)]
+    strips.append(-1)
+strips[-1:] = [strips[-2], -1]
+write('tristrips.ply', ('ply\nformat binary_little_endian 1.0\ncomment as Cyberware scans\n'
+                        'element vertex %d\nproperty float x\nproperty float y\nproperty float z\n'
+                        'element tristrips 1\nproperty list int int vertex_indices\nend_header\n'
+                        % len(grid)).encode() +
+      b''.join(struct.pack('<3f', *v) for v in grid) +
+      struct.pack('<i', len(strips)) + struct.pack('<%di' % len(strips), *strips))
+# Big-endian, with double positions, 16-bit colours, a property and elements Posable doesn't use,
+# a face flag before the index list, and a list counted by a ushort.
+be = ('ply\nformat binary_big_endian 1.0\nelement vertex 8\nproperty double x\n'
+      'property double y\nproperty double z\nproperty ushort red\nproperty ushort green\n'
+      'property ushort blue\nproperty float32 confidence\nelement material 1\n'
+      'property uint8 shininess\nelement face 6\nproperty uchar flags\n'
+      'property list uint16 uint32 vertex_indices\nelement edge 2\nproperty int vertex1\n'
+      'property int vertex2\nend_header\n').encode()
+be += b''.join(struct.pack('>3d3Hf', *v, 65535 * v[0], 0, 65535, 0.5) for v in cube)
+be += struct.pack('>B', 7)
+be += b''.join(struct.pack('>BH4I', 1, 4, *f) for f in faces)
+be += struct.pack('>4i', 0, 1, 1, 3)
+write('big_endian_doubles.ply', be)
+# MeshLab's per-corner texture coordinates: each face's corners get their own (u, v).
+write('corner_texcoords.ply', 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n'
+      'property float y\nproperty float z\nelement face 2\nproperty list uchar int vertex_indices\n'
+      'property list uchar float texcoord\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n'
+      '3 0 1 2 6 0 0 0.5 0 0.5 0.5\n3 0 2 3 6 0.5 0.5 1 1 0.5 1\n')
+# Two objects whose faces count back from the latest vertex (`f -3 -2 -1`), a material library
+# whose name has spaces, a face continued onto the next line with a backslash, comments after
+# data, and `v/vt/vn` corners.
+write('negative_indices.obj',
+      '# written with relative indices\nmtllib my model.mtl\no left\n'
+      'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0  # a comment after data\n'
+      'vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl wood grain\ns off\n'
+      'f -4/-4/-1 -3/-3/-1 -2/-2/-1 \\\n  -1/-1/-1\n'
+      'o right\ng part two\nv 5 0 0\nv 6 0 0\nv 6 1 0\nf -3 -2 -1\nf 5 6 -1\n')
+# Binary STL whose 80-byte header starts with "solid" and even says "facet", as several CAD
+# programs write it; its size is exactly what the triangle count says.
+misleading = b'solid Part1 facet normals exported by a CAD program'.ljust(80, b' ')
+misleading += struct.pack('<I', 4)
+for t in [(0, 2, 1), (0, 1, 3), (1, 2, 3), (2, 0, 3)]:
+    misleading += struct.pack('<3f', 0, 0, 0)
+    misleading += b''.join(struct.pack('<3f', *tetra[k]) for k in t) + b'\0\0'
+write('binary_says_solid.stl', misleading)
+# ASCII STL with CRLF line ends, two solids, indentation and exponents.
+text = ''
+for name, dx in (('first one', 0), ('second', 5)):
+    text += 'solid %s\r\n' % name
+    for t in [(0, 2, 1), (0, 1, 3), (1, 2, 3), (2, 0, 3)]:
+        text += '  facet normal 0.000000e+00 0.000000e+00 -1.000000e+00\r\n    outer loop\r\n'
+        for k in t:
+            text += '      vertex %e %e %e\r\n' % (tetra[k][0] + dx, tetra[k][1], tetra[k][2])
+        text += '    endloop\r\n  endfacet\r\n'
+    text += 'endsolid %s\r\n' % name
+write('ascii_two_solids.stl', text)
+# Geomview colours as 0-255 integers with alpha.
+write('colour_cube.off', 'COFF\n8 6 0\n' +
+      ''.join('%d %d %d %d %d %d 255\n' % (v + (255 * v[0], 0, 255)) for v in cube) +
+      ''.join('4 %d %d %d %d\n' % f for f in faces))
+
+# Broken ones that the readers must refuse with a reason.
+write('strip_index_out_of_range.ply',
+      ('ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n'
+       'property float z\nelement tristrips 1\nproperty list int int vertex_indices\nend_header\n'
+       '0 0 0\n1 0 0\n0 1 0\n5 0 1 2 -1 7\n'))
+write('list_past_end.ply', header.replace(b'element face 6', b'element face 1') +
+      body[:96] + struct.pack('<B', 200) + struct.pack('<3i', 0, 1, 2))
+write('unknown_type.ply', 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float128 x\n'
+      'property float y\nproperty float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n')
+write('vertex_count_past_end.ply', 'ply\nformat ascii 1.0\nelement vertex 2000000000\n'
+      'property float x\nproperty float y\nproperty float z\nelement face 1\n'
+      'property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n')
+write('zero_index.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n')
+write('bad_vertex.stl', 'solid broken\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n'
+      'vertex 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid broken\n')

@@ -1,13 +1,15 @@
 #pragma once
 // Reading model files into a scene::Model: glTF 2.0 (.gltf, .glb) through tinygltf, and OBJ, PLY,
-// OFF and STL through OpenMesh. The result is static: an existing skin, morph targets and
-// animations are dropped, because Posable rigs every model afresh. Thread-safe: any thread may
-// call load_model, also concurrently (OpenMesh's shared readers are used one call at a time).
-
-#include <string>
-#include <vector>
+// OFF and STL through Posable's own readers. The result is static: an existing skin, morph
+// targets and animations are dropped, because Posable rigs every model afresh. Thread-safe: any
+// thread may call load_model, also concurrently (the readers share no state).
 
 #include <scene/model.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
 
 namespace posable::scene {
 
@@ -19,6 +21,18 @@ struct LoadResult {
   std::string error;
   std::vector<std::string> warnings;
   [[nodiscard]] bool ok() const { return error.empty(); }
+};
+
+/// The most a model may hold. A file that would exceed a limit is refused with a message saying
+/// so, before its data is allocated. The defaults are the budget of a phone (see the README's
+/// "Limits"); tests and fuzzing pass smaller ones.
+struct ImportLimits {
+  std::uint64_t max_file_bytes = std::uint64_t{1} << 30;
+  std::size_t max_vertices = 4'000'000;                         // of the whole model, after reading
+  std::size_t max_triangles = 4'000'000;                        // of the whole model
+  std::uint64_t max_image_pixels = std::uint64_t{8192} * 8192;  // of one decoded image
+  std::uint64_t max_texture_pixels = std::uint64_t{8192} * 8192;  // of all images together
+  std::uint64_t max_json_bytes = std::uint64_t{64} << 20;         // a glTF's JSON
 };
 
 /// Reads the model at `path`. The format comes from the content where it can (the GLB magic, a
@@ -34,11 +48,15 @@ struct LoadResult {
 /// opened.
 ///
 /// OBJ, PLY, OFF, STL: one mesh, polygons triangulated as fans, with normals, texture coordinates
-/// and colours where the file has them.
+/// and colours where the file has them, and one vertex per distinct (file vertex, texture
+/// coordinate, normal) that a face uses. PLY may be ASCII or binary of either byte order, with
+/// any element and property types; its faces come from `face` and `tristrips` elements. STL is
+/// told binary or ASCII by its content, and its corners at one position become one vertex. An
+/// OBJ's material library is not opened.
 ///
 /// Fails (never crashes or hangs) on a file that can't be read, is empty or truncated, has bad
-/// JSON, claims more data than it holds, holds no triangles, has NaN or infinite coordinates, or
-/// indices out of range.
-LoadResult load_model(const std::string& path);
+/// JSON, claims more data than it holds or than `limits` allow, holds no triangles, has NaN or
+/// infinite coordinates, or indices out of range.
+LoadResult load_model(const std::string& path, const ImportLimits& limits = {});
 
 }  // namespace posable::scene
