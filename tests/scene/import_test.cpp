@@ -429,6 +429,26 @@ TEST(Import, LimitsRefuseLargeModelsWithAMessage) {
   const LoadResult stl = load_model(POSABLE_TEST_DATA "/bad/control_tetra.stl", small);
   ASSERT_FALSE(stl.ok());
   EXPECT_NE(stl.error.find("more than the 3"), std::string::npos) << stl.error;
+  // glTF: counted from the accessors before they are read; the JSON by its size; textures past
+  // their budget are left out with a warning, the model still loads.
+  small = {};
+  small.max_triangles = 100;
+  const LoadResult fox = load_model(POSABLE_TEST_DATA "/meshes/fox.glb", small);
+  ASSERT_FALSE(fox.ok());
+  EXPECT_NE(fox.error.find("past 100"), std::string::npos) << fox.error;
+  small = {};
+  small.max_json_bytes = 1000;
+  const LoadResult json = load_model(POSABLE_TEST_DATA "/meshes/fox.glb", small);
+  ASSERT_FALSE(json.ok());
+  EXPECT_NE(json.error.find("more than the 1000"), std::string::npos) << json.error;
+  small = {};
+  small.max_texture_pixels = 1;
+  const LoadResult truck = load_model(POSABLE_TEST_DATA "/meshes/cesium_milk_truck.glb", small);
+  ASSERT_TRUE(truck.ok()) << truck.error;
+  EXPECT_TRUE(truck.model.images.empty());
+  bool said = false;
+  for (const std::string& w : truck.warnings) said |= w.find("1 pixels in all") != std::string::npos;
+  EXPECT_TRUE(said);
   small = {};
   small.max_file_bytes = 100;
   const LoadResult big = load_model(POSABLE_TEST_DATA "/meshes/torus.obj", small);

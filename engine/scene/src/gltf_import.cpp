@@ -27,8 +27,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 constexpr std::size_t max_json_depth = 64;
-// 8k x 8k: the largest textures in real use; a bigger claim is more likely a decompression bomb.
-constexpr std::uint64_t max_image_pixels = std::uint64_t{8192} * 8192;
 // An accessor without a bufferView is all zeros (plus sparse values); its count is bounded by
 // this, since no buffer bounds it.
 constexpr std::uint64_t max_unbacked_count = std::uint64_t{1} << 24;
@@ -240,8 +238,10 @@ bool sandbox_write(std::string* err, const std::string&, const std::vector<unsig
 
 // Keeps each image's encoded bytes and decodes it to RGBA8, refusing absurd sizes.
 struct ImageStash {
+  const ImportLimits& limits;
   std::map<int, Bytes> encoded;
   std::vector<std::string> warnings;
+  std::uint64_t pixels = 0;  // decoded so far
 };
 
 bool decode_image(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
@@ -257,10 +257,21 @@ bool decode_image(tinygltf::Image* image, const int index, std::string*, std::st
     stash->warnings.push_back(label + " can't be decoded; its texture is left out");
     return true;
   }
-  if (static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) > max_image_pixels) {
-    stash->warnings.push_back(label + " is too large to decode; its texture is left out");
+  const std::uint64_t area = static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
+  if (area > stash->limits.max_image_pixels) {
+    stash->warnings.push_back(label + " has " + std::to_string(w) + " x " + std::to_string(h) +
+                              " pixels, more than the " +
+                              std::to_string(stash->limits.max_image_pixels) +
+                              " Posable decodes; its texture is left out");
     return true;
   }
+  if (stash->pixels + area > stash->limits.max_texture_pixels) {
+    stash->warnings.push_back(label + " would take the textures past " +
+                              std::to_string(stash->limits.max_texture_pixels) +
+                              " pixels in all, the most Posable decodes; its texture is left out");
+    return true;
+  }
+  stash->pixels += area;
   unsigned char* pixels = stbi_load_from_memory(bytes, size, &w, &h, &c, 4);
   if (!pixels) {
     stash->warnings.push_back(label + " can't be decoded (" + std::string(stbi_failure_reason()) +
@@ -526,8 +537,9 @@ std::vector<std::uint32_t> triangle_list(const std::vector<std::uint32_t>& idx, 
 
 class Converter {
  public:
-  Converter(const tinygltf::Model& m, const ImageStash& stash, LoadResult& out)
-      : m_(m), stash_(stash), out_(out) {}
+  Converter(const tinygltf::Model& m, const ImageStash& stash, const ImportLimits& limits,
+            LoadResult& out)
+      : m_(m), stash_(stash), limits_(limits), out_(out) {}
 
   std::string run() {
     copy_images_and_materials();
@@ -751,7 +763,9 @@ class Converter {
       }
       std::vector<double> values;
       int comps = 0;
-      std::string problem = read_accessor(m_, position->second, values, comps);
+      std::string problem = check_budget(prim, position->second, label);
+      if (!problem.empty()) return problem;
+      problem = read_accessor(m_, position->second, values, comps);
       if (!problem.empty()) return label + ": POSITION " + problem;
       if (comps != 3) return label + ": POSITION is not a vec3";
       const std::size_t n = values.size() / 3;
@@ -894,8 +908,38 @@ class Converter {
     return {};
   }
 
+  // Refuses a primitive that would take the model past the vertex or triangle limit, before its
+  // accessors are read.
+  std::string check_budget(const tinygltf::Primitive& prim, int position, const std::string& label) {
+    std::uint64_t vertices = 0;
+    if (position >= 0 && static_cast<std::size_t>(position) < m_.accessors.size()) {
+      vertices = m_.accessors[static_cast<std::size_t>(position)].count;
+    }
+    std::uint64_t corners = vertices;
+    if (prim.indices >= 0 && static_cast<std::size_t>(prim.indices) < m_.accessors.size()) {
+      corners = m_.accessors[static_cast<std::size_t>(prim.indices)].count;
+    }
+    const std::uint64_t triangles = prim.mode == TINYGLTF_MODE_TRIANGLES ? corners / 3 : corners;
+    if (vertices > limits_.max_vertices - std::min(vertices_, limits_.max_vertices)) {
+      return label + " has " + std::to_string(vertices) + " vertices, which takes the model past " +
+             std::to_string(limits_.max_vertices) +
+             ", the most Posable opens (its memory budget on a phone)";
+    }
+    if (triangles > limits_.max_triangles - std::min(triangles_, limits_.max_triangles)) {
+      return label + " has " + std::to_string(triangles) +
+             " triangles, which takes the model past " + std::to_string(limits_.max_triangles) +
+             ", the most Posable opens (its memory budget on a phone)";
+    }
+    vertices_ += static_cast<std::size_t>(vertices);
+    triangles_ += static_cast<std::size_t>(triangles);
+    return {};
+  }
+
   const tinygltf::Model& m_;
   const ImageStash& stash_;
+  const ImportLimits& limits_;
+  std::size_t vertices_ = 0;
+  std::size_t triangles_ = 0;
   LoadResult& out_;
   std::vector<int> parent_;
   std::vector<glm::dmat4> world_;
@@ -904,12 +948,19 @@ class Converter {
 
 }  // namespace
 
-void read_gltf(const std::string& path, const Bytes& bytes, bool binary, LoadResult& out) {
+void read_gltf(const std::string& path, const Bytes& bytes, bool binary,
+               const ImportLimits& limits, LoadResult& out) {
   std::size_t json_at = 0;
   std::size_t json_size = bytes.size();
   if (binary) {
     out.error = check_glb(bytes, json_at, json_size);
     if (!out.ok()) return;
+  }
+  if (json_size > limits.max_json_bytes) {
+    out.error = "the glTF JSON has " + std::to_string(json_size) + " bytes, more than the " +
+                std::to_string(limits.max_json_bytes) +
+                " Posable reads (its memory budget on a phone)";
+    return;
   }
   out.error = check_json(reinterpret_cast<const char*>(bytes.data()) + json_at, json_size);
   if (!out.ok()) return;
@@ -921,7 +972,7 @@ void read_gltf(const std::string& path, const Bytes& bytes, bool binary, LoadRes
     out.error = "can't resolve the model's folder (" + ec.message() + ")";
     return;
   }
-  ImageStash stash;
+  ImageStash stash{limits, {}, {}, 0};
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks({&sandbox_exists, &sandbox_expand, &sandbox_read, &sandbox_write, &box});
   loader.SetImageLoader(&decode_image, &stash);
@@ -958,7 +1009,7 @@ void read_gltf(const std::string& path, const Bytes& bytes, bool binary, LoadRes
       start = end + 1;
     }
   }
-  Converter converter(gltf, stash, out);
+  Converter converter(gltf, stash, limits, out);
   out.error = converter.run();
   out.warnings.insert(out.warnings.end(), stash.warnings.begin(), stash.warnings.end());
   if (!gltf.scenes.empty() || !gltf.nodes.empty()) {

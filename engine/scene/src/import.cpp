@@ -99,12 +99,12 @@ LoadResult load(const std::string& path, const ImportLimits& limits) {
   const bool glb_magic =
       bytes.size() >= 4 && bytes[0] == 'g' && bytes[1] == 'l' && bytes[2] == 'T' && bytes[3] == 'F';
   if (glb_magic) {
-    detail::read_gltf(path, bytes, true, result);
+    detail::read_gltf(path, bytes, true, limits, result);
   } else if (ext == ".glb") {
     result.error = "not a GLB file (it does not start with the magic 'glTF')";
   } else if (ext == ".gltf" || (starts_like_json(bytes) && ext != ".obj" && ext != ".off" &&
                                 ext != ".ply" && ext != ".stl")) {
-    detail::read_gltf(path, bytes, false, result);
+    detail::read_gltf(path, bytes, false, limits, result);
   } else if (ext == ".obj") {
     detail::read_obj(text, limits, result);
   } else if (ext == ".ply") {
