@@ -10,6 +10,8 @@
 
 #include <camera/intrinsics.h>
 
+#include <ar/yuv_image.h>
+
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <memory>
@@ -84,7 +86,11 @@ struct CameraFrame {
   std::int64_t index = -1;  // position in the source's stream, from 0
   double timestamp = 0.0;   // seconds on the source's clock
   CpuImage image;
-  camera::Intrinsics intrinsics;  // of `image`
+  /// The camera's own YCbCr planes, for sources that deliver them (the phone bridges when asked):
+  /// the renderer can upload them without a conversion on the CPU. Same size as `image` when
+  /// both are set; either may be empty.
+  YuvImage yuv;
+  camera::Intrinsics intrinsics;  // of `image` and `yuv`
   glm::mat4 camera_to_world{1.0f};
   Tracking tracking;
   LightEstimate light;
