@@ -9,10 +9,11 @@ target_include_directories(posable_ar PUBLIC include PRIVATE src)
 target_link_libraries(posable_ar PUBLIC posable::camera glm::glm
   PRIVATE posable_warnings nlohmann_json::nlohmann_json)
 
-if(IOS)
-  add_subdirectory(arkit)
-endif()
-if(ANDROID)
+# The bridges. ARKit's conversion to frames is plain C++ built everywhere (tested on the
+# desktop); its Objective-C++ reader only on iOS. The ARCore bridge builds on Android against the
+# SDK and, with the tests, on the desktop against the fake ARCore API (tests/sdk/arcore).
+add_subdirectory(arkit)
+if(ANDROID OR (POSABLE_TESTS AND NOT IOS))
   add_subdirectory(arcore)
 endif()
 if(POSABLE_DESKTOP AND NOT IOS AND NOT ANDROID)

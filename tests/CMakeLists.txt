@@ -13,6 +13,11 @@ function(posable_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+# Stand-ins for the device SDKs (the fake ARCore C API), which the bridge tests link.
+if(NOT ANDROID AND NOT IOS)
+  add_subdirectory(sdk)
+endif()
+
 # Each test folder with the target it tests; folders whose target this build leaves out (the GL
 # renderer and the simulator without POSABLE_DESKTOP) are skipped.
 set(tested_targets rigging posable::rigging camera posable::camera scene posable::scene
