@@ -1,87 +1,149 @@
+// ARKit's objects copied into plain structs (ar/arkit_frames.h); nothing else happens here.
+// Written for -Wall -Wextra -Wpedantic -Wold-style-cast -Werror and ARC: no casts between
+// Objective-C and C pointers, no C-style casts.
 #import <ARKit/ARKit.h>
 #import <CoreVideo/CoreVideo.h>
 #include <ar/arkit_source.h>
 
-#include <algorithm>
-#include <cmath>
-#include <functional>
-#include <string>
+#include <cstring>
+#include <memory>
+#include <optional>
 
 namespace posable::ar {
 namespace {
 
-glm::mat4 to_glm(simd_float4x4 m) {
-  glm::mat4 out;
-  for (int c = 0; c < 4; ++c)
-    out[c] = glm::vec4(m.columns[c][0], m.columns[c][1], m.columns[c][2], m.columns[c][3]);
+std::array<float, 16> to_array(simd_float4x4 m) {
+  std::array<float, 16> out{};
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) out[static_cast<std::size_t>(4 * c + r)] = m.columns[c][r];
+  }
   return out;
 }
 
-// Correlated colour temperature (kelvin) to a linear RGB tint with its largest component 1
-// (a fit of the Planckian locus, good to a few percent over 1000..40000 K).
-glm::vec3 kelvin_to_rgb(float kelvin) {
-  const float t = std::clamp(kelvin, 1000.0f, 40000.0f) / 100.0f;
-  float r = t <= 66.0f ? 1.0f : 1.29293618f * std::pow(t - 60.0f, -0.1332047592f);
-  float g = t <= 66.0f ? 0.39008157f * std::log(t) - 0.63184144f
-                       : 1.12989086f * std::pow(t - 60.0f, -0.0755148492f);
-  float b =
-      t >= 66.0f ? 1.0f : (t <= 19.0f ? 0.0f : 0.54320678f * std::log(t - 10.0f) - 1.19625408f);
-  glm::vec3 c = glm::clamp(glm::vec3(r, g, b), 0.0f, 1.0f);
-  c = glm::pow(c, glm::vec3(2.2f));  // the fit is in display (sRGB-like) values
-  return c / std::max({c.x, c.y, c.z, 1e-6f});
+std::array<float, 9> to_array(simd_float3x3 m) {
+  std::array<float, 9> out{};
+  for (int c = 0; c < 3; ++c) {
+    for (int r = 0; r < 3; ++r) out[static_cast<std::size_t>(3 * c + r)] = m.columns[c][r];
+  }
+  return out;
 }
 
-// ARKit's captured image is 4:2:0 YCbCr, full range
-// (kCVPixelFormatType_420YpCbCr8BiPlanarFullRange).
-CpuImage to_rgba(CVPixelBufferRef buffer) {
-  CpuImage image;
-  CVPixelBufferLockBaseAddress(buffer, kCVPixelBufferLock_ReadOnly);
-  const auto w = static_cast<int>(CVPixelBufferGetWidthOfPlane(buffer, 0));
-  const auto h = static_cast<int>(CVPixelBufferGetHeightOfPlane(buffer, 0));
-  const auto* y_plane =
-      static_cast<const std::uint8_t*>(CVPixelBufferGetBaseAddressOfPlane(buffer, 0));
-  const auto* uv_plane =
-      static_cast<const std::uint8_t*>(CVPixelBufferGetBaseAddressOfPlane(buffer, 1));
-  const std::size_t y_stride = CVPixelBufferGetBytesPerRowOfPlane(buffer, 0);
-  const std::size_t uv_stride = CVPixelBufferGetBytesPerRowOfPlane(buffer, 1);
-  auto pixels = std::make_shared<std::vector<std::uint8_t>>(static_cast<std::size_t>(w) * h * 4);
-  for (int row = 0; row < h; ++row) {
-    const std::uint8_t* yr = y_plane + row * y_stride;
-    const std::uint8_t* uvr = uv_plane + (row / 2) * uv_stride;
-    std::uint8_t* out = pixels->data() + static_cast<std::size_t>(row) * w * 4;
-    for (int x = 0; x < w; ++x) {
-      const float yy = yr[x];
-      const float cb = uvr[(x / 2) * 2] - 128.0f;
-      const float cr = uvr[(x / 2) * 2 + 1] - 128.0f;
-      out[4 * x + 0] = static_cast<std::uint8_t>(std::clamp(yy + 1.402f * cr, 0.0f, 255.0f));
-      out[4 * x + 1] =
-          static_cast<std::uint8_t>(std::clamp(yy - 0.344136f * cb - 0.714136f * cr, 0.0f, 255.0f));
-      out[4 * x + 2] = static_cast<std::uint8_t>(std::clamp(yy + 1.772f * cb, 0.0f, 255.0f));
-      out[4 * x + 3] = 255;
-    }
+ArkitTrackingState tracking_state(ARTrackingState state) {
+  switch (state) {
+    case ARTrackingStateNormal:
+      return ArkitTrackingState::Normal;
+    case ARTrackingStateLimited:
+      return ArkitTrackingState::Limited;
+    case ARTrackingStateNotAvailable:
+      return ArkitTrackingState::NotAvailable;
   }
-  CVPixelBufferUnlockBaseAddress(buffer, kCVPixelBufferLock_ReadOnly);
-  image.format = PixelFormat::Rgba8;
-  image.width = w;
-  image.height = h;
-  image.stride = w * 4;
-  image.pixels = std::move(pixels);
+  return ArkitTrackingState::NotAvailable;
+}
+
+ArkitTrackingReason tracking_reason(ARTrackingStateReason reason) {
+  switch (reason) {
+    case ARTrackingStateReasonInitializing:
+      return ArkitTrackingReason::Initializing;
+    case ARTrackingStateReasonExcessiveMotion:
+      return ArkitTrackingReason::ExcessiveMotion;
+    case ARTrackingStateReasonInsufficientFeatures:
+      return ArkitTrackingReason::InsufficientFeatures;
+    case ARTrackingStateReasonRelocalizing:
+      return ArkitTrackingReason::Relocalizing;
+    case ARTrackingStateReasonNone:
+      return ArkitTrackingReason::None;
+  }
+  return ArkitTrackingReason::None;
+}
+
+// Keeps a captured pixel buffer retained and locked for reading while frames point into it.
+class LockedPixelBuffer {
+ public:
+  explicit LockedPixelBuffer(CVPixelBufferRef buffer) : buffer_(CVPixelBufferRetain(buffer)) {
+    CVPixelBufferLockBaseAddress(buffer_, kCVPixelBufferLock_ReadOnly);
+  }
+  ~LockedPixelBuffer() {
+    CVPixelBufferUnlockBaseAddress(buffer_, kCVPixelBufferLock_ReadOnly);
+    CVPixelBufferRelease(buffer_);
+  }
+  LockedPixelBuffer(const LockedPixelBuffer&) = delete;
+  LockedPixelBuffer& operator=(const LockedPixelBuffer&) = delete;
+  [[nodiscard]] CVPixelBufferRef get() const { return buffer_; }
+
+ private:
+  CVPixelBufferRef buffer_;
+};
+
+std::optional<ArkitCapturedImage> read_image(CVPixelBufferRef buffer) {
+  if (buffer == nullptr) return std::nullopt;
+  const OSType format = CVPixelBufferGetPixelFormatType(buffer);
+  const bool full_range = format == kCVPixelFormatType_420YpCbCr8BiPlanarFullRange;
+  if (!full_range && format != kCVPixelFormatType_420YpCbCr8BiPlanarVideoRange) {
+    return std::nullopt;
+  }
+  if (CVPixelBufferGetPlaneCount(buffer) != 2) return std::nullopt;
+  auto locked = std::make_shared<LockedPixelBuffer>(buffer);
+  CVPixelBufferRef b = locked->get();
+  ArkitCapturedImage image;
+  image.luma = static_cast<const std::uint8_t*>(CVPixelBufferGetBaseAddressOfPlane(b, 0));
+  image.luma_width = static_cast<int>(CVPixelBufferGetWidthOfPlane(b, 0));
+  image.luma_height = static_cast<int>(CVPixelBufferGetHeightOfPlane(b, 0));
+  image.luma_bytes_per_row = static_cast<int>(CVPixelBufferGetBytesPerRowOfPlane(b, 0));
+  image.chroma = static_cast<const std::uint8_t*>(CVPixelBufferGetBaseAddressOfPlane(b, 1));
+  image.chroma_width = static_cast<int>(CVPixelBufferGetWidthOfPlane(b, 1));
+  image.chroma_height = static_cast<int>(CVPixelBufferGetHeightOfPlane(b, 1));
+  image.chroma_bytes_per_row = static_cast<int>(CVPixelBufferGetBytesPerRowOfPlane(b, 1));
+  image.full_range = full_range;
+  // ARKit tags its captured images with the ITU-R 601 matrix (as Apple's AR templates convert).
+  image.bt709 = false;
+  image.owner = std::move(locked);
   return image;
+}
+
+ArkitFrameData read_frame(ARFrame* frame, bool with_image) {
+  ArkitFrameData data;
+  ARCamera* camera = frame.camera;
+  data.timestamp = frame.timestamp;
+  data.camera_transform = to_array(camera.transform);
+  data.intrinsics = to_array(camera.intrinsics);
+  data.image_width = static_cast<float>(camera.imageResolution.width);
+  data.image_height = static_cast<float>(camera.imageResolution.height);
+  data.tracking_state = tracking_state(camera.trackingState);
+  data.tracking_reason = tracking_reason(camera.trackingStateReason);
+  if (ARLightEstimate* light = frame.lightEstimate) {
+    data.has_light = true;
+    data.ambient_intensity = light.ambientIntensity;
+    data.ambient_color_temperature = light.ambientColorTemperature;
+  }
+  for (ARAnchor* anchor in frame.anchors) {
+    if (![anchor isKindOfClass:[ARPlaneAnchor class]]) continue;
+    id object = anchor;  // an id converts to any object pointer without a cast
+    ARPlaneAnchor* plane = object;
+    ArkitPlaneAnchor p;
+    uuid_t bytes;
+    [plane.identifier getUUIDBytes:bytes];
+    std::memcpy(p.identifier.data(), bytes, p.identifier.size());
+    p.transform = to_array(plane.transform);
+    p.center = {plane.center.x, plane.center.y, plane.center.z};
+    p.extent = {plane.extent.x, plane.extent.y, plane.extent.z};
+    data.planes.push_back(p);
+  }
+  if (with_image) data.image = read_image(frame.capturedImage);
+  return data;
 }
 
 }  // namespace
 
 struct ArkitSource::Impl {
   ARSession* session = nil;
-  bool cpu_image = true;
-  NSTimeInterval last_timestamp = -1.0;
-  std::int64_t index = 0;
+  ArkitFrames frames;
+  Intrinsics last_intrinsics;
+  explicit Impl(ImageDelivery delivery) : frames(delivery) {}
 };
 
-std::unique_ptr<ArkitSource> ArkitSource::create(void* ar_session, bool cpu_image) {
-  auto impl = std::make_unique<Impl>();
-  impl->session = (__bridge ARSession*)ar_session;
-  impl->cpu_image = cpu_image;
+std::unique_ptr<ArkitSource> ArkitSource::create(ARSession* session, ImageDelivery image) {
+  auto impl = std::make_unique<Impl>(image);
+  impl->session = session;
   return std::unique_ptr<ArkitSource>(new ArkitSource(std::move(impl)));
 }
 
@@ -91,83 +153,21 @@ ArkitSource::~ArkitSource() = default;
 SourceInfo ArkitSource::info() const {
   SourceInfo info;
   info.name = "ARKit";
+  info.intrinsics = impl_->last_intrinsics;
   info.live = true;
   info.nominal_fps = 60.0;
   return info;
 }
 
 Update ArkitSource::update(CameraFrame& frame) {
-  ARFrame* f = impl_->session.currentFrame;
-  if (f == nil) return {FrameStatus::Waiting, {}};
-  if (f.timestamp == impl_->last_timestamp) return {FrameStatus::Waiting, {}};
-  impl_->last_timestamp = f.timestamp;
-  ARCamera* camera = f.camera;
-
-  frame.index = impl_->index++;
-  frame.timestamp = f.timestamp;
-  // intrinsics: column-major 3x3, fx = [0][0], fy = [1][1], cx = [2][0], cy = [2][1], in pixels of
-  // the captured image of imageResolution.
-  const simd_float3x3 k = camera.intrinsics;
-  frame.intrinsics = {k.columns[0][0],
-                      k.columns[1][1],
-                      k.columns[2][0],
-                      k.columns[2][1],
-                      static_cast<int>(camera.imageResolution.width),
-                      static_cast<int>(camera.imageResolution.height)};
-  frame.image = impl_->cpu_image ? to_rgba(f.capturedImage) : CpuImage{};
-  // ARKit's camera transform is camera-to-world with the GL camera axes (+X along the sensor's
-  // long side, +Y up, looking down -Z) in a +Y-up world, metres: the project's conventions.
-  frame.camera_to_world = to_glm(camera.transform);
-
-  switch (camera.trackingState) {
-    case ARTrackingStateNormal:
-      frame.tracking = {TrackingState::Normal, TrackingReason::None};
-      break;
-    case ARTrackingStateLimited: {
-      TrackingReason reason = TrackingReason::Initializing;
-      switch (camera.trackingStateReason) {
-        case ARTrackingStateReasonExcessiveMotion:
-          reason = TrackingReason::ExcessiveMotion;
-          break;
-        case ARTrackingStateReasonInsufficientFeatures:
-          reason = TrackingReason::InsufficientFeatures;
-          break;
-        case ARTrackingStateReasonRelocalizing:
-          reason = TrackingReason::Relocalizing;
-          break;
-        default:
-          break;
-      }
-      frame.tracking = {TrackingState::Limited, reason};
-      break;
-    }
-    default:
-      frame.tracking = {TrackingState::NotAvailable, TrackingReason::None};
-      break;
+  @autoreleasepool {
+    ARFrame* f = impl_->session.currentFrame;
+    if (f == nil || !impl_->frames.is_new(f.timestamp)) return {FrameStatus::Waiting, {}};
+    const ArkitFrameData data = read_frame(f, impl_->frames.delivery() != ImageDelivery::None);
+    const Update u = impl_->frames.push(data, frame);
+    impl_->last_intrinsics = frame.intrinsics;
+    return u;
   }
-
-  frame.light = {};
-  if (ARLightEstimate* light = f.lightEstimate) {
-    frame.light.valid = true;
-    frame.light.ambient_intensity = static_cast<float>(light.ambientIntensity / 1000.0);
-    frame.light.color = kelvin_to_rgb(static_cast<float>(light.ambientColorTemperature));
-  }
-
-  frame.planes.clear();
-  for (ARAnchor* anchor in f.anchors) {
-    if (![anchor isKindOfClass:[ARPlaneAnchor class]]) continue;
-    ARPlaneAnchor* plane = (ARPlaneAnchor*)anchor;
-    Plane p;
-    p.id = static_cast<int>(std::hash<std::string>{}(plane.identifier.UUIDString.UTF8String) &
-                            0x7fffffff);
-    // The anchor's transform places its frame; `center` offsets the plane's centre within it.
-    glm::mat4 centre(1.0f);
-    centre[3] = glm::vec4(plane.center.x, plane.center.y, plane.center.z, 1.0f);
-    p.center_to_world = to_glm(plane.transform) * centre;
-    p.extent = {plane.extent.x, plane.extent.z};
-    frame.planes.push_back(p);
-  }
-  return {FrameStatus::NewFrame, {}};
 }
 
 }  // namespace posable::ar

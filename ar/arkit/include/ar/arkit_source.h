@@ -1,20 +1,35 @@
 #pragma once
 // ARKit as a PoseSource: a thin adapter of the app's running ARSession (world tracking with
-// horizontal plane detection). Which ARKit property fills which CameraFrame field is listed in
-// ar/README.md. Threading: call update() on the frame loop thread, as for every PoseSource.
+// horizontal plane detection and light estimation). arkit_source.mm only copies each new ARFrame
+// into an ArkitFrameData; ArkitFrames (arkit_frames.h, plain C++) makes the frame. Which ARKit
+// property fills which CameraFrame field is listed in ar/README.md.
+//
+// The camera image: ARFrame.capturedImage is an IOSurface-backed bi-planar YCbCr CVPixelBuffer.
+// With ImageDelivery::Yuv the frame's `yuv` points into that buffer, retained and locked for
+// reading until the last copy of the frame goes: nothing is copied on the CPU, and the renderer
+// uploads the two planes (or maps them with a CVOpenGLESTextureCache, which needs no upload at
+// all). With Rgba it is converted on the CPU; with None the frame carries no image.
+//
+// Threading: update() on the frame-loop thread, as for every PoseSource.
 
+#include <ar/arkit_frames.h>
 #include <ar/pose_source.h>
 
 #include <memory>
+
+#ifdef __OBJC__
+@class ARSession;
+#endif
 
 namespace posable::ar {
 
 class ArkitSource final : public PoseSource {
  public:
-  /// `ar_session` is the app's `ARSession*` (bridged as a plain pointer to keep Objective-C out of
-  /// C++ headers); the source does not own it. With `cpu_image` false, frames carry no CPU image
-  /// (the renderer then draws the captured pixel buffer as a texture itself).
-  static std::unique_ptr<ArkitSource> create(void* ar_session, bool cpu_image = true);
+#ifdef __OBJC__
+  /// `session` is the app's running ARSession; the source keeps a strong reference to it.
+  static std::unique_ptr<ArkitSource> create(ARSession* session,
+                                             ImageDelivery image = ImageDelivery::Rgba);
+#endif
   ~ArkitSource() override;
 
   [[nodiscard]] SourceInfo info() const override;
