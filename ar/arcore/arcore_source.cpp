@@ -35,7 +35,7 @@ PlaneKey key_of(const ArTrackable* trackable) {
   return {0, static_cast<std::uint64_t>(reinterpret_cast<std::uintptr_t>(trackable))};
 }
 
-Intrinsics read_intrinsics(const ArSession* s, const ArCamera* camera, bool texture) {
+camera::Intrinsics read_intrinsics(const ArSession* s, const ArCamera* camera, bool texture) {
   ArCameraIntrinsics* k = nullptr;
   ArCameraIntrinsics_create(s, &k);
   if (texture) {
@@ -43,7 +43,7 @@ Intrinsics read_intrinsics(const ArSession* s, const ArCamera* camera, bool text
   } else {
     ArCamera_getImageIntrinsics(s, camera, k);
   }
-  Intrinsics out;
+  camera::Intrinsics out;
   std::int32_t w = 0;
   std::int32_t h = 0;
   ArCameraIntrinsics_getFocalLength(s, k, &out.fx, &out.fy);
@@ -115,7 +115,7 @@ struct ArcoreSource::Impl {
   FrameAssembler assembler;
   std::int64_t last_timestamp = 0;
   int rotation = 0;
-  Intrinsics last_intrinsics;
+  camera::Intrinsics last_intrinsics;
 
   explicit Impl(ImageDelivery delivery) : assembler(delivery) {}
 

@@ -137,7 +137,7 @@ ArkitFrameData read_frame(ARFrame* frame, bool with_image) {
 struct ArkitSource::Impl {
   ARSession* session = nil;
   ArkitFrames frames;
-  Intrinsics last_intrinsics;
+  camera::Intrinsics last_intrinsics;
   explicit Impl(ImageDelivery delivery) : frames(delivery) {}
 };
 

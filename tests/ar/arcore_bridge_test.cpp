@@ -3,7 +3,7 @@
 // and what each frame hands the app.
 #include <ar/arcore_session.h>
 #include <ar/arcore_source.h>
-#include <ar/display.h>
+#include <ar/hit_test.h>
 #include <ar/yuv.h>
 #include <fake_arcore.h>
 #include <gtest/gtest.h>
@@ -439,8 +439,8 @@ TEST(ArcoreBridge, DisplayTransformMatchesArcoresForEveryRotation) {
           CameraFrame frame;
           ASSERT_EQ(r.next(frame).status, FrameStatus::NewFrame);
           EXPECT_EQ(r.source->display_rotation(), fa::image_rotation(rotation));
-          const DisplayTransform t =
-              display_transform(frame.intrinsics, view, r.source->display_rotation());
+          const glm::mat3 to_view =
+              camera::image_to_view(frame.intrinsics, {view, r.source->display_rotation()});
           const float w = static_cast<float>(frame.intrinsics.width);
           const float h = static_cast<float>(frame.intrinsics.height);
           const std::vector<float> points = {0,        0,        w - 1,           0,
@@ -454,7 +454,7 @@ TEST(ArcoreBridge, DisplayTransformMatchesArcoresForEveryRotation) {
                                          static_cast<int32_t>(points.size() / 2), points.data(),
                                          AR_COORDINATES_2D_VIEW, sdk.data());
           for (std::size_t i = 0; i < points.size(); i += 2) {
-            const glm::vec3 ours = t.image_to_view * glm::vec3(points[i], points[i + 1], 1.0f);
+            const glm::vec3 ours = to_view * glm::vec3(points[i], points[i + 1], 1.0f);
             EXPECT_NEAR(ours.x, sdk[i], 0.05f);
             EXPECT_NEAR(ours.y, sdk[i + 1], 0.05f);
           }
@@ -478,8 +478,7 @@ TEST(ArcoreBridge, HitTestsAgreeWithTheProjectsOwnOnThePlanes) {
   CameraFrame frame;
   ASSERT_EQ(r.next(frame).status, FrameStatus::NewFrame);
   ASSERT_EQ(r.next(frame).status, FrameStatus::NewFrame);
-  const DisplayTransform t =
-      display_transform(frame.intrinsics, view, r.source->display_rotation());
+  const camera::DisplayTransform t{view, r.source->display_rotation()};
   int hits = 0;
   int table_hits = 0;
   for (int y = 0; y <= view.y; y += 160) {

@@ -1,7 +1,7 @@
 // The C++ half of the ARKit bridge (ar/arkit/arkit_frames.h) on frame data as arkit_source.mm
 // reads it from ARFrame.
 #include <ar/arkit_frames.h>
-#include <ar/display.h>
+#include <ar/hit_test.h>
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -165,10 +165,10 @@ TEST(ArkitFrames, EachInterfaceOrientationTurnsTheSensorImageUpright) {
   EXPECT_EQ(arkit_image_rotation(InterfaceOrientation::Unknown), 90);
   // In portrait the sensor's top edge (the phone's left side when held upright) runs down the
   // view's right side: the image's top-left corner is at the view's top right.
-  const Intrinsics k{1590, 1590, 959.5f, 719.5f, 1920, 1440};
-  const DisplayTransform t =
-      display_transform(k, {1170, 2532}, arkit_image_rotation(InterfaceOrientation::Portrait));
-  const glm::vec3 top_left = t.image_to_view * glm::vec3(-0.5f, -0.5f, 1.0f);
+  const camera::Intrinsics k{1590, 1590, 959.5f, 719.5f, 1920, 1440};
+  const glm::mat3 to_view = camera::image_to_view(
+      k, {{1170, 2532}, arkit_image_rotation(InterfaceOrientation::Portrait)});
+  const glm::vec3 top_left = to_view * glm::vec3(-0.5f, -0.5f, 1.0f);
   EXPECT_GT(top_left.x, 1169.0f);
   EXPECT_LT(top_left.y, 0.0f);
 }

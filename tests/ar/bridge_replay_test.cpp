@@ -48,7 +48,7 @@ std::shared_ptr<const std::vector<std::uint8_t>> tight_rgba(const CpuImage& imag
 // What ARCore would record of the same frames.
 fa::Device arcore_recording(const std::vector<CameraFrame>& frames) {
   fa::Device d;
-  const Intrinsics& k = frames.front().intrinsics;
+  const camera::Intrinsics& k = frames.front().intrinsics;
   d.image = {k.fx, k.fy, k.cx, k.cy, k.width, k.height};
   d.texture = {2 * k.fx, 2 * k.fy, 2 * k.cx + 0.5f, 2 * k.cy + 0.5f, 2 * k.width, 2 * k.height};
   d.row_padding = 32;
@@ -110,7 +110,7 @@ ArkitRecording arkit_recording(const std::vector<CameraFrame>& frames) {
     ArkitFrameData d;
     d.timestamp = c.timestamp;
     d.camera_transform = to_array(c.camera_to_world);
-    const Intrinsics& k = c.intrinsics;
+    const camera::Intrinsics& k = c.intrinsics;
     d.intrinsics = {k.fx, 0, 0, 0, k.fy, 0, k.cx, k.cy, 1};
     d.image_width = static_cast<float>(k.width);
     d.image_height = static_cast<float>(k.height);

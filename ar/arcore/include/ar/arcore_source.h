@@ -14,7 +14,7 @@
 // Threading: update() and hit_test() on the GL thread, as ArSession_update requires.
 
 #include <ar/device_frame.h>
-#include <ar/display.h>
+#include <ar/hit_test.h>
 #include <ar/pose_source.h>
 
 #include <glm/glm.hpp>
