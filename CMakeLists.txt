@@ -13,8 +13,24 @@ endif()
 add_compile_definitions(GLM_FORCE_XYZW_ONLY)
 
 option(POSABLE_WERROR "Treat warnings as errors (CI turns this on)" OFF)
-option(POSABLE_TESTS "Build tests and benchmarks" ON)
-option(POSABLE_DESKTOP "Build the GL renderer, AR replay and desktop simulator" ON)
+option(POSABLE_TESTS "Build the tests" ON)
+option(POSABLE_BENCHMARKS "Build the benchmarks (with the tests)" ON)
+# Everything else (rigging, scene, render, ar without OpenCV, posing, editor, posable-rig) builds
+# for the phones too, with libstdc++ or libc++ and for arm64.
+option(POSABLE_DESKTOP
+  "Build the desktop-only parts: the OpenCV sources (replay, marker, posable-record), the GLFW platform and the simulator"
+  ON)
+option(POSABLE_CCACHE "Compile through ccache when it is installed" ON)
+
+# ccache, where present, unless a launcher was chosen already. CCACHE_DISABLE=1 in the environment
+# turns it off for one build (CI measures cold builds that way).
+if(POSABLE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(POSABLE_CCACHE_PROGRAM ccache)
+  if(POSABLE_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${POSABLE_CCACHE_PROGRAM})
+    set(CMAKE_C_COMPILER_LAUNCHER ${POSABLE_CCACHE_PROGRAM})
+  endif()
+endif()
 
 # Warnings for the project's own targets only; system headers stay quiet.
 add_library(posable_warnings INTERFACE)
@@ -28,12 +44,15 @@ find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(FastFloat REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(FastFloat REQUIRED)
 find_package(Threads REQUIRED)
 
 if(POSABLE_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  find_package(benchmark QUIET)
+  if(POSABLE_BENCHMARKS)
+    find_package(benchmark QUIET)
+  endif()
   include(GoogleTest)
 endif()
 

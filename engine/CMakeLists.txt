@@ -1,5 +1,3 @@
 add_subdirectory(camera)
 add_subdirectory(scene)
-if(POSABLE_DESKTOP)
-  add_subdirectory(render)
-endif()
+add_subdirectory(render)

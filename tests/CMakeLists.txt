@@ -18,8 +18,8 @@ if(NOT ANDROID AND NOT IOS)
   add_subdirectory(sdk)
 endif()
 
-# Each test folder with the target it tests; folders whose target this build leaves out (the GL
-# renderer and the simulator without POSABLE_DESKTOP) are skipped.
+# Each test folder with the target it tests; folders whose target this build leaves out (the
+# simulator without POSABLE_DESKTOP) are skipped.
 set(tested_targets rigging posable::rigging camera posable::camera scene posable::scene
   render posable::render
   ar posable::ar posing posable::posing editor posable::editor cli posable-rig
@@ -30,6 +30,6 @@ while(tested_targets)
     add_subdirectory(${module})
   endif()
 endwhile()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(POSABLE_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

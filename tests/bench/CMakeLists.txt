@@ -2,11 +2,6 @@
 # the tests but not run by CTest; run them by hand (see each folder).
 file(GLOB bench_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${bench_dirs})
-  get_filename_component(name ${dir} NAME)
-  # The GL benchmarks need the desktop build.
-  if(NOT POSABLE_DESKTOP AND name MATCHES "^(render|simulator)$")
-    continue()
-  endif()
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
