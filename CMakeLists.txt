@@ -44,7 +44,6 @@ find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(FastFloat REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(FastFloat REQUIRED)
 find_package(Threads REQUIRED)
 
 if(POSABLE_TESTS)

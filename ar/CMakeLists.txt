@@ -1,13 +1,13 @@
 # posable::ar: camera frames as plain data, the PoseSource interface, session format, conventions,
-# the hit test onto planes. The camera model, GLM and nlohmann_json only; OpenCV lives in the
-# replay and marker targets, device SDKs in the bridges, which only the iOS and Android builds
-# compile.
+# the hit test onto planes. The camera model, GLM, nlohmann_json and fast_float only; OpenCV lives
+# in the replay and marker targets, device SDKs in the bridges, which only the iOS and Android
+# builds compile.
 file(GLOB ar_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(posable_ar ${ar_sources})
 add_library(posable::ar ALIAS posable_ar)
 target_include_directories(posable_ar PUBLIC include PRIVATE src)
 target_link_libraries(posable_ar PUBLIC posable::camera glm::glm
-  PRIVATE posable_warnings nlohmann_json::nlohmann_json)
+  PRIVATE posable_warnings nlohmann_json::nlohmann_json FastFloat::fast_float)
 
 # The bridges. ARKit's conversion to frames is plain C++ built everywhere (tested on the
 # desktop); its Objective-C++ reader only on iOS. The ARCore bridge builds on Android against the

@@ -1,9 +1,9 @@
 #include <ar/session.h>
 #include <unistd.h>
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <fast_float/fast_float.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -218,8 +218,10 @@ std::vector<std::string_view> fields(std::string_view line) {
   return out;
 }
 
+// fast_float rather than std::from_chars, which the libc++ of the phone toolchains lacks for
+// floating point; it is as exact and as deaf to the locale.
 bool parse_double(std::string_view s, double& v) {
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  const auto r = fast_float::from_chars(s.data(), s.data() + s.size(), v);
   return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(v);
 }
 
