@@ -23,7 +23,7 @@ endif()
 set(tested_targets rigging posable::rigging camera posable::camera scene posable::scene
   render posable::render
   ar posable::ar posing posable::posing editor posable::editor cli posable-rig
-  app posable::simulator)
+  app posable::app simulator posable::simulator)
 while(tested_targets)
   list(POP_FRONT tested_targets module target)
   if(TARGET ${target} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)

@@ -1,16 +1,16 @@
 #include "glfw_loop.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
+#include <system_error>
+#include <vector>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <imgui.h>
-#include <imgui_impl_glfw.h>
-#include <imgui_impl_opengl3.h>
 
-#include <simulator/app.h>
+#include <simulator/desktop.h>
 
 namespace posable::platform {
 namespace {
@@ -31,6 +31,30 @@ struct Mouse {
   bool two = false;    // two fingers down
   glm::vec2 anchor{0.0f};
 };
+
+// Files dropped on the window: a recorded session folder (or its session.json) replays; anything
+// else opens as a model.
+struct Drops {
+  std::vector<std::string> paths;
+};
+
+void on_drop(GLFWwindow* window, int count, const char** paths) {
+  auto* drops = static_cast<Drops*>(glfwGetWindowUserPointer(window));
+  for (int i = 0; i < count; ++i) drops->paths.emplace_back(paths[i]);
+}
+
+void open_dropped(simulator::Desktop& desktop, const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path folder = fs::path(path);
+  if (folder.filename() == "session.json") folder = folder.parent_path();
+  if (fs::is_regular_file(folder / "session.json", ec)) {
+    const std::string error = desktop.open_session(folder.string());
+    desktop.app().show_message(error.empty() ? "replaying " + folder.string() : error);
+    return;
+  }
+  (void)desktop.app().command(app::command::OpenModel{path});
+}
 
 float pixels_per_mm(GLFWwindow* window) {
   GLFWmonitor* monitor = glfwGetPrimaryMonitor();
@@ -70,24 +94,22 @@ int run_desktop(const simulator::Config& config) {
   }
   glfwMakeContextCurrent(window);
   glfwSwapInterval(config.frames > 0 ? 0 : 1);
-
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;  // the session file is the only thing the app saves
-  ImGui::StyleColorsDark();
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
-  ImGui_ImplOpenGL3_Init("#version 330 core");
+  Drops drops;
+  glfwSetWindowUserPointer(window, &drops);
+  glfwSetDropCallback(window, on_drop);
 
   int status = 0;
   {
     std::string error;
-    std::unique_ptr<simulator::App> app = simulator::App::create(config, &get_proc, error);
-    if (!app) {
+    std::unique_ptr<simulator::Desktop> desktop =
+        simulator::Desktop::create(config, &get_proc, error);
+    if (!desktop) {
       std::fprintf(stderr, "posable: %s\n", error.c_str());
       status = 1;
     }
+    app::App* app = desktop ? &desktop->app() : nullptr;
     Mouse mouse;
-    for (int frame = 0; app && glfwWindowShouldClose(window) == GLFW_FALSE; ++frame) {
+    for (int frame = 0; app != nullptr && glfwWindowShouldClose(window) == GLFW_FALSE; ++frame) {
       glfwPollEvents();
       int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
@@ -95,11 +117,8 @@ int run_desktop(const simulator::Config& config) {
       if (fb_w <= 0 || fb_h <= 0) continue;  // minimized
       const float scale = win_w > 0 ? static_cast<float>(fb_w) / static_cast<float>(win_w) : 1.0f;
       const double now = glfwGetTime();
-
-      ImGui_ImplOpenGL3_NewFrame();
-      ImGui_ImplGlfw_NewFrame();
-      ImGui::NewFrame();
-      const ImGuiIO& io = ImGui::GetIO();
+      for (const std::string& path : drops.paths) open_dropped(*desktop, path);
+      drops.paths.clear();
 
       // The mouse as touches: left is one finger; right, or left with Ctrl, two (the twist).
       double cx = 0.0, cy = 0.0;
@@ -122,14 +141,13 @@ int run_desktop(const simulator::Config& config) {
         app->touch({2, TouchPhase::Ended, mouse.anchor - arm, now});
         mouse.two = false;
       }
-      const bool free = !io.WantCaptureMouse;
-      if (want_one && !mouse.one && !mouse.two && free) {
+      if (want_one && !mouse.one && !mouse.two) {
         app->touch({1, TouchPhase::Began, at, now});
         mouse.one = true;
       } else if (mouse.one) {
         app->touch({1, TouchPhase::Moved, at, now});
       }
-      if (want_two && !mouse.two && !mouse.one && free) {
+      if (want_two && !mouse.two && !mouse.one) {
         mouse.anchor = at;
         app->touch({2, TouchPhase::Began, at - arm, now});
         app->touch({3, TouchPhase::Began, at + arm, now});
@@ -139,40 +157,35 @@ int run_desktop(const simulator::Config& config) {
       }
 
       // The keyboard moves the device in free-camera mode.
-      simulator::FrameInput input;
+      app::FrameInput input = config.phone ? simulator::phone_input({fb_w, fb_h}) : app::FrameInput{};
       input.view_size = {fb_w, fb_h};
       input.time = now;
-      input.pixels_per_mm = pixels_per_mm(window);
-      input.panel = true;
-      if (!io.WantCaptureKeyboard) {
-        auto key = [&](int k) { return glfwGetKey(window, k) == GLFW_PRESS ? 1.0f : 0.0f; };
-        input.move = {key(GLFW_KEY_D) - key(GLFW_KEY_A), key(GLFW_KEY_E) - key(GLFW_KEY_Q),
-                      key(GLFW_KEY_S) - key(GLFW_KEY_W)};
-        input.turn = {key(GLFW_KEY_LEFT) - key(GLFW_KEY_RIGHT),
-                      key(GLFW_KEY_UP) - key(GLFW_KEY_DOWN)};
-        if (glfwGetKey(window, GLFW_KEY_ESCAPE) == GLFW_PRESS) {
-          glfwSetWindowShouldClose(window, GLFW_TRUE);
-        }
+      if (!config.phone) input.pixels_per_mm = pixels_per_mm(window);
+      auto key = [&](int k) { return glfwGetKey(window, k) == GLFW_PRESS ? 1.0f : 0.0f; };
+      simulator::DeviceMotion motion;
+      motion.move = {key(GLFW_KEY_D) - key(GLFW_KEY_A), key(GLFW_KEY_E) - key(GLFW_KEY_Q),
+                     key(GLFW_KEY_S) - key(GLFW_KEY_W)};
+      motion.turn = {key(GLFW_KEY_LEFT) - key(GLFW_KEY_RIGHT),
+                     key(GLFW_KEY_UP) - key(GLFW_KEY_DOWN)};
+      if (glfwGetKey(window, GLFW_KEY_ESCAPE) == GLFW_PRESS) {
+        glfwSetWindowShouldClose(window, GLFW_TRUE);
       }
       const bool last = config.frames > 0 && frame + 1 >= config.frames;
-      if (last && !config.screenshot.empty()) app->request_screenshot(config.screenshot);
-      app->frame(input);
-      ImGui::Render();
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      if (last && !config.screenshot.empty()) {
+        (void)app->command(app::command::Screenshot{config.screenshot, true});
+      }
+      desktop->frame(input, motion);
       glfwSwapBuffers(window);
-      if (last) {
-        if (!app->screenshot_error().empty()) {
-          std::fprintf(stderr, "posable: %s\n", app->screenshot_error().c_str());
-          status = 1;
-        }
-        break;
+      if (last) break;
+    }
+    if (app != nullptr) {
+      app->shutdown();
+      if (!config.screenshot.empty() && app->message() != "saved " + config.screenshot) {
+        std::fprintf(stderr, "posable: %s\n", app->message().c_str());
+        status = 1;
       }
     }
-    if (app) app->shutdown();
   }
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
   glfwDestroyWindow(window);
   glfwTerminate();
   return status;

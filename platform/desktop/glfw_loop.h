@@ -1,6 +1,7 @@
 #pragma once
-// The desktop main loop: a GLFW window with a GL 3.3 core context, Dear ImGui around each frame,
-// the mouse as touches and the keyboard as free-camera motion, all forwarded to simulator::App.
+// The desktop main loop: a GLFW window with a GL 3.3 core context, files dropped on it opened,
+// the mouse as touches and the keyboard as free-camera motion, all forwarded to the app core
+// through simulator::Desktop.
 
 #include <simulator/config.h>
 

@@ -2,7 +2,7 @@
 #include <cstdio>
 #include <string>
 
-#include <simulator/app.h>
+#include <simulator/desktop.h>
 #include <simulator/config.h>
 
 #include "glfw_loop.h"

@@ -1,9 +1,4 @@
-# End to end: the `posable` simulator run headless over the bundled session with gesture scripts.
-if(TARGET posable)
-  find_library(POSABLE_STB_LIBRARY stb REQUIRED)
-  posable_add_test(app_tests SOURCES simulator_test.cpp
-    LIBS posable::simulator nlohmann_json::nlohmann_json ${POSABLE_STB_LIBRARY})
-  target_include_directories(app_tests PRIVATE /usr/include/stb)
-  target_compile_definitions(app_tests PRIVATE POSABLE_SIMULATOR="$<TARGET_FILE:posable>")
-  add_dependencies(app_tests posable)
-endif()
+# The app core driven as a platform drives it, headless through EGL, with a camera of the tests'
+# own (neither a replay nor a marker board).
+posable_add_test(app_tests SOURCES app_test.cpp panel_test.cpp command_test.cpp
+  LIBS posable::app)

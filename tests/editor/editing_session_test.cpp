@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <future>
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -349,11 +350,13 @@ TEST(EditingSession, AutosavesAfterEveryGestureButNotDuringOne) {
   editor::EditingSession session;
   session.set_autosave(path);
   load_rigged(session, 20);
+  session.io().wait_idle();  // saves run on the I/O thread
   ASSERT_TRUE(fs::exists(path)) << session.autosave_error();
 
   const posing::GestureView view = front_view(session);
   const int joint = lonely_leaf(session, view);
   drag(session, view, joint, {15.0f, 5.0f});
+  session.io().wait_idle();
   editor::SessionState on_disk;
   ASSERT_EQ(editor::load_session_file(path, on_disk), "");
   EXPECT_EQ(on_disk.pose, session.pose());
@@ -364,14 +367,17 @@ TEST(EditingSession, AutosavesAfterEveryGestureButNotDuringOne) {
   const glm::vec2 start = handle_pixel(session, view, joint);
   session.touch(touch(posing::TouchPhase::Began, start), view);
   session.touch(touch(posing::TouchPhase::Moved, start + glm::vec2(-30.0f, 0.0f)), view);
+  session.io().wait_idle();
   ASSERT_EQ(editor::load_session_file(path, on_disk), "");
   EXPECT_EQ(on_disk.pose, after_first);
   session.touch(touch(posing::TouchPhase::Ended, start + glm::vec2(-30.0f, 0.0f)), view);
+  session.io().wait_idle();
   ASSERT_EQ(editor::load_session_file(path, on_disk), "");
   EXPECT_EQ(on_disk.pose, session.pose());
   EXPECT_NE(on_disk.pose, after_first);
 
   EXPECT_TRUE(session.undo());
+  session.io().wait_idle();
   ASSERT_EQ(editor::load_session_file(path, on_disk), "");
   EXPECT_EQ(on_disk.pose, after_first);
 }
@@ -407,4 +413,94 @@ TEST(EditingSession, BadFilesGiveErrorsAndLeaveTheSessionIntact) {
   EXPECT_EQ(session.state(), before);
   EXPECT_EQ(session.model_version(), version);
   EXPECT_TRUE(session.rigged());
+}
+
+// The frame loop's calls return while the I/O thread is stuck on a slow disk (here: held by a
+// task that waits for the test), and what they asked for is written, newest state last, once it
+// moves again.
+TEST(EditingSession, NothingOnTheFrameThreadWaitsForAFile) {
+  const fs::path dir = temp_dir("io_stuck");
+  const std::string path = (dir / "autosave.json").string();
+  editor::EditingSession session;
+  session.set_autosave(path);
+  load_rigged(session, 16);
+  session.io().wait_idle();
+  const std::uint64_t saves_before = session.autosave_count();
+
+  std::promise<void> release;
+  std::shared_future<void> gate = release.get_future().share();
+  session.io().post([gate]() -> editor::IoWorker::Completion {
+    gate.wait();
+    return nullptr;
+  });
+  const posing::GestureView view = front_view(session);
+  const int joint = lonely_leaf(session, view);
+  for (int i = 0; i < 4; ++i) drag(session, view, joint, {6.0f, 2.0f});
+  std::string export_error = "not run";
+  ASSERT_EQ(session.export_glb_async((dir / "posed.glb").string(), editor::ExportKind::Skinned,
+                                     [&](const std::string& e) { export_error = e; }),
+            "");
+  session.open_model((dir / "missing.glb").string(), 10);
+  EXPECT_TRUE(session.poll() == false);
+  EXPECT_EQ(session.rig_status().phase, editor::RigPhase::Loading);
+  EXPECT_FALSE(fs::exists(dir / "posed.glb"));
+
+  release.set_value();
+  ASSERT_TRUE(session.wait_for_rig(60.0));
+  session.io().wait_idle();
+  EXPECT_EQ(export_error, "");
+  EXPECT_TRUE(fs::exists(dir / "posed.glb"));
+  // Four gestures while the disk was stuck coalesced into one write of the last pose.
+  EXPECT_EQ(session.autosave_count(), saves_before + 1);
+  editor::SessionState on_disk;
+  ASSERT_EQ(editor::load_session_file(path, on_disk), "");
+  EXPECT_EQ(on_disk.pose, session.pose());
+  // The missing model was refused without touching the rigged one.
+  EXPECT_TRUE(session.rigged());
+  EXPECT_NE(session.rig_status().message.find("missing.glb"), std::string::npos);
+}
+
+TEST(EditingSession, OpensModelsAndSavedSessionsWithoutBlocking) {
+  const fs::path dir = temp_dir("open_async");
+  editor::EditingSession session;
+  session.open_model(trex, 12);
+  EXPECT_EQ(session.rig_status().phase, editor::RigPhase::Loading);
+  EXPECT_FALSE(session.has_model());
+  ASSERT_TRUE(session.wait_for_rig(60.0));
+  ASSERT_TRUE(session.rigged()) << session.rig_status().message;
+  const posing::GestureView view = front_view(session);
+  drag(session, view, lonely_leaf(session, view), {12.0f, -4.0f});
+  const std::string path = (dir / "session.json").string();
+  ASSERT_EQ(session.save(path), "");
+
+  editor::EditingSession restored;
+  restored.open_saved(path);
+  ASSERT_TRUE(restored.wait_for_rig(60.0));
+  ASSERT_TRUE(restored.rigged()) << restored.rig_status().message;
+  EXPECT_EQ(restored.pose(), session.pose());
+  EXPECT_EQ(restored.handle_count(), 12);
+}
+
+TEST(EditingSession, HeldAutosavesWaitForTheRelease) {
+  const fs::path dir = temp_dir("hold");
+  const std::string path = (dir / "autosave.json").string();
+  editor::EditingSession session;
+  session.set_autosave(path);
+  load_rigged(session, 12);
+  session.io().wait_idle();
+  const std::uint64_t before = session.autosave_count();
+  session.hold_autosave(true);
+  editor::Placement placement = session.placement();
+  for (int i = 0; i < 10; ++i) {
+    placement.yaw += 0.05f;
+    session.set_placement(placement);
+  }
+  session.io().wait_idle();
+  EXPECT_EQ(session.autosave_count(), before);
+  session.hold_autosave(false);
+  session.io().wait_idle();
+  EXPECT_EQ(session.autosave_count(), before + 1);
+  editor::SessionState on_disk;
+  ASSERT_EQ(editor::load_session_file(path, on_disk), "");
+  EXPECT_EQ(on_disk.placement, placement);
 }

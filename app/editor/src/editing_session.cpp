@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
 #include <filesystem>
+#include <new>
 #include <utility>
 
 #include <ar/hit_test.h>
@@ -19,6 +21,23 @@ constexpr const char* committed_file = "committed.glb";
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+constexpr int save_key = 1;  // IoWorker coalescing key of session saves
+
+// Runs `body`, turning anything it throws into a message: nothing thrown on a worker may escape it.
+template <typename Body>
+std::string guarded(Body&& body) {
+  try {
+    body();
+    return {};
+  } catch (const std::bad_alloc&) {
+    return "out of memory";
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "unknown error";
+  }
 }
 
 }  // namespace
@@ -43,52 +62,147 @@ struct EditingSession::Done {
 struct EditingSession::Shared {
   std::atomic<double> progress{0.0};
   std::atomic<int> phase{static_cast<int>(RigPhase::None)};
+  std::atomic<bool> stop{false};
   std::mutex mutex;
   std::optional<Done> done;  // set once by the worker, taken by poll()
 };
 
+// A model read from a file (or a saved session and its model), ready to replace the current one.
+struct EditingSession::Loaded {
+  std::string path;  // what the person opened
+  int handles = 0;
+  scene::LoadResult model;
+  std::optional<SessionState> saved;  // set when a saved session was opened
+  std::string saved_path;             // its file
+  std::string model_file;             // the file the model was read from
+  std::string error;
+};
+
+namespace {
+
+// Reads what open_model()/open_saved() and their blocking twins need; never throws.
+void read_model(const std::string& file, scene::LoadResult& out, std::string& error) {
+  error = guarded([&] { out = scene::load_model(file); });
+  if (!error.empty()) {
+    error = file + ": " + error;
+  } else if (!out.ok()) {
+    error = out.error;
+  } else if (out.model.vertex_count() == 0 || out.model.triangle_count() == 0) {
+    error = file + ": the model has no triangles";
+  }
+}
+
+std::string committed_path_for(const std::string& session_path) {
+  return (std::filesystem::path(session_path).parent_path() / committed_file).string();
+}
+
+void read_saved(const std::string& path, SessionState& state, std::string& model_file,
+                scene::LoadResult& model, std::string& error) {
+  if (error = load_session_file(path, state); !error.empty()) return;
+  model_file = state.model_path;
+  if (!state.committed_model.empty()) {
+    model_file = (std::filesystem::path(path).parent_path() / state.committed_model).string();
+  }
+  read_model(model_file, model, error);
+  if (!error.empty()) error = path + ": cannot open its model: " + error;
+}
+
+}  // namespace
+
 EditingSession::EditingSession() = default;
 
 EditingSession::~EditingSession() {
-  if (worker_.joinable()) worker_.request_stop();
-  for (std::jthread& t : retired_) t.request_stop();
-  // The jthreads join as they are destroyed.
+  if (shared_) shared_->stop = true;
+  for (const std::shared_ptr<Shared>& shared : retired_shared_) shared->stop = true;
+  if (worker_.joinable()) worker_.join();
+  for (std::thread& t : retired_) t.join();
+  // io_ goes next (it is the last member) and finishes the saves still queued.
 }
 
 void EditingSession::retire_worker() {
   if (!worker_.joinable()) return;
-  worker_.request_stop();
+  shared_->stop = true;
   retired_.push_back(std::move(worker_));
   retired_shared_.push_back(std::move(shared_));
-  worker_ = std::jthread();
+  worker_ = std::thread();
 }
 
 std::string EditingSession::load_model(const std::string& path, int handles) {
-  scene::LoadResult loaded = scene::load_model(path);
-  if (!loaded.ok()) return loaded.error;
-  if (loaded.model.vertex_count() == 0 || loaded.model.triangle_count() == 0) {
-    return path + ": the model has no triangles";
-  }
-  loaded.model.skeleton.joints.clear();
-  for (scene::Mesh& mesh : loaded.model.meshes) {
+  Loaded loaded;
+  loaded.path = path;
+  loaded.handles = handles;
+  loaded.model_file = path;
+  read_model(path, loaded.model, loaded.error);
+  if (!loaded.error.empty()) return loaded.error;
+  loading_ = 0;  // a blocking load supersedes one in flight
+  return install_model(std::move(loaded));
+}
+
+void EditingSession::open_model(const std::string& path, int handles) {
+  const std::uint64_t serial = ++load_serial_;
+  loading_ = serial;
+  status_.phase = RigPhase::Loading;
+  status_.message.clear();
+  io_.post([this, path, handles, serial]() -> IoWorker::Completion {
+    auto loaded = std::make_shared<Loaded>();
+    loaded->path = path;
+    loaded->handles = handles;
+    loaded->model_file = path;
+    read_model(path, loaded->model, loaded->error);
+    return [this, loaded, serial] {
+      if (loading_ != serial) return;  // superseded
+      loading_ = 0;
+      if (std::string error = loaded->error.empty() ? install_model(std::move(*loaded))
+                                                     : loaded->error;
+          !error.empty()) {
+        status_.phase = rigged() ? RigPhase::Ready : RigPhase::Failed;
+        status_.message = error;
+      }
+    };
+  });
+}
+
+// Installs a model read from a file: the current one, its rig and pose are replaced. Returns ""
+// or why the model cannot be used (nothing changed then).
+std::string EditingSession::install_model(Loaded loaded) {
+  scene::Model& model = loaded.model.model;
+  model.skeleton.joints.clear();
+  for (scene::Mesh& mesh : model.meshes) {
     mesh.joints.clear();
     mesh.weights.clear();
   }
   retire_worker();
   pending_handles_ = 0;
-  base_ = std::make_shared<const scene::Model>(std::move(loaded.model));
+  base_ = std::make_shared<const scene::Model>(std::move(model));
   model_ = base_;
   rigger_.reset();
-  model_path_ = path;
+  model_path_ = loaded.path;
   committed_ = false;
   committed_written_to_.clear();
+  committed_written_.reset();
   restored_pose_.reset();
   ++model_version_;
   (void)poser_.set_rig({}, {});
   base_point_ = base_centre(*base_);
   placement_ = Placement{};
   placement_.scale = fit_scale(*base_, default_size_metres);
-  handles_ = std::max(1, handles);
+  handles_ = std::max(1, loaded.handles);
+  ++opened_;
+  placement_restored_ = loaded.saved.has_value();
+  if (loaded.saved) {
+    const SessionState& s = *loaded.saved;
+    handles_ = std::max(1, s.handles);
+    model_path_ = s.model_path;
+    if (!s.committed_model.empty()) {
+      committed_ = true;
+      committed_written_to_ = loaded.model_file;
+      committed_written_ = base_;
+    }
+    placement_ = s.placement;
+    poser_.set_mode(s.rotate_mode ? posing::DragMode::Rotate : posing::DragMode::Translate);
+    if (!s.pose.local.empty()) restored_pose_ = s.pose;
+    view_ = s.view;
+  }
   status_ = RigStatus{};
   status_.requested_handles = handles_;
   start_job(handles_);
@@ -102,42 +216,48 @@ void EditingSession::start_job(int handles) {
   status_.phase = rigger_ ? RigPhase::Rigging : RigPhase::Preparing;
   status_.requested_handles = handles;
   status_.message.clear();
-  worker_ = std::jthread([shared = shared_, job = std::move(job)](std::stop_token stop) {
+  worker_ = std::thread([shared = shared_, job = std::move(job)] {
     Done done;
     done.base = job.base;
     done.rigger = job.rigger;
     auto progress = [&](double fraction) {
       shared->progress = fraction;
-      return !stop.stop_requested();
+      return !shared->stop.load();
     };
-    if (!done.rigger) {
-      const auto start = std::chrono::steady_clock::now();
-      ModelRigger::Created created = ModelRigger::create(*job.base, progress);
-      done.prepare_seconds = seconds_since(start);
-      if (!created.rigger) {
-        done.error = created.error;
-        done.cancelled = created.cancelled || stop.stop_requested();
-        const std::lock_guard lock(shared->mutex);
-        shared->done = std::move(done);
-        return;
+    const std::string thrown = guarded([&] {
+      if (!done.rigger) {
+        const auto start = std::chrono::steady_clock::now();
+        ModelRigger::Created created = ModelRigger::create(*job.base, progress);
+        done.prepare_seconds = seconds_since(start);
+        if (!created.rigger) {
+          done.error = created.error;
+          done.cancelled = created.cancelled || shared->stop.load();
+          return;
+        }
+        done.rigger = std::move(created.rigger);
+        done.built_rigger = true;
       }
-      done.rigger = std::move(created.rigger);
-      done.built_rigger = true;
+      shared->progress = 0.0;
+      shared->phase = static_cast<int>(RigPhase::Rigging);
+      auto model = std::make_shared<scene::Model>(*job.base);
+      rigging::RigResult result = done.rigger->rig(*model, job.handles, progress);
+      done.report = result.rig.report;
+      done.error = result.error;
+      done.cancelled = result.cancelled;
+      if (result.ok()) done.model = std::move(model);
+    });
+    if (!thrown.empty()) {
+      done.model.reset();
+      done.cancelled = false;
+      done.error = "rigging failed: " + thrown;
     }
-    shared->progress = 0.0;
-    shared->phase = static_cast<int>(RigPhase::Rigging);
-    auto model = std::make_shared<scene::Model>(*job.base);
-    rigging::RigResult result = done.rigger->rig(*model, job.handles, progress);
-    done.report = result.rig.report;
-    done.error = result.error;
-    done.cancelled = result.cancelled;
-    if (result.ok()) done.model = std::move(model);
     const std::lock_guard lock(shared->mutex);
     shared->done = std::move(done);
   });
 }
 
 bool EditingSession::poll() {
+  io_.poll();
   // Workers of an earlier model finish in the background; join them once they are done.
   for (std::size_t i = 0; i < retired_.size();) {
     bool finished = false;
@@ -227,7 +347,9 @@ bool EditingSession::wait_for_rig(double timeout_seconds) {
 
 RigStatus EditingSession::rig_status() const {
   RigStatus s = status_;
-  if (worker_.joinable() && shared_) {
+  if (loading_ != 0) {
+    s.phase = RigPhase::Loading;
+  } else if (worker_.joinable() && shared_) {
     s.phase = static_cast<RigPhase>(shared_->phase.load());
     s.progress = shared_->progress.load();
   }
@@ -243,14 +365,14 @@ void EditingSession::set_handle_count(int handles) {
   pending_handles_ = handles;
   // A rig at the old count is abandoned; building the rigger is kept, since every count needs it.
   if (worker_.joinable() && shared_->phase.load() == static_cast<int>(RigPhase::Rigging)) {
-    worker_.request_stop();
+    shared_->stop = true;
   }
   poll();
 }
 
 void EditingSession::cancel_rig() {
   pending_handles_ = 0;
-  if (worker_.joinable()) worker_.request_stop();
+  if (worker_.joinable()) shared_->stop = true;
 }
 
 void EditingSession::set_placement(const Placement& placement) {
@@ -313,6 +435,7 @@ std::string EditingSession::commit() {
   rigger_.reset();
   committed_ = true;
   committed_written_to_.clear();
+  committed_written_.reset();
   restored_pose_.reset();
   base_point_ = base_centre(*base_);
   ++model_version_;
@@ -332,6 +455,35 @@ std::string EditingSession::export_glb(const std::string& path, ExportKind kind)
   return scene::save_glb(*model_, path, options);
 }
 
+std::string EditingSession::export_glb_async(const std::string& path, ExportKind kind,
+                                             std::function<void(const std::string&)> done) {
+  if (!model_) return path + ": no model to export";
+  std::shared_ptr<const scene::Model> model = model_;
+  std::optional<scene::Pose> pose;
+  if (rigged()) pose = poser_.pose();
+  io_.post([path, kind, model, pose, done = std::move(done)]() -> IoWorker::Completion {
+    std::string error;
+    if (const std::string thrown = guarded([&] {
+          if (!pose) {
+            error = scene::save_glb(*model, path);
+          } else if (kind == ExportKind::Baked) {
+            error = scene::save_glb(bake_pose(*model, *pose), path);
+          } else {
+            scene::ExportOptions options;
+            options.pose = &*pose;
+            error = scene::save_glb(*model, path, options);
+          }
+        });
+        !thrown.empty()) {
+      error = path + ": " + thrown;
+    }
+    return [done, error] {
+      if (done) done(error);
+    };
+  });
+  return {};
+}
+
 SessionState EditingSession::state() const {
   SessionState s;
   s.model_path = model_path_;
@@ -348,48 +500,97 @@ SessionState EditingSession::state() const {
   return s;
 }
 
+// Queues a save of the current state to `path` (replacing a save still waiting its turn) and the
+// committed model beside it when that file does not hold it yet; `done` gets "" or the message.
+void EditingSession::post_save(const std::string& path,
+                               std::function<void(const std::string&)> done) {
+  const SessionState snapshot = state();
+  std::shared_ptr<const scene::Model> committed;
+  std::string committed_path;
+  if (committed_) {
+    committed_path = committed_path_for(path);
+    if (committed_written_to_ != committed_path || committed_written_ != base_) committed = base_;
+  }
+  io_.post_coalesced(save_key, [this, path, snapshot, committed, committed_path,
+                                done = std::move(done)]() -> IoWorker::Completion {
+    std::string error;
+    if (const std::string thrown = guarded([&] {
+          if (committed) error = scene::save_glb(*committed, committed_path);
+          if (error.empty()) error = save_session_file(snapshot, path);
+        });
+        !thrown.empty()) {
+      error = path + ": " + thrown;
+    }
+    return [this, error, committed, committed_path, done] {
+      if (error.empty()) {
+        if (committed) {
+          committed_written_to_ = committed_path;
+          committed_written_ = committed;
+        }
+        ++autosave_count_;
+      }
+      if (done) done(error);
+    };
+  });
+}
+
 std::string EditingSession::save(const std::string& path) {
   if (!base_) return path + ": no model to save a session for";
-  if (committed_) {
-    const std::string committed =
-        (std::filesystem::path(path).parent_path() / committed_file).string();
-    if (committed_written_to_ != committed) {
-      if (std::string error = scene::save_glb(*base_, committed); !error.empty()) return error;
-      committed_written_to_ = committed;
-    }
-  }
-  return save_session_file(state(), path);
+  std::string result;
+  post_save(path, [&result](const std::string& error) { result = error; });
+  io_.wait_idle();
+  return result;
 }
 
 std::string EditingSession::restore(const std::string& path) {
-  SessionState s;
-  if (std::string error = load_session_file(path, s); !error.empty()) return error;
-  std::string model = s.model_path;
-  if (!s.committed_model.empty()) {
-    model = (std::filesystem::path(path).parent_path() / s.committed_model).string();
-  }
-  if (std::string error = load_model(model, s.handles); !error.empty()) {
-    return path + ": cannot open its model: " + error;
-  }
-  model_path_ = s.model_path;
-  if (!s.committed_model.empty()) {
-    committed_ = true;
-    committed_written_to_ = model;
-  }
-  placement_ = s.placement;
-  poser_.set_mode(s.rotate_mode ? posing::DragMode::Rotate : posing::DragMode::Translate);
-  if (!s.pose.local.empty()) restored_pose_ = s.pose;
-  view_ = s.view;
-  return {};
+  Loaded loaded;
+  loaded.path = path;
+  SessionState state;
+  read_saved(path, state, loaded.model_file, loaded.model, loaded.error);
+  if (!loaded.error.empty()) return loaded.error;
+  loaded.saved = std::move(state);
+  loading_ = 0;
+  return install_model(std::move(loaded));
+}
+
+void EditingSession::open_saved(const std::string& path) {
+  const std::uint64_t serial = ++load_serial_;
+  loading_ = serial;
+  status_.phase = RigPhase::Loading;
+  status_.message.clear();
+  io_.post([this, path, serial]() -> IoWorker::Completion {
+    auto loaded = std::make_shared<Loaded>();
+    loaded->path = path;
+    SessionState state;
+    read_saved(path, state, loaded->model_file, loaded->model, loaded->error);
+    if (loaded->error.empty()) loaded->saved = std::move(state);
+    return [this, loaded, serial] {
+      if (loading_ != serial) return;
+      loading_ = 0;
+      if (std::string error = loaded->error.empty() ? install_model(std::move(*loaded))
+                                                     : loaded->error;
+          !error.empty()) {
+        status_.phase = rigged() ? RigPhase::Ready : RigPhase::Failed;
+        status_.message = error;
+      }
+    };
+  });
+}
+
+void EditingSession::hold_autosave(bool hold) {
+  autosave_held_ = hold;
+  if (!hold && autosave_wanted_) autosave();
 }
 
 void EditingSession::autosave() {
   if (autosave_path_.empty() || !base_) return;
-  autosave_error_ = save(autosave_path_);
-  if (autosave_error_.empty()) {
-    ++autosave_count_;
-    saved_pose_version_ = poser_.pose_version();
+  if (autosave_held_) {
+    autosave_wanted_ = true;
+    return;
   }
+  autosave_wanted_ = false;
+  saved_pose_version_ = poser_.pose_version();
+  post_save(autosave_path_, [this](const std::string& error) { autosave_error_ = error; });
 }
 
 void EditingSession::autosave_if_changed() {

@@ -24,12 +24,14 @@ const char* usage() {
   return "usage: posable [MODEL] [--session DIR | --no-session]\n"
          "               [--marker VIDEO|CAMERA_INDEX --calibration FILE --board FILE"
          " [--dictionary NAME]]\n"
-         "               [--handles N] [--state FILE] [--resume] [--size WxH]\n"
-         "               [--headless --frames N [--script FILE] --out DIR] [--screenshot FILE]\n"
+         "               [--handles N] [--state DIR] [--resume] [--size WxH] [--phone]\n"
+         "               [--headless --frames N [--script FILE] --out DIR [--ui]]"
+         " [--screenshot FILE]\n"
          "\n"
          "Poses MODEL (default: the bundled T-rex) over a replayed AR session (default: the\n"
          "bundled one) or a live marker board. --headless runs the same frame loop offscreen,\n"
-         "applies a gesture script and writes frames to DIR; --screenshot writes the last frame.\n";
+         "applies a gesture script and writes frames to DIR (with the panel when --ui);\n"
+         "--screenshot writes the last frame. --phone lays the panel out as on a phone.\n";
 }
 
 std::string asset_dir() { return POSABLE_ASSET_DIR; }
@@ -47,14 +49,14 @@ std::string default_session() {
   return found.front().string();
 }
 
-std::string default_state_file() {
+std::string default_state_dir() {
   if (const char* xdg = std::getenv("XDG_STATE_HOME"); xdg != nullptr && *xdg != '\0') {
-    return (fs::path(xdg) / "posable" / "session.json").string();
+    return (fs::path(xdg) / "posable").string();
   }
   if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
-    return (fs::path(home) / ".local" / "state" / "posable" / "session.json").string();
+    return (fs::path(home) / ".local" / "state" / "posable").string();
   }
-  return (fs::temp_directory_path() / "posable" / "session.json").string();
+  return (fs::temp_directory_path() / "posable").string();
 }
 
 std::string parse_command_line(int argc, const char* const* argv, Config& config) {
@@ -94,7 +96,7 @@ std::string parse_command_line(int argc, const char* const* argv, Config& config
       }
     } else if (arg == "--state") {
       problem = next("--state");
-      c.state_file = value;
+      c.state_dir = value;
     } else if (arg == "--resume") {
       c.resume = true;
     } else if (arg == "--size") {
@@ -124,6 +126,10 @@ std::string parse_command_line(int argc, const char* const* argv, Config& config
       c.screenshot = value;
     } else if (arg == "--no-frames") {
       c.save_frames = false;
+    } else if (arg == "--ui") {
+      c.ui = true;
+    } else if (arg == "--phone") {
+      c.phone = true;
     } else if (arg == "--help" || arg == "-h") {
       return usage();
     } else if (!arg.empty() && arg[0] != '-' && c.model.empty()) {
@@ -147,11 +153,7 @@ std::string parse_command_line(int argc, const char* const* argv, Config& config
   }
   if (c.model.empty()) c.model = default_model();
   if (!session_given && c.marker.empty() && !c.no_session) c.session = default_session();
-  if (c.state_file.empty()) {
-    c.state_file = c.headless && !c.out.empty()
-                       ? (fs::path(c.out) / "session.json").string()
-                       : default_state_file();
-  }
+  if (c.state_dir.empty()) c.state_dir = c.headless && !c.out.empty() ? c.out : default_state_dir();
   config = c;
   return {};
 }

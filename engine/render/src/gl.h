@@ -16,6 +16,7 @@ namespace posable::render::detail {
   X(GetString, PFNGLGETSTRINGPROC)                                 \
   X(GetIntegerv, PFNGLGETINTEGERVPROC)                             \
   X(Viewport, PFNGLVIEWPORTPROC)                                   \
+  X(Scissor, PFNGLSCISSORPROC)                                     \
   X(ClearColor, PFNGLCLEARCOLORPROC)                               \
   X(Clear, PFNGLCLEARPROC)                                         \
   X(Enable, PFNGLENABLEPROC)                                       \

@@ -11,6 +11,7 @@
 
 #include "gl.h"
 #include "render_shaders.h"
+#include "ui_pass.h"
 
 namespace posable::render {
 
@@ -118,6 +119,8 @@ struct Renderer::Impl {
   Program mesh_program;
   Program capture_program;
   Program background_program;
+  Program ui_program;
+  detail::UiPass ui_pass;
   Program darken_program;
   Program shadow_program;
   Program handle_program;
@@ -173,8 +176,9 @@ struct Renderer::Impl {
   void release() {
     if (gl.DeleteProgram == nullptr) return;
     release_model();
+    ui_pass.release();
     for (Program* p : {&mesh_program, &capture_program, &background_program, &darken_program,
-                       &shadow_program, &handle_program}) {
+                       &shadow_program, &handle_program, &ui_program}) {
       if (p->id != 0) gl.DeleteProgram(p->id);
       p->id = 0;
     }
@@ -289,6 +293,11 @@ struct Renderer::Impl {
         !e.empty()) {
       return e;
     }
+    if (e = link(ui_program, shaders::ui_vert, "ui.vert", shaders::ui_frag, "ui.frag");
+        !e.empty()) {
+      return e;
+    }
+    ui_pass.init(gl, ui_program.id);
 
     gl.GenVertexArrays(1, &empty_vao);
     make_batch(sphere_batch);
@@ -741,6 +750,7 @@ struct Renderer::Impl {
     if (params.plane) draw_shadow(params, view_proj);
     if (params.draw_model) draw_model(params, view_proj);
     if (params.draw_handles) draw_handles(params, view_proj);
+    if (params.ui != nullptr) stats.draw_calls += ui_pass.draw(*params.ui, size);
     gl.BindVertexArray(0);
     gl.UseProgram(0);
   }
@@ -995,6 +1005,16 @@ std::string Renderer::draw_to_image(const FrameParams& params, std::vector<std::
   }
   gl.BindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
   return e.empty() ? impl_->take_error("drawing to an image") : e;
+}
+
+std::uint32_t Renderer::create_ui_texture(const std::uint8_t* rgba, int width, int height,
+                                         std::string& error) {
+  return impl_->ui_pass.create_texture(rgba, width, height, impl_->max_texture_size, error);
+}
+
+void Renderer::abandon() {
+  impl_->ui_pass.abandon();
+  impl_->gl = Gl{};  // release() does nothing without entry points
 }
 
 std::string Renderer::take_gl_error() { return impl_->take_error("rendering"); }

@@ -5,10 +5,12 @@
 // it.
 //
 // Thread: every member is called on the app's frame thread. Rigging runs on one worker thread
-// that the session owns (a std::jthread); it works on its own copy of the model, reports progress
-// through an atomic, stops early when cancelled, and hands its result back through poll(), so the
-// frame loop never waits on it. No member throws; failures come back as messages and leave the
-// session as it was.
+// that the session owns; it works on its own copy of the model, reports progress through an
+// atomic, stops early when cancelled, and hands its result back through poll(), so the frame loop
+// never waits on it. File work (opening models, autosaves, the committed model, exports) runs on
+// a second thread (editor/io_worker.h) for the same reason; the members that block on files say
+// so and are for tools, tests, start-up and shutdown. No member throws, and nothing thrown on a
+// worker escapes it; failures come back as messages and leave the session as it was.
 //
 // Rigging: the model's ModelRigger (preparation and the sphere-mesh collapse history) is built
 // once per model on the worker; every handle count after that re-rigs from it. Changing the count
@@ -17,6 +19,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -28,6 +31,7 @@
 
 #include <ar/frame.h>
 #include <camera/display.h>
+#include <editor/io_worker.h>
 #include <editor/model_rig.h>
 #include <editor/placement.h>
 #include <editor/session_file.h>
@@ -36,7 +40,7 @@
 
 namespace posable::editor {
 
-enum class RigPhase { None, Preparing, Rigging, Ready, Failed, Cancelled };
+enum class RigPhase { None, Loading, Preparing, Rigging, Ready, Failed, Cancelled };
 
 /// What the rig worker is doing or last did, for the status line.
 struct RigStatus {
@@ -63,8 +67,13 @@ class EditingSession {
   EditingSession& operator=(const EditingSession&) = delete;
 
   /// Loads a model file and starts rigging it at `handles` on the worker. On failure (unreadable
-  /// or hostile file) returns the message and keeps the current model, rig and pose.
+  /// or hostile file) returns the message and keeps the current model, rig and pose. Blocks on
+  /// the file: the frame loop uses open_model().
   std::string load_model(const std::string& path, int handles);
+  /// The same without blocking: the file is read on the I/O thread and the model replaces the
+  /// current one in a later poll() (RigPhase::Loading until then). A failure is reported through
+  /// rig_status().message and keeps the current model. A second call supersedes the first.
+  void open_model(const std::string& path, int handles);
 
   [[nodiscard]] bool has_model() const { return model_ != nullptr; }
   /// The model as drawn: rigged once a rig is in, static before. Valid until the next poll().
@@ -73,14 +82,20 @@ class EditingSession {
   [[nodiscard]] std::uint64_t model_version() const { return model_version_; }
   [[nodiscard]] bool rigged() const { return model_ && !model_->skeleton.empty(); }
   [[nodiscard]] const std::string& model_path() const { return model_path_; }
+  /// Bumped whenever a model file or a saved session has been opened (not by re-rigs or commits).
+  [[nodiscard]] std::uint64_t opened() const { return opened_; }
+  /// The current model's placement came from a saved session (else it is the default one).
+  [[nodiscard]] bool placement_restored() const { return placement_restored_; }
 
-  /// Takes finished work from the rig worker and starts queued work. Cheap; call once a frame.
-  /// Returns true when model() changed.
+  /// Takes finished work from the rig worker and the I/O thread, and starts queued work. Cheap;
+  /// call once a frame. Returns true when model() changed.
   bool poll();
   /// Polls until the worker is idle or `timeout_seconds` pass; true when idle. For tests, tools
   /// and the headless simulator.
   bool wait_for_rig(double timeout_seconds);
-  [[nodiscard]] bool rig_busy() const { return worker_.joinable() || pending_handles_ > 0; }
+  [[nodiscard]] bool rig_busy() const {
+    return worker_.joinable() || pending_handles_ > 0 || loading_ != 0;
+  }
   [[nodiscard]] RigStatus rig_status() const;
 
   /// Re-rigs at `handles` (clamped by rigging), keeping the pose. A rig in progress at another
@@ -114,8 +129,13 @@ class EditingSession {
   /// rigger is built afresh on the worker). Returns an error, or "" when started.
   std::string commit();
 
-  /// Writes the posed model as GLB (atomically). Returns "" or a message naming the file.
+  /// Writes the posed model as GLB (atomically). Returns "" or a message naming the file. Blocks
+  /// on the file: the frame loop uses export_glb_async().
   std::string export_glb(const std::string& path, ExportKind kind) const;
+  /// The same on the I/O thread; `done` runs on the frame thread in a later poll() with "" or the
+  /// message. Returns a message at once (and never calls `done`) when there is nothing to export.
+  std::string export_glb_async(const std::string& path, ExportKind kind,
+                               std::function<void(const std::string& error)> done);
 
   /// The state to save; `view` is what the app last gave set_view_state().
   [[nodiscard]] SessionState state() const;
@@ -123,28 +143,42 @@ class EditingSession {
   [[nodiscard]] const ViewState& view_state() const { return view_; }
 
   /// Saves the session to `path` (atomically). After a Commit the baked model is written beside
-  /// it as committed.glb. Returns "" or a message.
+  /// it as committed.glb. Returns "" or a message. Blocks until it is written (behind any save
+  /// already queued): for pause, shutdown, tools and tests.
   std::string save(const std::string& path);
   /// Restores a saved session: loads its model, placement, handle count and view, and applies its
-  /// pose once the rig is in. A bad or missing file returns a message and changes nothing.
+  /// pose once the rig is in. A bad or missing file returns a message and changes nothing. Blocks
+  /// on the files: the frame loop uses open_saved().
   std::string restore(const std::string& path);
+  /// The same without blocking, reported like open_model().
+  void open_saved(const std::string& path);
 
   /// Saves to `path` after every finished gesture, undo, redo, reset, placement, handle count
   /// change and commit, so a crash loses at most the gesture in progress. Empty turns it off.
+  /// Saves run on the I/O thread; while one waits its turn, newer states replace it.
   void set_autosave(const std::string& path) { autosave_path_ = path; }
+  /// While held (a slider or a placement gesture is moving), autosaves wait; releasing saves
+  /// once if anything changed meanwhile.
+  void hold_autosave(bool hold);
   [[nodiscard]] const std::string& autosave_path() const { return autosave_path_; }
   /// The last autosave error ("" when it worked).
   [[nodiscard]] const std::string& autosave_error() const { return autosave_error_; }
   [[nodiscard]] std::uint64_t autosave_count() const { return autosave_count_; }
 
+  /// The I/O thread, for the app's own file work (screenshots) and for tests.
+  [[nodiscard]] IoWorker& io() { return io_; }
+
  private:
   struct Job;
   struct Done;
+  struct Loaded;
   void start_job(int handles);
   void retire_worker();
   void install(Done done);
+  std::string install_model(Loaded loaded);
   void autosave();
   void autosave_if_changed();
+  void post_save(const std::string& path, std::function<void(const std::string&)> done);
 
   std::shared_ptr<const scene::Model> base_;   // the static model being rigged
   std::shared_ptr<const scene::Model> model_;  // what is drawn: base_ rigged, or base_
@@ -152,8 +186,13 @@ class EditingSession {
   std::shared_ptr<const scene::Model> model_base_;  // the base_ that model_'s rig was made from
   std::string model_path_;
   bool committed_ = false;
-  std::string committed_written_to_;  // where the committed model was last written
+  // Where the committed model was last written, and which one: a save writes it only when either
+  // differs from the model and place it needs.
+  std::string committed_written_to_;
+  std::shared_ptr<const scene::Model> committed_written_;
   std::uint64_t model_version_ = 0;
+  std::uint64_t opened_ = 0;
+  bool placement_restored_ = false;
   int handles_ = 24;
 
   posing::PoseEditor poser_;
@@ -162,19 +201,25 @@ class EditingSession {
   glm::vec3 base_point_{0.0f};
   ViewState view_;
 
-  // Rig worker. `shared_` is written by the worker under `mutex_`; the rest by the frame thread.
+  // Rig worker. `shared_` is written by the worker under its mutex; the rest by the frame thread.
   struct Shared;
   std::shared_ptr<Shared> shared_;
-  std::jthread worker_;
-  std::vector<std::jthread> retired_;  // workers of replaced models, joined by poll() when done
+  std::thread worker_;
+  std::vector<std::thread> retired_;  // workers of replaced models, joined by poll() when done
   std::vector<std::shared_ptr<Shared>> retired_shared_;
   int pending_handles_ = 0;  // queued count, started when the worker is free
   RigStatus status_;
+  std::uint64_t loading_ = 0;  // the open_model()/open_saved() whose result is awaited; 0: none
+  std::uint64_t load_serial_ = 0;
 
   std::string autosave_path_;
   std::string autosave_error_;
   std::uint64_t autosave_count_ = 0;
   std::uint64_t saved_pose_version_ = 0;
+  bool autosave_held_ = false;
+  bool autosave_wanted_ = false;  // asked for while held
+
+  IoWorker io_;  // last: destroyed first, finishing the saves still queued
 };
 
 }  // namespace posable::editor

@@ -3,8 +3,8 @@
 //
 //   posable [MODEL] [--session DIR | --no-session] [--marker VIDEO|CAMERA_INDEX
 //           --calibration FILE --board FILE [--dictionary NAME]] [--handles N]
-//           [--state FILE] [--resume] [--size WxH]
-//           [--headless --frames N [--script FILE] --out DIR] [--screenshot FILE]
+//           [--state DIR] [--resume] [--size WxH] [--phone]
+//           [--headless --frames N [--script FILE] --out DIR [--ui]] [--screenshot FILE]
 //
 // Thread-safe: pure functions.
 
@@ -23,7 +23,7 @@ struct Config {
   std::string board;          // with marker
   std::string dictionary = "DICT_ARUCO_ORIGINAL";
   int handles = 24;
-  std::string state_file;     // autosaved session; default: $XDG_STATE_HOME/posable/session.json
+  std::string state_dir;      // the autosaved session's folder; default: $XDG_STATE_HOME/posable
   bool resume = false;        // restore state_file instead of starting afresh
   glm::ivec2 size{1280, 720};
   bool headless = false;      // offscreen through EGL, no window
@@ -32,15 +32,17 @@ struct Config {
   std::string out;            // headless: where frames, frames.json and the state go
   std::string screenshot;     // write the last frame here as PNG
   bool save_frames = true;    // headless: write every frame to out/frame_NNNN.png
+  bool ui = false;            // headless: draw the panel too (windowed runs always do)
+  bool phone = false;         // lay the panel out as on a phone: its density and safe areas
 };
 
-/// Where bundled assets live, and the defaults chosen from them.
+/// Where bundled assets live (the source tree's assets/), and the defaults chosen from them.
 std::string asset_dir();
 std::string default_model();
 /// The bundled session folder (assets/sessions/*/session.json, the first by name), or "".
 std::string default_session();
-/// $XDG_STATE_HOME/posable/session.json, else ~/.local/state/posable/session.json.
-std::string default_state_file();
+/// $XDG_STATE_HOME/posable, else ~/.local/state/posable.
+std::string default_state_dir();
 
 /// Parses argv. Returns "" on success; otherwise the problem followed by the usage text.
 /// Defaults are filled in for what was not given.

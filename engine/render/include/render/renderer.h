@@ -9,6 +9,7 @@
 // renderer before its context: its destructor deletes GL objects in the current context.
 
 #include <camera/camera.h>
+#include <render/ui_drawing.h>
 #include <scene/model.h>
 #include <scene/skinning.h>
 
@@ -76,6 +77,9 @@ struct FrameParams {
   /// darkening what is behind by up to `shadow_strength`, fading with height above the plane.
   std::optional<GroundPlane> plane;
   float shadow_strength = 0.55f;
+  /// The app's user interface, drawn last over everything; null for none. Its textures come from
+  /// create_ui_texture(). Screenshots through draw_to_image() include it when set.
+  const UiDrawing* ui = nullptr;
 };
 
 /// Statistics of the last draw(), for tests and the benchmark.
@@ -131,6 +135,15 @@ class Renderer {
 
   /// Waits until the GPU has finished every command so far (glFinish); for benchmarks.
   void finish();
+
+  /// Makes an RGBA8 texture for UiCommand::texture (row 0 at the top, tightly packed), kept
+  /// until the renderer goes. Returns 0 and sets `error` for a size the GPU cannot hold.
+  std::uint32_t create_ui_texture(const std::uint8_t* rgba, int width, int height,
+                                  std::string& error);
+
+  /// The context is gone (a phone's surface was destroyed) and its objects with it: forget them,
+  /// so that destroying the renderer makes no GL call. The renderer is unusable afterwards.
+  void abandon();
 
   /// The first GL error since the last call ("" when none), naming where it happened.
   std::string take_gl_error();

@@ -22,7 +22,7 @@ namespace {
 const glm::ivec2 size{640, 360};
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("posable_app_" + name);
+  const fs::path dir = fs::temp_directory_path() / ("posable_simulator_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
