@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <editor/session_file.h>
-#include <scene/camera.h>
+#include <camera/camera.h>
 
 #include "app_fixture.h"
 
