@@ -21,9 +21,11 @@ PointGrid::PointGrid(const Eigen::MatrixX3d& points, double cell) : points_(poin
 }
 
 PointGrid::Key PointGrid::key_of(const Eigen::Vector3d& p) const {
-  return {static_cast<std::int64_t>(std::floor(p.x() / cell_)),
-          static_cast<std::int64_t>(std::floor(p.y() / cell_)),
-          static_cast<std::int64_t>(std::floor(p.z() / cell_))};
+  // Clamped so that far points (unused vertices of a hostile file) convert without overflow.
+  const auto cell = [this](double x) {
+    return static_cast<std::int64_t>(std::clamp(std::floor(x / cell_), -1e12, 1e12));
+  };
+  return {cell(p.x()), cell(p.y()), cell(p.z())};
 }
 
 std::uint64_t PointGrid::pack(const Key& k) {
@@ -35,8 +37,13 @@ std::uint64_t PointGrid::pack(const Key& k) {
 int PointGrid::nearest(const Eigen::Vector3d& p) const {
   if (points_.rows() == 0) return -1;
   const Key k = key_of(p);
-  const std::int64_t span =
-      std::max({max_.x - min_.x, max_.y - min_.y, max_.z - min_.z, std::int64_t{0}}) + 2;
+  // Rings out to the farthest cell that holds points: p may lie outside their box.
+  const auto reach_axis = [](std::int64_t c, std::int64_t lo, std::int64_t hi) {
+    return std::max(std::abs(c - lo), std::abs(hi - c));
+  };
+  const std::int64_t span = std::max({reach_axis(k.x, min_.x, max_.x),
+                                      reach_axis(k.y, min_.y, max_.y),
+                                      reach_axis(k.z, min_.z, max_.z)});
   int best = -1;
   double best_d2 = std::numeric_limits<double>::infinity();
   for (std::int64_t ring = 0; ring <= span; ++ring) {

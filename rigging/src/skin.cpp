@@ -54,6 +54,7 @@ Skin4 top_four_skin(const WeightMatrix& weights, const std::vector<int>& welded_
   skin.joints.resize(welded_of.size());
   skin.weights.resize(welded_of.size());
   for (std::size_t v = 0; v < welded_of.size(); ++v) {
+    assert(welded_of[v] >= 0 && welded_of[v] < n);
     skin.joints[v] = joints[welded_of[v]];
     skin.weights[v] = top[welded_of[v]];
   }

@@ -110,7 +110,8 @@ TEST(PosableRig, BrokenFilesGetAnErrorNamingTheFile) {
         "islands.obj",           "non_manifold.obj",        "texcoord_out_of_range.obj",
         "undecodable_image.gltf", "uri_percent_encoded.gltf", "tristrips.ply",
         "big_endian_doubles.ply", "corner_texcoords.ply",    "negative_indices.obj",
-        "binary_says_solid.stl", "ascii_two_solids.stl",    "colour_cube.off"};
+        "binary_says_solid.stl", "ascii_two_solids.stl",    "colour_cube.off",
+        "spot_mutated_weld_overflow.stl"};
     const bool legal = name.starts_with("control_") || odd_but_legal.count(name) > 0;
     if (legal) continue;
     ++broken;
@@ -125,7 +126,8 @@ TEST(PosableRig, AwkwardButLegalMeshesRig) {
   ScratchDir dir("cli_legal");
   for (const char* name : {"islands.obj", "non_manifold.obj", "tristrips.ply",
                            "big_endian_doubles.ply", "negative_indices.obj",
-                           "binary_says_solid.stl", "ascii_two_solids.stl", "colour_cube.off"}) {
+                           "binary_says_solid.stl", "ascii_two_solids.stl", "colour_cube.off",
+                           "spot_mutated_weld_overflow.stl"}) {
     const CliRun r = rig(quoted(std::string(POSABLE_TEST_DATA "/bad/") + name) + " -n 4 -q -o " +
                       quoted(dir.file("out.glb")));
     EXPECT_EQ(r.code, 0) << name << "\n" << r.output;

@@ -74,6 +74,27 @@ TEST(Prepare, MapsUnreferencedVerticesToTheirNearestWeldedVertex) {
   EXPECT_LT((w - Eigen::Vector3d(1, 1, 1)).norm(), 1e-6);
 }
 
+// Vertices of dropped triangles far from the kept ones (a mutated STL: most triangles
+// degenerate, the few kept ones in a corner) still find their nearest kept vertex, also where
+// the kept vertices fill only a few cells of the search grid.
+TEST(Prepare, MapsVerticesFarFromTheKeptTrianglesToo) {
+  test::Shape s;
+  s.positions = {0, 0, 0, 0.001f, 0, 0, 0, 0.001f, 0,   // kept, tiny
+                 1, 0, 0, 1,      0, 0, 0.0005f, 3, 0,  // degenerate: a repeated corner
+                 -3e38f, 1e30f, 0};                     // in no triangle, absurdly far
+  s.triangles = {0, 1, 2, 3, 4, 5};
+  const PrepareResult r = prepare_mesh(s.positions, s.triangles);
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.mesh.positions.rows(), 3);
+  ASSERT_EQ(r.mesh.welded_of.size(), 7u);
+  for (const int w : r.mesh.welded_of) {
+    EXPECT_GE(w, 0);
+    EXPECT_LT(w, r.mesh.positions.rows());
+  }
+  EXPECT_EQ(r.mesh.welded_of[3], 1);  // (1, 0, 0) is nearest to (0.001, 0, 0)
+  EXPECT_EQ(r.mesh.welded_of[5], 2);  // (0.0005, 3, 0) is nearest to (0, 0.001, 0)
+}
+
 TEST(Prepare, CountsSeparateParts) {
   test::Shape s = test::split_box({0, 0, 0}, {1, 1, 1});
   s.append(test::split_box({2, 0, 0}, {3, 1, 1}));

@@ -75,6 +75,7 @@ const std::map<std::string, std::string>& expected() {
       {"vertex_count_past_end.ply", "truncated"},
       {"zero_index.obj", "out of range"},
       {"bad_vertex.stl", "3 numbers"},
+      {"spot_mutated_weld_overflow.stl", ""},
   };
   return table;
 }
