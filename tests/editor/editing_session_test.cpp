@@ -17,6 +17,8 @@
 #include <posing/joint_drag.h>
 #include <scene/import.h>
 
+#include "../scene/gltf_joints.h"
+
 namespace fs = std::filesystem;
 using namespace posable;
 
@@ -103,6 +105,11 @@ scene::Pose bent_pose(const scene::Model& model, int joint) {
   pose.local[static_cast<std::size_t>(joint)].rotation =
       glm::angleAxis(glm::radians(35.0f), glm::normalize(glm::vec3(0.3f, 0.2f, 1.0f)));
   return pose;
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 float model_size(const scene::Model& model) {
@@ -270,20 +277,29 @@ TEST(EditingSession, ExportsThePoseSkinnedOnItsJointsOrBaked) {
   ASSERT_EQ(gltf.skins.size(), 1u);
   const std::vector<int>& joint_nodes = gltf.skins[0].joints;
   ASSERT_EQ(joint_nodes.size(), session.pose().local.size());
+  const std::vector<glm::mat4> globals = test::node_globals(gltf);
+  const std::vector<glm::mat4> ibm = test::inverse_binds(gltf, gltf.skins[0]);
+  const std::vector<glm::mat4> palette =
+      scene::skinning_palette(session.model().skeleton, session.pose());
   for (std::size_t j = 0; j < joint_nodes.size(); ++j) {
-    const tinygltf::Node& node = gltf.nodes[static_cast<std::size_t>(joint_nodes[j])];
-    const scene::JointTransform& t = session.pose().local[j];
-    glm::vec3 translation(0.0f);
-    if (node.translation.size() == 3) {
-      translation = glm::vec3(node.translation[0], node.translation[1], node.translation[2]);
-    }
-    glm::quat rotation(1.0f, 0.0f, 0.0f, 0.0f);
-    if (node.rotation.size() == 4) {
-      rotation = glm::quat(float(node.rotation[3]), float(node.rotation[0]),
-                           float(node.rotation[1]), float(node.rotation[2]));
-    }
-    EXPECT_LT(glm::length(translation - t.translation), 1e-6f) << "joint " << j;
-    EXPECT_GT(std::abs(glm::dot(rotation, t.rotation)), 1.0f - 1e-6f) << "joint " << j;
+    const glm::mat4& g = globals[static_cast<std::size_t>(joint_nodes[j])];
+    EXPECT_LT(test::max_difference(g * ibm[j], palette[j]), 1e-5f) << "joint " << j;
+  }
+
+  // three.js (a web viewer) and Blender, where installed, open the skinned file posed: as loaded,
+  // its vertices sit where the baked file has them, and Blender's bones point along the limbs.
+  const std::string tools = std::string(POSABLE_SOURCE_DIR) + "/tests/tools/";
+  if (fs::exists(tools + "node_modules/three/package.json")) {
+    const std::string three = "node '" + tools + "pose_with_three.mjs' '" + skinned +
+                              "' --posed-like '" + baked + "' > '" + (dir / "three.txt").string() +
+                              "' 2>&1";
+    EXPECT_EQ(std::system(three.c_str()), 0) << read_text(dir / "three.txt");
+  }
+  if (std::system("command -v blender > /dev/null 2>&1") == 0) {
+    const std::string blender = "blender -b --factory-startup --python '" + tools +
+                                "blender_check.py' -- '" + skinned + "' '" + baked + "' > '" +
+                                (dir / "blender.txt").string() + "' 2>&1";
+    EXPECT_EQ(std::system(blender.c_str()), 0) << read_text(dir / "blender.txt");
   }
 }
 

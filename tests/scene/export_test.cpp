@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
+#include "gltf_joints.h"
 #include "test_files.h"
 
 namespace posable::scene {
@@ -97,26 +98,26 @@ TEST(Export, RoundTripKeepsVerticesWeightsAndJoints) {
   const tinygltf::Skin& skin = m.skins[0];
   ASSERT_EQ(skin.joints.size(), 3u);
   EXPECT_EQ(skin.skeleton, skin.joints[0]);
+  // Each joint node stands at its rest position with its +Y along its bone (to the child; the
+  // leaf carries on from its parent), and the inverse bind matrices undo exactly that frame.
+  const std::vector<glm::mat4> globals = test::node_globals(m);
+  const std::vector<glm::mat4> ibm = test::inverse_binds(m, skin);
+  ASSERT_EQ(ibm.size(), 3u);
   for (std::size_t j = 0; j < 3; ++j) {
     const tinygltf::Node& node = m.nodes.at(static_cast<std::size_t>(skin.joints[j]));
     EXPECT_EQ(node.name, model.skeleton.joints[j].name);
-    const glm::vec3 parent_rest =
-        j == 0 ? glm::vec3(0.0f) : model.skeleton.joints[j - 1].rest_position;
-    const glm::vec3 local = model.skeleton.joints[j].rest_position - parent_rest;
-    ASSERT_EQ(node.translation.size(), 3u);
-    for (int k = 0; k < 3; ++k)
-      EXPECT_NEAR(node.translation[static_cast<std::size_t>(k)], local[k], 1e-6);
+    const glm::mat4& g = globals.at(static_cast<std::size_t>(skin.joints[j]));
+    const glm::vec3 rest = model.skeleton.joints[j].rest_position;
+    EXPECT_LT(glm::length(glm::vec3(g[3]) - rest), 1e-5f * (1.0f + glm::length(rest)));
+    const glm::vec3 bone = j < 2 ? model.skeleton.joints[j + 1].rest_position - rest
+                                 : rest - model.skeleton.joints[j - 1].rest_position;
+    EXPECT_GT(glm::dot(glm::normalize(glm::vec3(g[1])), glm::normalize(bone)), 1.0f - 1e-4f)
+        << "joint " << j << "'s +Y is not along its bone";
+    EXPECT_LT(test::max_difference(g * ibm[j], glm::mat4(1.0f)), 1e-5f) << "joint " << j;
     if (j > 0) {
       const auto& parent = m.nodes.at(static_cast<std::size_t>(skin.joints[j - 1]));
       ASSERT_EQ(parent.children.size(), 1u);
       EXPECT_EQ(parent.children[0], skin.joints[j]);
-    }
-  }
-  const std::vector<float> ibm = read_all<float>(m, skin.inverseBindMatrices, 16);
-  for (std::size_t j = 0; j < 3; ++j) {
-    for (int k = 0; k < 3; ++k) {
-      EXPECT_FLOAT_EQ(ibm[16 * j + 12 + static_cast<std::size_t>(k)],
-                      -model.skeleton.joints[j].rest_position[k]);
     }
   }
 
@@ -185,13 +186,16 @@ TEST(Export, PoseIsWrittenAsJointTransforms) {
   options.pose = &pose;
   const std::string path = dir.file("posed.glb");
   ASSERT_EQ(save_glb(r.model, path, options), "");
+  // Any viewer's joint world transform times its inverse bind matrix is Posable's palette.
   const tinygltf::Model m = load_with_tinygltf(path);
-  const tinygltf::Node& j1 = m.nodes.at(static_cast<std::size_t>(m.skins.at(0).joints.at(1)));
-  ASSERT_EQ(j1.rotation.size(), 4u);
-  EXPECT_NEAR(j1.rotation[2], std::sin(0.25), 1e-6);
-  EXPECT_NEAR(j1.rotation[3], std::cos(0.25), 1e-6);
-  const tinygltf::Node& j2 = m.nodes.at(static_cast<std::size_t>(m.skins.at(0).joints.at(2)));
-  EXPECT_NEAR(j2.translation.at(1), pose.local[2].translation.y, 1e-6);
+  const std::vector<glm::mat4> globals = test::node_globals(m);
+  const std::vector<glm::mat4> ibm = test::inverse_binds(m, m.skins.at(0));
+  const std::vector<glm::mat4> palette = skinning_palette(r.model.skeleton, pose);
+  ASSERT_EQ(ibm.size(), palette.size());
+  for (std::size_t j = 0; j < palette.size(); ++j) {
+    const glm::mat4 g = globals.at(static_cast<std::size_t>(m.skins.at(0).joints.at(j)));
+    EXPECT_LT(test::max_difference(g * ibm[j], palette[j]), 1e-5f) << "joint " << j;
+  }
 
   Pose wrong = pose;
   wrong.local.pop_back();

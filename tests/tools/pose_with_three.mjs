@@ -2,33 +2,39 @@
 // Loads a skinned GLB with three.js's GLTFLoader, as a web viewer would, and poses it: at rest
 // every skinned vertex must sit where the file put it (the inverse bind matrices match the joint
 // nodes), and after turning one joint by 60 degrees its vertices move while those it does not
-// influence stay. Prints a JSON summary; exits 1 when a check fails, 2 when the file won't load.
-// Usage: node pose_with_three.mjs FILE.glb
+// influence stay. With --posed-like, FILE is a posed export: as loaded, before anything is
+// turned, its vertices must sit where the baked export of the same pose has them.
+// Prints a JSON summary; exits 1 when a check fails, 2 when a file won't load.
+// Usage: node pose_with_three.mjs FILE.glb [--posed-like BAKED.glb]
 import { readFile } from 'node:fs/promises';
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 
 const file = process.argv[2];
-if (!file) {
-  console.error('usage: node pose_with_three.mjs FILE.glb');
+const posedLike = process.argv[3] === '--posed-like' ? process.argv[4] : null;
+if (!file || (process.argv[3] && !posedLike)) {
+  console.error('usage: node pose_with_three.mjs FILE.glb [--posed-like BAKED.glb]');
   process.exit(2);
 }
 
-let gltf;
-try {
-  const bytes = await readFile(file);
-  const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength);
-  // Node has no image decoder for three.js; textures become blank ones (the Khronos validator
-  // checks the images), everything else loads as in a browser.
-  const loader = new GLTFLoader().register(() => ({
-    name: 'posable_blank_textures',
-    loadTexture: () => Promise.resolve(new THREE.Texture()),
-  }));
-  gltf = await new Promise((resolve, reject) => loader.parse(buffer, '', resolve, reject));
-} catch (e) {
-  console.error(`${file}: three.js could not load it (${e.message ?? e})`);
-  process.exit(2);
+async function load(path) {
+  try {
+    const bytes = await readFile(path);
+    const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength);
+    // Node has no image decoder for three.js; textures become blank ones (the Khronos validator
+    // checks the images), everything else loads as in a browser.
+    const loader = new GLTFLoader().register(() => ({
+      name: 'posable_blank_textures',
+      loadTexture: () => Promise.resolve(new THREE.Texture()),
+    }));
+    return await new Promise((resolve, reject) => loader.parse(buffer, '', resolve, reject));
+  } catch (e) {
+    console.error(`${path}: three.js could not load it (${e.message ?? e})`);
+    process.exit(2);
+  }
 }
+
+const gltf = await load(file);
 
 const meshes = [];
 gltf.scene.traverse((o) => { if (o.isSkinnedMesh) meshes.push(o); });
@@ -49,15 +55,29 @@ function skinned(mesh) {
 
 const failures = [];
 let restError = 0;
-for (const mesh of meshes) {
-  const bind = mesh.geometry.attributes.position;
-  const rest = skinned(mesh);
-  for (let i = 0; i < rest.length; ++i) {
-    const p = new THREE.Vector3().fromBufferAttribute(bind, i).applyMatrix4(mesh.matrixWorld);
-    restError = Math.max(restError, p.distanceTo(rest[i]));
+// Where each vertex should be as loaded: its bind position, or the baked file's posed one.
+const expected = [];
+if (posedLike) {
+  const baked = await load(posedLike);
+  baked.scene.updateMatrixWorld(true);
+  baked.scene.traverse((o) => { if (o.isMesh) expected.push(o); });
+  if (expected.length !== meshes.length) {
+    failures.push(`${posedLike} has ${expected.length} meshes, ${file} ${meshes.length}`);
   }
 }
-if (!(restError <= 1e-4 * size)) failures.push(`rest pose moved vertices by ${restError}`);
+meshes.forEach((mesh, m) => {
+  const target = posedLike ? expected[m] : mesh;
+  if (!target) return;
+  const bind = target.geometry.attributes.position;
+  const rest = skinned(mesh);
+  for (let i = 0; i < rest.length; ++i) {
+    const p = new THREE.Vector3().fromBufferAttribute(bind, i).applyMatrix4(target.matrixWorld);
+    restError = Math.max(restError, p.distanceTo(rest[i]));
+  }
+});
+if (!(restError <= 1e-4 * size)) {
+  failures.push(`${posedLike ? 'the pose' : 'rest pose'} is off by ${restError}`);
+}
 
 // Turn the first joint that has a parent, about an axis across its bone.
 const skeleton = meshes.length ? meshes[0].skeleton : null;

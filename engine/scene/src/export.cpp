@@ -3,6 +3,8 @@
 
 #include <scene/export.h>
 
+#include <scene/bone_frames.h>
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -416,24 +418,41 @@ std::string build(const Model& model, const ExportOptions& options,
   if (meshes.empty()) return "the model has no triangles to write";
 
   if (rigged) {
+    // Joint nodes rest turned along their bones (scene/bone_frames.h); the pose is carried over
+    // to those frames so that every joint's posed world transform times its inverse bind matrix
+    // is the palette Posable skins with.
     const Pose rest = rest_pose(skeleton);
     const Pose& pose = options.pose ? *options.pose : rest;
+    for (std::size_t j = 0; j < joint_count; ++j) {
+      if (!finite(pose.local[j].translation)) {
+        return "the pose has a non-finite translation at joint " + std::to_string(j);
+      }
+      const float len = glm::length(pose.local[j].rotation);
+      if (!std::isfinite(len) || len < 1e-6f) {
+        return "the pose has an invalid rotation at joint " + std::to_string(j);
+      }
+    }
+    Pose unit = pose;
+    for (JointTransform& t : unit.local) t.rotation = glm::normalize(t.rotation);
+    const std::vector<glm::quat> bones = bone_orientations(skeleton);
+    const std::vector<glm::mat4> posed = global_transforms(skeleton, unit);
+    std::vector<glm::mat4> frames(joint_count);  // posed world transform of each joint node
+    for (std::size_t j = 0; j < joint_count; ++j) frames[j] = posed[j] * glm::mat4_cast(bones[j]);
     const std::size_t first_joint = nodes.size();
     std::vector<json> joint_nodes(joint_count);
     std::vector<std::size_t> roots;
     for (std::size_t j = 0; j < joint_count; ++j) {
       const Joint& joint = skeleton.joints[j];
       json node = {{"name", joint.name.empty() ? "joint_" + std::to_string(j) : joint.name}};
-      const glm::vec3 t = pose.local[j].translation;
-      if (!finite(t)) return "the pose has a non-finite translation at joint " + std::to_string(j);
+      const glm::mat4 local = joint.parent < 0
+                                  ? frames[j]
+                                  : glm::inverse(frames[static_cast<std::size_t>(joint.parent)]) *
+                                        frames[j];
+      const glm::vec3 t(local[3]);
       if (t != glm::vec3(0.0f)) node["translation"] = {t.x, t.y, t.z};
-      glm::quat q = pose.local[j].rotation;
-      const float len = glm::length(q);
-      if (!std::isfinite(len) || len < 1e-6f) {
-        return "the pose has an invalid rotation at joint " + std::to_string(j);
-      }
-      q /= len;
-      if (std::abs(q.w) < 1.0f - 1e-7f) node["rotation"] = {q.x, q.y, q.z, q.w};
+      glm::quat q = glm::normalize(glm::quat_cast(glm::mat3(local)));
+      if (q.w < 0.0f) q = -q;
+      if (q.w < 1.0f - 1e-7f) node["rotation"] = {q.x, q.y, q.z, q.w};
       if (options.write_handle_extras && std::isfinite(joint.radius)) {
         node["extras"] = {{"posable_radius", joint.radius}};
       }
@@ -448,11 +467,11 @@ std::string build(const Model& model, const ExportOptions& options,
     std::vector<float> ibm(16 * joint_count, 0.0f);
     json joint_list = json::array();
     for (std::size_t j = 0; j < joint_count; ++j) {
-      float* m = ibm.data() + 16 * j;
-      m[0] = m[5] = m[10] = m[15] = 1.0f;
-      m[12] = -skeleton.joints[j].rest_position.x;
-      m[13] = -skeleton.joints[j].rest_position.y;
-      m[14] = -skeleton.joints[j].rest_position.z;
+      // The inverse of the joint node's rest frame: its bone turn at its rest position.
+      glm::mat4 bind = glm::mat4_cast(bones[j]);
+      bind[3] = glm::vec4(skeleton.joints[j].rest_position, 1.0f);
+      const glm::mat4 inverse_bind = glm::inverse(bind);
+      std::memcpy(ibm.data() + 16 * j, &inverse_bind[0][0], 16 * sizeof(float));
       joint_list.push_back(first_joint + j);
     }
     const int ibm_view = b.add_view(ibm.data(), ibm.size() * sizeof(float), 0);
