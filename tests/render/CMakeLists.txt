@@ -12,6 +12,7 @@ else()
 endif()
 posable_add_test(render_tests
   SOURCES ${render_test_sources} render_test_support.cpp golden_scenes.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/../scene/tube_model.cpp
   LIBS ${render_test_libs})
 if(POSABLE_DESKTOP)
   target_include_directories(render_tests PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -1,6 +1,6 @@
 #pragma once
-// Shared helpers of the render tests: a skinned test mesh built in code, an offscreen renderer
-// per GL API, and image comparison.
+// Shared helpers of the render tests: the skinned test tube of the scene tests, an offscreen
+// renderer per GL API, and image comparison.
 
 #include <render/offscreen.h>
 #include <render/renderer.h>
@@ -13,16 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "../scene/tube_model.h"
+
 namespace posable::render::testing {
 
-/// A tube of `rings` x `segments` vertices along +Y from 0 to 2 (radius 0.3) with a smooth
-/// 3-joint chain skin (joints at y = 0, 1, 2), normals, UVs, vertex colours and an 8x8 checker
-/// texture.
-scene::Model make_tube_model(int rings = 24, int segments = 24);
-
-/// A pose of the tube's skeleton: the root moved and turned, the middle joint bent by
-/// `bend_degrees` about Z, the tip twisted about its own axis.
-scene::Pose bent_pose(const scene::Skeleton& skeleton, float bend_degrees = 70.0f);
+// The skinned tube and its bent pose (tests/scene/tube_model.h).
+using scene::testing::bent_pose;
+using scene::testing::make_tube_model;
 
 /// A context and a renderer on it, both made for one API.
 struct Gpu {

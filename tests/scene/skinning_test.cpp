@@ -1,4 +1,5 @@
-// The CPU reference skinning (scene::skin_mesh): basic properties of LBS and DQS.
+// The CPU reference skinning (scene::skin_mesh): basic properties of LBS and DQS. The render
+// tests check GPU skinning against it.
 
 #include <gtest/gtest.h>
 #include <scene/pose.h>
@@ -7,7 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include "render_test_support.h"
+#include "tube_model.h"
 
 namespace posable {
 namespace {
@@ -23,7 +24,7 @@ float max_distance(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>
 }
 
 TEST(CpuSkinning, IdentityPaletteLeavesTheMeshUnchanged) {
-  const scene::Model model = render::testing::make_tube_model();
+  const scene::Model model = scene::testing::make_tube_model();
   const scene::Mesh& mesh = model.meshes[0];
   const std::vector<glm::mat4> palette(3, glm::mat4(1.0f));
   for (SkinningMethod method : kMethods) {
@@ -34,7 +35,7 @@ TEST(CpuSkinning, IdentityPaletteLeavesTheMeshUnchanged) {
 }
 
 TEST(CpuSkinning, RestPosePaletteLeavesTheMeshUnchanged) {
-  const scene::Model model = render::testing::make_tube_model();
+  const scene::Model model = scene::testing::make_tube_model();
   const auto palette = scene::skinning_palette(model.skeleton, scene::rest_pose(model.skeleton));
   for (SkinningMethod method : kMethods) {
     const scene::SkinnedVertices out = scene::skin_mesh(model.meshes[0], palette, method);
@@ -43,7 +44,7 @@ TEST(CpuSkinning, RestPosePaletteLeavesTheMeshUnchanged) {
 }
 
 TEST(CpuSkinning, PureTranslationMovesEveryVertexExactly) {
-  const scene::Model model = render::testing::make_tube_model();
+  const scene::Model model = scene::testing::make_tube_model();
   const scene::Mesh& mesh = model.meshes[0];
   const glm::vec3 t(0.25f, -1.5f, 3.0f);
   const std::vector<glm::mat4> palette(3, glm::translate(glm::mat4(1.0f), t));
@@ -78,7 +79,7 @@ TEST(CpuSkinning, SingleInfluenceIsTheRigidTransformForBothMethods) {
 TEST(CpuSkinning, DualQuaternionsKeepTheTubeRadiusUnderTwist) {
   // A 150-degree twist of the middle joint: LBS pinches the blended ring towards the axis (the
   // candy-wrapper artefact), DQS keeps it on the tube's radius.
-  scene::Model model = render::testing::make_tube_model();
+  scene::Model model = scene::testing::make_tube_model();
   scene::Pose pose = scene::rest_pose(model.skeleton);
   pose.local[1].rotation = glm::angleAxis(glm::radians(150.0f), glm::vec3(0.0f, 1.0f, 0.0f));
   const auto palette = scene::skinning_palette(model.skeleton, pose);
