@@ -75,6 +75,11 @@ struct Mesh {
   int material = -1;
   std::vector<glm::u16vec4> joints;
   std::vector<glm::vec4> weights;
+
+  /// Unit vertex normals from the triangles, each the area-weighted sum of its faces' normals
+  /// (+Y where a vertex touches no triangle of nonzero area); for a mesh that came without
+  /// `normals`. Triangles with an index out of range are skipped.
+  [[nodiscard]] std::vector<glm::vec3> area_weighted_normals() const;
 };
 
 /// A joint of the rig. Rest frames are translations only: joint i rests at `rest_position` (model
