@@ -6,14 +6,14 @@ in vec4 v_color;
 in vec2 v_corner;
 flat in vec4 v_sphere;
 
-uniform int u_link;
+uniform int u_handle_kind;  // HANDLE_SPHERE or HANDLE_LINK (engine/render/src/shader_modes.h)
 uniform vec3 u_eye;
 uniform mat4 u_view_proj;
 
 layout(location = 0) out vec4 o_color;
 
 void main() {
-  if (u_link != 0) {
+  if (u_handle_kind == HANDLE_LINK) {
     o_color = vec4(v_color.rgb * (1.0 - 0.45 * v_corner.x * v_corner.x), v_color.a);
     gl_FragDepth = gl_FragCoord.z;
     return;

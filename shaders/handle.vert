@@ -6,7 +6,7 @@ layout(location = 1) in vec4 a_b;  // link: end (xyz)
 layout(location = 2) in vec4 a_color;
 layout(location = 3) in vec2 a_corner;
 
-uniform int u_link;
+uniform int u_handle_kind;  // HANDLE_SPHERE or HANDLE_LINK (engine/render/src/shader_modes.h)
 uniform mat4 u_view_proj;
 uniform vec3 u_eye;
 uniform vec3 u_camera_up;
@@ -18,7 +18,7 @@ flat out vec4 v_sphere;
 
 void main() {
   vec3 world;
-  if (u_link == 0) {
+  if (u_handle_kind == HANDLE_SPHERE) {
     vec3 to_centre = a_a.xyz - u_eye;
     float d = length(to_centre);
     vec3 f = to_centre / max(d, 1e-9);

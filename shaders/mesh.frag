@@ -8,7 +8,7 @@ in vec4 v_color;
 in vec3 v_bone_color;
 in float v_heat;
 
-uniform int u_shade;  // 0 lit, 1 bone segmentation, 2 one bone's heat, 3 depth only
+uniform int u_shade;  // a SHADE_ constant (engine/render/src/shader_modes.h, in the prologue)
 uniform vec4 u_base_color;
 uniform int u_has_texture;
 uniform sampler2D u_base_texture;
@@ -39,7 +39,7 @@ void main() {
   }
   // Alpha-masked holes stay holes in the depth pre-pass too.
   if (u_alpha_cutoff >= 0.0 && albedo.a < u_alpha_cutoff) discard;
-  if (u_shade == 3) {
+  if (u_shade == SHADE_DEPTH_ONLY) {
     o_color = vec4(0.0);
     return;
   }
@@ -47,9 +47,9 @@ void main() {
   if (!gl_FrontFacing) n = -n;
   float diffuse = max(dot(n, u_light_dir), 0.0);
   vec3 rgb;
-  if (u_shade == 1) {
+  if (u_shade == SHADE_SEGMENTATION) {
     rgb = v_bone_color * (0.55 + 0.45 * diffuse);
-  } else if (u_shade == 2) {
+  } else if (u_shade == SHADE_BONE_HEAT) {
     rgb = heat_ramp(v_heat) * (0.55 + 0.45 * diffuse);
   } else {
     rgb = linear_to_srgb(albedo.rgb * u_light_color * (u_ambient + (1.0 - u_ambient) * diffuse));

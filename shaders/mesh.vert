@@ -10,7 +10,7 @@ layout(location = 5) in vec4 a_weights;
 uniform mat4 u_model;       // model to world
 uniform mat3 u_normal_model;  // cofactor of u_model's 3x3
 uniform mat4 u_view_proj;   // world to clip
-uniform int u_shade;        // 0 lit, 1 bone segmentation, 2 one bone's heat, 3 depth only
+uniform int u_shade;        // a SHADE_ constant (engine/render/src/shader_modes.h)
 uniform int u_heat_joint;
 
 out vec3 v_world;
@@ -41,7 +41,7 @@ void main() {
   v_color = a_color;
   v_bone_color = vec3(0.0);
   v_heat = 0.0;
-  if (u_shade == 1 || u_shade == 2) {
+  if (u_shade == SHADE_SEGMENTATION || u_shade == SHADE_BONE_HEAT) {
     for (int i = 0; i < 4; ++i) {
       int j = int(a_joints[i]);
       if (j >= u_joint_count) continue;

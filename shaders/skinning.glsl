@@ -6,7 +6,7 @@
 // Influences with zero weight are skipped (no fetches), as in the CPU reference.
 
 uniform highp sampler2D u_palette;
-uniform int u_skin_mode;  // 0 none, 1 linear blend, 2 dual quaternion
+uniform int u_skin_mode;  // a SKIN_ constant (engine/render/src/shader_modes.h, in the prologue)
 uniform int u_joint_count;
 
 vec3 dq_apply(vec4 r, vec4 d, vec3 p) {
@@ -17,7 +17,7 @@ vec3 dq_apply(vec4 r, vec4 d, vec3 p) {
 void skin(vec3 p, vec3 n, uvec4 joints, vec4 weights, out vec3 skinned_p, out vec3 skinned_n) {
   skinned_p = p;
   skinned_n = n;
-  if (u_skin_mode == 1) {
+  if (u_skin_mode == SKIN_LINEAR) {
     vec4 r0 = vec4(0.0);
     vec4 r1 = vec4(0.0);
     vec4 r2 = vec4(0.0);
@@ -36,7 +36,7 @@ void skin(vec3 p, vec3 n, uvec4 joints, vec4 weights, out vec3 skinned_p, out ve
     vec3 tn = cross(c1, c2) * n.x + cross(c2, c0) * n.y + cross(c0, c1) * n.z;
     float len = length(tn);
     skinned_n = len > 0.0 ? tn / len : tn;
-  } else if (u_skin_mode == 2) {
+  } else if (u_skin_mode == SKIN_DUAL_QUATERNION) {
     vec4 real = vec4(0.0);
     vec4 dual = vec4(0.0);
     vec4 first = vec4(0.0, 0.0, 0.0, 1.0);

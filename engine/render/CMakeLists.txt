@@ -1,6 +1,6 @@
-# posable::render: the OpenGL ES 3.0 / GL 3.3 core renderer. GL entry points are loaded at run time
-# through a proc-address function (EGL here, the platform's own on phones and in the simulator),
-# so the library links EGL only for its headless context.
+# posable::render: the OpenGL ES 3.0 / GL 3.3 core renderer, one class per pass under Renderer. GL
+# entry points are loaded at run time through a proc-address function (EGL here, the platform's
+# own on phones and in the simulator), so the library links EGL only for its headless context.
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_library(POSABLE_STB_LIBRARY stb REQUIRED)
 

@@ -41,4 +41,12 @@ const char* gl_error_name(GLenum error) {
   }
 }
 
+std::string take_error(const Gl& gl, const std::string& where) {
+  const GLenum first = gl.GetError();
+  if (first == GL_NO_ERROR) return {};
+  for (int i = 0; i < 32 && gl.GetError() != GL_NO_ERROR; ++i) {
+  }
+  return std::string(gl_error_name(first)) + " while " + where;
+}
+
 }  // namespace posable::render::detail

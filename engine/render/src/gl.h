@@ -112,4 +112,7 @@ struct Gl {
 /// "GL_INVALID_ENUM" etc. for a glGetError code.
 const char* gl_error_name(GLenum error);
 
+/// The first GL error pending ("" when none) as "<name> while <where>"; clears the others.
+std::string take_error(const Gl& gl, const std::string& where);
+
 }  // namespace posable::render::detail

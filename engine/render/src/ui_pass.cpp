@@ -3,50 +3,35 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <cstdint>
+#include <utility>
+
+#include "render_shaders.h"
 
 namespace posable::render::detail {
-namespace {
 
-const void* offset_of(std::size_t bytes) {
-  return reinterpret_cast<const void*>(static_cast<std::uintptr_t>(bytes));
-}
-
-}  // namespace
-
-void UiPass::init(const Gl& gl, GLuint program) {
+std::string UiPass::init(const Gl& gl) {
   gl_ = &gl;
-  program_ = program;
-  view_size_location_ = gl.GetUniformLocation(program, "u_view_size");
-  texture_location_ = gl.GetUniformLocation(program, "u_texture");
-  gl.GenVertexArrays(1, &vao_);
-  gl.GenBuffers(1, &vbo_);
-  gl.GenBuffers(1, &ibo_);
-  gl.BindVertexArray(vao_);
-  gl.BindBuffer(GL_ARRAY_BUFFER, vbo_);
+  if (std::string e = program_.link(gl, shaders::ui_vert, "ui.vert", shaders::ui_frag, "ui.frag");
+      !e.empty()) {
+    return e;
+  }
+  vao_ = GlVertexArray(gl);
+  vertex_buffer_ = GlBuffer(gl);
+  index_buffer_ = GlBuffer(gl);
+  gl.BindVertexArray(vao_.id());
+  gl.BindBuffer(GL_ARRAY_BUFFER, vertex_buffer_.id());
   gl.EnableVertexAttribArray(0);
   gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(UiVertex),
-                         offset_of(offsetof(UiVertex, position)));
+                         buffer_offset(offsetof(UiVertex, position)));
   gl.EnableVertexAttribArray(1);
   gl.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(UiVertex),
-                         offset_of(offsetof(UiVertex, uv)));
+                         buffer_offset(offsetof(UiVertex, uv)));
   gl.EnableVertexAttribArray(2);
   gl.VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(UiVertex),
-                         offset_of(offsetof(UiVertex, color)));
-  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
+                         buffer_offset(offsetof(UiVertex, color)));
+  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer_.id());
   gl.BindVertexArray(0);
-}
-
-void UiPass::release() {
-  if (gl_ == nullptr) return;
-  gl_->DeleteVertexArrays(1, &vao_);
-  gl_->DeleteBuffers(1, &vbo_);
-  gl_->DeleteBuffers(1, &ibo_);
-  if (!textures_.empty()) {
-    gl_->DeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
-  }
-  textures_.clear();
-  gl_ = nullptr;
+  return {};
 }
 
 std::uint32_t UiPass::create_texture(const std::uint8_t* rgba, int width, int height,
@@ -58,22 +43,24 @@ std::uint32_t UiPass::create_texture(const std::uint8_t* rgba, int width, int he
     return 0;
   }
   const Gl& gl = *gl_;
-  GLuint texture = 0;
-  gl.GenTextures(1, &texture);
+  GlTexture texture(gl);
   gl.ActiveTexture(GL_TEXTURE0);
-  gl.BindTexture(GL_TEXTURE_2D, texture);
+  gl.BindTexture(GL_TEXTURE_2D, texture.id());
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
   gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  textures_.push_back(texture);
-  return texture;
+  textures_.push_back(std::move(texture));
+  return textures_.back().id();
 }
 
-int UiPass::draw(const UiDrawing& drawing, glm::ivec2 view_size) {
-  if (drawing.empty() || view_size.x <= 0 || view_size.y <= 0) return 0;
+void UiPass::draw(const PassContext& frame) {
+  if (frame.params.ui == nullptr) return;
+  const UiDrawing& drawing = *frame.params.ui;
+  const glm::ivec2 view_size = frame.params.camera.display.view_size;
+  if (drawing.empty() || view_size.x <= 0 || view_size.y <= 0) return;
   const Gl& gl = *gl_;
   gl.Enable(GL_BLEND);
   gl.BlendEquation(GL_FUNC_ADD);
@@ -82,15 +69,14 @@ int UiPass::draw(const UiDrawing& drawing, glm::ivec2 view_size) {
   gl.Disable(GL_DEPTH_TEST);
   gl.DepthMask(GL_FALSE);
   gl.Enable(GL_SCISSOR_TEST);
-  gl.UseProgram(program_);
-  gl.Uniform2fv(view_size_location_, 1, &glm::vec2(view_size)[0]);
-  gl.Uniform1i(texture_location_, 0);
+  gl.UseProgram(program_.id());
+  gl.Uniform2fv(program_["u_view_size"], 1, &glm::vec2(view_size)[0]);
+  gl.Uniform1i(program_["u_texture"], 0);
   gl.ActiveTexture(GL_TEXTURE0);
-  gl.BindVertexArray(vao_);
-  int calls = 0;
+  gl.BindVertexArray(vao_.id());
   for (const UiList& list : drawing) {
     if (list.vertices.empty() || list.indices.empty()) continue;
-    gl.BindBuffer(GL_ARRAY_BUFFER, vbo_);
+    gl.BindBuffer(GL_ARRAY_BUFFER, vertex_buffer_.id());
     gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(list.vertices.size() * sizeof(UiVertex)),
                   list.vertices.data(), GL_STREAM_DRAW);
     gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
@@ -107,11 +93,12 @@ int UiPass::draw(const UiDrawing& drawing, glm::ivec2 view_size) {
       if (x1 <= x0 || y1 <= y0) continue;
       gl.Scissor(static_cast<GLint>(std::floor(x0)),
                  static_cast<GLint>(std::floor(static_cast<float>(view_size.y) - y1)),
-                 static_cast<GLsizei>(std::ceil(x1 - x0)), static_cast<GLsizei>(std::ceil(y1 - y0)));
+                 static_cast<GLsizei>(std::ceil(x1 - x0)),
+                 static_cast<GLsizei>(std::ceil(y1 - y0)));
       gl.BindTexture(GL_TEXTURE_2D, c.texture);
       gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(c.index_count), GL_UNSIGNED_SHORT,
-                      offset_of(std::size_t{c.first_index} * sizeof(std::uint16_t)));
-      ++calls;
+                      buffer_offset(std::size_t{c.first_index} * sizeof(std::uint16_t)));
+      ++frame.stats.draw_calls;
     }
   }
   gl.Disable(GL_SCISSOR_TEST);
@@ -119,7 +106,6 @@ int UiPass::draw(const UiDrawing& drawing, glm::ivec2 view_size) {
   gl.DepthMask(GL_TRUE);
   gl.BindVertexArray(0);
   gl.UseProgram(0);
-  return calls;
 }
 
 }  // namespace posable::render::detail

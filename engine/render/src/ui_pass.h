@@ -1,47 +1,41 @@
 #pragma once
-// The last pass of a frame: the app's user interface (render/ui_drawing.h) over everything else.
-// Private to posable::render; GL thread only, like the renderer that owns it.
+// The last pass of a frame: the app's user interface (render/ui_drawing.h) over everything else,
+// as indexed 2D triangle lists in view pixels, each command with its own texture and scissor
+// rectangle, blended with straight alpha. Private to posable::render; GL thread only, like the
+// renderer that owns it.
+
+#include <render/ui_drawing.h>
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include <render/ui_drawing.h>
-
-#include "gl.h"
+#include "gl_object.h"
+#include "pass.h"
+#include "program.h"
 
 namespace posable::render::detail {
 
 class UiPass {
  public:
-  /// Takes the linked ui.vert + ui.frag program (owned by the caller) and creates the buffers.
-  void init(const Gl& gl, GLuint program);
-  /// Deletes the buffers and every texture made here, in the current context.
-  void release();
-  /// Forgets them without a GL call (their context is gone).
-  void abandon() {
-    gl_ = nullptr;
-    textures_.clear();
-  }
+  std::string init(const Gl& gl);
 
-  /// An RGBA8 texture (row 0 at the top, tightly packed) for UiCommand::texture; 0 and `error`
-  /// set when the size is impossible.
+  /// An RGBA8 texture (row 0 at the top, tightly packed) for UiCommand::texture, kept until the
+  /// pass goes; 0 and `error` set when the size is impossible.
   std::uint32_t create_texture(const std::uint8_t* rgba, int width, int height,
                                int max_texture_size, std::string& error);
 
-  /// Draws `drawing` into the bound framebuffer of `view_size` pixels and leaves blending,
-  /// scissor and depth test off. Returns the number of draw calls.
-  int draw(const UiDrawing& drawing, glm::ivec2 view_size);
+  /// Draws *frame.params.ui (when set) into the bound framebuffer and leaves blending, scissor
+  /// and depth test off, depth writes on.
+  void draw(const PassContext& frame);
 
  private:
   const Gl* gl_ = nullptr;
-  GLuint program_ = 0;
-  GLint view_size_location_ = -1;
-  GLint texture_location_ = -1;
-  GLuint vao_ = 0;
-  GLuint vbo_ = 0;
-  GLuint ibo_ = 0;
-  std::vector<GLuint> textures_;
+  Program program_;
+  GlVertexArray vao_;
+  GlBuffer vertex_buffer_;
+  GlBuffer index_buffer_;
+  std::vector<GlTexture> textures_;
 };
 
 }  // namespace posable::render::detail

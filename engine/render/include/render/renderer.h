@@ -1,7 +1,8 @@
 #pragma once
 // The renderer: the camera image as background, a soft ground shadow, the model (GPU-skinned,
-// textured and lit, or a weight view), and the posing handles with their links. One code path
-// serves OpenGL ES 3.0 and desktop GL 3.3 core, from the GLSL ES 3.00 sources in shaders/.
+// textured and lit, or a weight view), and the posing handles with their links, each drawn by a
+// pass of its own (engine/render/src/*_pass.h) that this class conducts. One code path serves
+// OpenGL ES 3.0 and desktop GL 3.3 core, from the GLSL ES 3.00 sources in shaders/.
 //
 // Threads: every member function must be called on the thread where the GL context given to
 // create() is current (the GL thread), with that context current. Nothing here is thread-safe.
