@@ -45,6 +45,8 @@ options:
       --report FILE     also write a JSON report: counts, preparation, joints, phase times,
                         weight statistics
       --render FILE     also render a PNG preview of the rig (handles and weight colours)
+  -j, --threads N       threads to use (default: one per hardware thread); the rig is the same
+                        for any count
   -q, --quiet           print nothing but errors
   -h, --help            show this help
 
@@ -58,6 +60,7 @@ struct Arguments {
   std::string report;
   std::string render;
   int handles = 20;
+  int threads = 0;
   bool quiet = false;
 };
 
@@ -90,6 +93,16 @@ int parse(int argc, char** argv, Arguments& args, bool& help) {
                            "'");
       }
       args.handles = static_cast<int>(parsed);
+    } else if (a == "-j" || a == "--threads") {
+      std::string n;
+      if (!value(n)) return usage_error(a + " needs a number");
+      char* end = nullptr;
+      const long parsed = std::strtol(n.c_str(), &end, 10);
+      if (end == n.c_str() || *end != '\0' || parsed < 1 || parsed > 256) {
+        return usage_error("the thread count must be a whole number from 1 to 256, not '" + n +
+                           "'");
+      }
+      args.threads = static_cast<int>(parsed);
     } else if (a == "-o" || a == "--output") {
       if (!value(args.output)) return usage_error(a + " needs a file name");
     } else if (a == "--report") {
@@ -139,8 +152,10 @@ int main(int argc, char** argv) {
   }
 
   PhaseTimes times;
-  auto start = std::chrono::steady_clock::now();
+  const auto begin = std::chrono::steady_clock::now();
+  auto start = begin;
   posable::scene::LoadResult loaded = posable::scene::load_model(args.input);
+  times.load = seconds_since(start);
   if (!loaded.ok()) {
     std::cerr << "posable-rig: " << loaded.error << "\n";
     return kBadInput;
@@ -150,7 +165,10 @@ int main(int argc, char** argv) {
     for (const std::string& w : loaded.warnings) std::cerr << "posable-rig: note: " << w << "\n";
   }
 
-  auto created = posable::editor::ModelRigger::create(model, progress_line("preparing", args.quiet));
+  posable::rigging::RiggerOptions options;
+  options.threads = args.threads;
+  auto created =
+      posable::editor::ModelRigger::create(model, progress_line("preparing", args.quiet), options);
   end_progress_line(args.quiet);
   if (!created.rigger) {
     std::cerr << "posable-rig: " << args.input << ": " << created.error << "\n";
@@ -174,7 +192,9 @@ int main(int argc, char** argv) {
     std::cerr << "posable-rig: " << error << "\n";
     return kCannotWrite;
   }
-  times.post_processing = report.post_seconds + seconds_since(start);
+  times.save = seconds_since(start);
+  times.post_processing = report.post_seconds + times.save;
+  times.total = seconds_since(begin);
 
   if (!args.render.empty()) {
 #ifdef POSABLE_HAVE_RENDER

@@ -15,6 +15,9 @@ struct PhaseTimes {
   double rig_generation = 0.0;
   double skinning = 0.0;
   double post_processing = 0.0;  // top-4 skin and export
+  double load = 0.0;             // reading the file (part of preprocessing)
+  double save = 0.0;             // writing the GLB (part of post_processing)
+  double total = 0.0;            // start to finish, wall clock
 };
 
 nlohmann::json rig_report(const std::string& input, const scene::Model& model,

@@ -1,16 +1,74 @@
 #include "ray_scene.h"
 
+#include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
+#include <mutex>
+#include <string>
+#include <utility>
 
 #include <embree3/rtcore.h>
 
 namespace posable::rigging {
 namespace {
 
-// One device for the process: creating one spawns Embree's thread pool.
-RTCDevice shared_device() {
-  static RTCDevice device = rtcNewDevice("verbose=0");
+// An Embree device and the first error Embree reported on it. Scenes hold it by shared_ptr, so
+// it lives exactly as long as some scene uses it.
+class Device {
+ public:
+  Device() : handle_(rtcNewDevice("verbose=0")) {
+    if (handle_ == nullptr) {
+      record(rtcGetDeviceError(nullptr), "Embree could not create a device");
+      return;
+    }
+    rtcSetDeviceErrorFunction(handle_, &Device::on_error, this);
+  }
+  ~Device() {
+    if (handle_ != nullptr) rtcReleaseDevice(handle_);
+  }
+  Device(const Device&) = delete;
+  Device& operator=(const Device&) = delete;
+
+  [[nodiscard]] RTCDevice handle() const { return handle_; }
+
+  /// The first error since the last call (and any still pending in Embree), then clears it.
+  std::string take_error() {
+    if (handle_ != nullptr) {
+      const RTCError pending = rtcGetDeviceError(handle_);
+      if (pending != RTC_ERROR_NONE) record(pending, nullptr);
+    }
+    const std::lock_guard lock(mutex_);
+    return std::exchange(error_, {});
+  }
+
+ private:
+  static void on_error(void* self, RTCError code, const char* message) {
+    static_cast<Device*>(self)->record(code, message);
+  }
+
+  void record(RTCError code, const char* message) {
+    const std::lock_guard lock(mutex_);
+    if (!error_.empty()) return;
+    error_ = "ray queries failed (Embree error " + std::to_string(static_cast<int>(code));
+    error_ += message != nullptr ? std::string(": ") + message + ")" : std::string(")");
+  }
+
+  RTCDevice handle_;
+  std::mutex mutex_;
+  std::string error_;
+};
+
+// The device every live scene shares; a new one once the last scene has gone.
+std::shared_ptr<Device> shared_device() {
+  static std::mutex mutex;
+  static std::weak_ptr<Device> current;
+  const std::lock_guard lock(mutex);
+  std::shared_ptr<Device> device = current.lock();
+  if (!device) {
+    device = std::make_shared<Device>();
+    current = device;
+  }
   return device;
 }
 
@@ -30,77 +88,116 @@ RTCRay make_ray(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_nea
   return ray;
 }
 
+// Embree marks an occluded ray by setting tfar to -inf.
+bool was_occluded(const RTCRay& ray) { return std::isinf(ray.tfar) && ray.tfar < 0.0f; }
+
 }  // namespace
 
 struct RayScene::Impl {
+  std::shared_ptr<Device> device = shared_device();
   RTCScene scene = nullptr;
+  std::string error;
+
+  ~Impl() {
+    if (scene != nullptr) rtcReleaseScene(scene);
+  }
 };
 
 RayScene::RayScene(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& triangles)
-    : impl_(new Impl) {
-  RTCDevice device = shared_device();
-  impl_->scene = rtcNewScene(device);
-  rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  const RTCDevice device = s.device->handle();
+  if (device == nullptr) {
+    s.error = s.device->take_error();
+    return;
+  }
+  s.scene = rtcNewScene(device);
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
       geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
       static_cast<std::size_t>(positions.rows())));
-  for (Eigen::Index i = 0; i < positions.rows(); ++i) {
-    for (int k = 0; k < 3; ++k) vertices[3 * i + k] = static_cast<float>(positions(i, k));
-  }
   auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
       geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
       static_cast<std::size_t>(triangles.rows())));
+  if (s.scene == nullptr || geometry == nullptr || vertices == nullptr || indices == nullptr) {
+    if (geometry != nullptr) rtcReleaseGeometry(geometry);
+    s.error = s.device->take_error();
+    if (s.error.empty()) s.error = "ray queries failed: Embree could not make the scene";
+    return;
+  }
+  rtcSetSceneFlags(s.scene, RTC_SCENE_FLAG_ROBUST);
+  for (Eigen::Index i = 0; i < positions.rows(); ++i) {
+    for (int k = 0; k < 3; ++k) vertices[3 * i + k] = static_cast<float>(positions(i, k));
+  }
   for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
     for (int k = 0; k < 3; ++k) indices[3 * t + k] = static_cast<unsigned>(triangles(t, k));
   }
   rtcCommitGeometry(geometry);
-  rtcAttachGeometry(impl_->scene, geometry);
+  rtcAttachGeometry(s.scene, geometry);
   rtcReleaseGeometry(geometry);
-  rtcCommitScene(impl_->scene);
+  rtcCommitScene(s.scene);
+  s.error = s.device->take_error();
+  if (!s.error.empty()) {
+    rtcReleaseScene(s.scene);
+    s.scene = nullptr;
+  }
 }
 
-RayScene::~RayScene() {
-  rtcReleaseScene(impl_->scene);
-  delete impl_;
-}
+RayScene::~RayScene() = default;
+
+bool RayScene::ok() const { return impl_->scene != nullptr; }
+const std::string& RayScene::error() const { return impl_->error; }
 
 double RayScene::first_hit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                            double t_near, double t_far) const {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (impl_->scene == nullptr) return inf;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit hit{};
   hit.ray = make_ray(origin, direction, t_near, t_far);
   hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(impl_->scene, &context, &hit);
-  return hit.hit.geomID == RTC_INVALID_GEOMETRY_ID ? std::numeric_limits<double>::infinity()
-                                                   : static_cast<double>(hit.ray.tfar);
+  return hit.hit.geomID == RTC_INVALID_GEOMETRY_ID ? inf : static_cast<double>(hit.ray.tfar);
 }
 
 bool RayScene::occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                         double t_near, double t_far) const {
+  if (impl_->scene == nullptr) return false;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay ray = make_ray(origin, direction, t_near, t_far);
   rtcOccluded1(impl_->scene, &context, &ray);
-  return std::isinf(ray.tfar) && ray.tfar < 0.0f;
+  return was_occluded(ray);
 }
 
-void RayScene::occluded(const std::vector<Segment>& segments, std::vector<char>& blocked) const {
-  std::vector<RTCRay> rays(segments.size());
+void RayScene::first_hits(std::span<const Segment> segments, std::span<double> distance) const {
+  assert(segments.size() == distance.size());
   for (std::size_t k = 0; k < segments.size(); ++k) {
     const Segment& s = segments[k];
-    rays[k] = make_ray(s.origin, s.direction, s.t_near, s.t_far);
+    distance[k] = first_hit(s.origin, s.direction, s.t_near, s.t_far);
   }
+}
+
+void RayScene::occluded(std::span<const Segment> segments, std::span<char> blocked) const {
+  assert(segments.size() == blocked.size());
+  if (impl_->scene == nullptr) {
+    std::fill(blocked.begin(), blocked.end(), char{0});
+    return;
+  }
+  // Embree traces a batch of rays as a stream.
+  constexpr std::size_t kBatch = 256;
+  RTCRay rays[kBatch];
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  if (!rays.empty()) {
-    rtcOccluded1M(impl_->scene, &context, rays.data(), static_cast<unsigned>(rays.size()),
-                  sizeof(RTCRay));
-  }
-  blocked.resize(segments.size());
-  for (std::size_t k = 0; k < rays.size(); ++k) {
-    blocked[k] = std::isinf(rays[k].tfar) && rays[k].tfar < 0.0f;
+  for (std::size_t first = 0; first < segments.size(); first += kBatch) {
+    const std::size_t count = std::min(kBatch, segments.size() - first);
+    for (std::size_t k = 0; k < count; ++k) {
+      const Segment& s = segments[first + k];
+      rays[k] = make_ray(s.origin, s.direction, s.t_near, s.t_far);
+    }
+    rtcOccluded1M(impl_->scene, &context, rays, static_cast<unsigned>(count), sizeof(RTCRay));
+    for (std::size_t k = 0; k < count; ++k) blocked[first + k] = was_occluded(rays[k]);
   }
 }
 

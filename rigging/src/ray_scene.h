@@ -1,7 +1,9 @@
 #pragma once
 // Ray queries against a triangle mesh through Embree: first-hit distance and occlusion.
 
-#include <vector>
+#include <memory>
+#include <span>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -9,11 +11,29 @@ namespace posable::rigging {
 
 class RayScene {
  public:
-  /// Builds a BVH over the mesh (normalized coordinates). Any thread; queries are thread-safe.
+  /// Builds a BVH over the mesh (normalized coordinates); the scene copies what it needs, so the
+  /// matrices may go after construction. Any thread. If Embree fails (no device, out of memory)
+  /// ok() is false, error() says why, and every query finds nothing.
+  ///
+  /// Every live scene shares one Embree device (creating a device starts Embree's worker
+  /// threads); the device goes with the last scene that holds it.
   RayScene(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& triangles);
   ~RayScene();
   RayScene(const RayScene&) = delete;
   RayScene& operator=(const RayScene&) = delete;
+
+  [[nodiscard]] bool ok() const;
+  [[nodiscard]] const std::string& error() const;
+
+  /// A ray or segment: origin + t * direction for t in (t_near, t_far).
+  struct Segment {
+    Eigen::Vector3d origin;
+    Eigen::Vector3d direction;  // unit length
+    double t_near;
+    double t_far;
+  };
+
+  // Queries are const and safe from any number of threads at once.
 
   /// Distance along the unit direction to the first surface in (t_near, t_far), or +inf.
   [[nodiscard]] double first_hit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
@@ -23,20 +43,15 @@ class RayScene {
   [[nodiscard]] bool occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                               double t_near, double t_far) const;
 
-  struct Segment {
-    Eigen::Vector3d origin;
-    Eigen::Vector3d direction;  // unit length
-    double t_near;
-    double t_far;
-  };
+  /// first_hit() of every segment: distance[k] for segments[k]. Sizes must match.
+  void first_hits(std::span<const Segment> segments, std::span<double> distance) const;
 
-  /// occluded() for many segments in one call, which lets Embree trace them as a stream;
-  /// blocked[k] is set for segment k.
-  void occluded(const std::vector<Segment>& segments, std::vector<char>& blocked) const;
+  /// occluded() of every segment: blocked[k] for segments[k]. Sizes must match.
+  void occluded(std::span<const Segment> segments, std::span<char> blocked) const;
 
  private:
   struct Impl;
-  Impl* impl_;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace posable::rigging

@@ -9,6 +9,10 @@
 #include <rigging/skin.h>
 #include <rigging/sphere_mesh.h>
 
+#include "parallel.h"
+#include "ray_scene.h"
+#include "sphere_mesh_internal.h"
+
 namespace posable::rigging {
 namespace {
 
@@ -24,16 +28,19 @@ Progress sub_progress(const Progress& progress, double from, double to) {
 
 }  // namespace
 
+// Declared in this order so that the solver (which refers to the mesh) goes before the mesh.
 struct Rigger::State {
   PreparedMesh mesh;
   CollapseHistory history;
-  std::unique_ptr<HeatSolver> heat;
+  std::unique_ptr<const HeatSolver> heat;
+  int threads = 1;
 };
 
 Rigger::Rigger(std::unique_ptr<State> state) : state_(std::move(state)) {}
 Rigger::~Rigger() = default;
 
-RiggerResult Rigger::create(const RigInput& input, const Progress& progress) {
+RiggerResult Rigger::create(const RigInput& input, const Progress& progress,
+                            const RiggerOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   RiggerResult result;
   PrepareResult prepared = prepare_mesh(input.positions, input.triangles);
@@ -42,18 +49,53 @@ RiggerResult Rigger::create(const RigInput& input, const Progress& progress) {
     return result;
   }
   auto state = std::make_unique<State>();
+  state->threads = resolve_threads(options.threads);
   state->mesh = std::move(prepared.mesh);
+  PreparationReport& report = state->mesh.report;
+  report.threads = state->threads;
+  report.prepare_seconds = seconds_since(start);
   if (progress && !progress(0.05)) {
     result.cancelled = true;
     return result;
   }
-  state->history = build_collapse_history(state->mesh, {}, sub_progress(progress, 0.05, 0.9));
+
+  // One BVH serves the inner widths and the heat solver's visibility rays.
+  auto phase = std::chrono::steady_clock::now();
+  auto rays = std::make_shared<const RayScene>(state->mesh.positions, state->mesh.triangles);
+  report.scene_seconds = seconds_since(phase);
+  if (!rays->ok()) {
+    result.error = rays->error();
+    return result;
+  }
+
+  // The collapse history (on this thread, which reports progress) and the heat solver's
+  // analysis (METIS on the Laplacian's pattern) need nothing from each other: with two threads
+  // or more they run side by side.
+  SphereMeshOptions history_options;
+  history_options.threads = state->threads;
+  HeatOptions heat_options;
+  heat_options.threads = state->threads;
+  run_both(
+      state->threads,
+      [&] {
+        state->history = build_collapse_history(state->mesh, *rays, history_options,
+                                                sub_progress(progress, 0.05, 0.9));
+      },
+      [&] {
+        const auto solver_start = std::chrono::steady_clock::now();
+        state->heat = std::make_unique<const HeatSolver>(state->mesh, rays, heat_options);
+        report.solver_seconds = seconds_since(solver_start);
+      });
   if (state->history.cancelled) {
     result.cancelled = true;
     return result;
   }
-  state->heat = std::make_unique<HeatSolver>(state->mesh);
-  PreparationReport& report = state->mesh.report;
+  if (!state->history.error.empty()) {
+    result.error = state->history.error;
+    return result;
+  }
+  report.width_seconds = state->history.width_seconds;
+  report.collapse_seconds = state->history.collapse_seconds;
   report.bridges = state->history.bridges;
   report.groups = state->history.min_count();
   report.preprocess_seconds = seconds_since(start);
@@ -87,6 +129,10 @@ RigResult Rigger::rig(int handles, const Progress& progress) const {
   start = std::chrono::steady_clock::now();
   HeatWeights heat = state_->heat->solve(skeleton.joints, progress);
   report.skin_seconds = seconds_since(start);
+  report.nearest_seconds = heat.times.nearest;
+  report.factor_seconds = heat.times.factor;
+  report.solve_seconds = heat.times.solve;
+  report.threads = state_->threads;
   if (heat.cancelled) {
     result.cancelled = true;
     return result;

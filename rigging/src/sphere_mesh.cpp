@@ -1,15 +1,17 @@
 #include <rigging/sphere_mesh.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <tuple>
 
 #include <Eigen/Geometry>
 
+#include "parallel.h"
 #include "point_grid.h"
 #include "ray_scene.h"
+#include "sphere_mesh_internal.h"
 #include "union_find.h"
 
 namespace posable::rigging {
@@ -26,11 +28,13 @@ struct Node {
   std::vector<int> neighbors;
 };
 
+// A queued collapse. The sphere is not stored: while both versions hold, the quadrics it came
+// from are unchanged, so the collapse that is finally applied recomputes exactly the same sphere,
+// and the queue (which holds several stale entries per live one) stays small.
 struct Candidate {
   double cost;
   int a, b;  // a < b
   unsigned version_a, version_b;
-  Sphere sphere;
 };
 
 struct LaterFirst {
@@ -48,27 +52,49 @@ struct LaterFirst {
 // estimates r without being fooled, as the normal's chord alone is, at the pole of a long shape.
 // No sphere should be wider than this, and its centre, r along the inward normal, is where a
 // sphere touching the surface here would sit.
-std::vector<double> local_half_widths(const PreparedMesh& mesh, const Eigen::MatrixX3d& normals) {
+std::vector<double> local_half_widths(const PreparedMesh& mesh, const Eigen::MatrixX3d& normals,
+                                      const RayScene& rays, int threads) {
   constexpr int kConeRays = 6;
   constexpr double kConeAngle = 0.6;  // radians from the inward normal
-  const RayScene rays(mesh.positions, mesh.triangles);
+  constexpr int kRays = kConeRays + 1;
+  constexpr int kGrain = 512;  // vertices per chunk
   const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> widths(static_cast<std::size_t>(mesh.positions.rows()), inf);
-  for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v) {
-    const Eigen::Vector3d n = normals.row(v);
-    if (!(n.squaredNorm() > 0.0)) continue;
-    const Eigen::Vector3d p = mesh.positions.row(v);
-    const Eigen::Vector3d u = n.unitOrthogonal();
-    const Eigen::Vector3d w = n.cross(u);
-    double best = 0.5 * rays.first_hit(p, -n, 1e-6, inf);
-    for (int k = 0; k < kConeRays; ++k) {
-      const double phi = 2.0 * 3.14159265358979323846 * k / kConeRays;
-      const Eigen::Vector3d d = (-std::cos(kConeAngle) * n + std::sin(kConeAngle) *
-                                 (std::cos(phi) * u + std::sin(phi) * w)).normalized();
-      best = std::min(best, rays.first_hit(p, d, 1e-6, inf) / (2.0 * std::cos(kConeAngle)));
-    }
-    widths[v] = best;
+  const auto count = static_cast<int>(mesh.positions.rows());
+  std::vector<double> widths(static_cast<std::size_t>(count), inf);
+  // The cone's directions in the frame of the normal, the same for every vertex.
+  std::array<Eigen::Vector3d, kConeRays> cone;
+  for (int k = 0; k < kConeRays; ++k) {
+    const double phi = 2.0 * 3.14159265358979323846 * k / kConeRays;
+    cone[k] = {std::cos(phi), std::sin(phi), 0.0};
   }
+  parallel_chunks(count, kGrain, threads, [&](int, int begin, int end) {
+    std::vector<RayScene::Segment> segments;
+    segments.reserve(static_cast<std::size_t>(kRays * (end - begin)));
+    for (int v = begin; v < end; ++v) {
+      const Eigen::Vector3d n = normals.row(v);
+      if (!(n.squaredNorm() > 0.0)) continue;
+      const Eigen::Vector3d p = mesh.positions.row(v);
+      const Eigen::Vector3d u = n.unitOrthogonal();
+      const Eigen::Vector3d w = n.cross(u);
+      segments.push_back({p, -n, 1e-6, inf});
+      for (const Eigen::Vector3d& c : cone) {
+        const Eigen::Vector3d d = (-std::cos(kConeAngle) * n + std::sin(kConeAngle) *
+                                   (c.x() * u + c.y() * w)).normalized();
+        segments.push_back({p, d, 1e-6, inf});
+      }
+    }
+    std::vector<double> t(segments.size());
+    rays.first_hits(segments, t);
+    std::size_t k = 0;
+    for (int v = begin; v < end; ++v) {
+      if (!(normals.row(v).squaredNorm() > 0.0)) continue;
+      double best = 0.5 * t[k++];
+      for (int c = 0; c < kConeRays; ++c) {
+        best = std::min(best, t[k++] / (2.0 * std::cos(kConeAngle)));
+      }
+      widths[v] = best;
+    }
+  });
   return widths;
 }
 
@@ -216,30 +242,43 @@ class Collapser {
  public:
   explicit Collapser(std::vector<Node> nodes) : nodes_(std::move(nodes)) {}
 
+  // Queues every candidate at once: their costs are independent, so they are computed in
+  // parallel, and the heap is built in linear time. The order collapses come out in is the same
+  // as pushing them one by one, since no two live entries compare equal.
+  void push_all(const std::vector<std::array<int, 2>>& pairs, int threads) {
+    constexpr int kGrain = 4096;
+    const auto count = static_cast<int>(pairs.size());
+    std::vector<Candidate> all(pairs.size());
+    std::vector<char> valid(pairs.size(), 0);
+    parallel_chunks(count, kGrain, threads, [&](int, int begin, int end) {
+      for (int k = begin; k < end; ++k) valid[k] = evaluate(pairs[k][0], pairs[k][1], all[k]);
+    });
+    queue_.reserve(3 * pairs.size());
+    for (std::size_t k = 0; k < all.size(); ++k) {
+      if (valid[k]) queue_.push_back(all[k]);
+    }
+    std::make_heap(queue_.begin(), queue_.end(), LaterFirst{});
+  }
+
   void push(int a, int b) {
-    if (a > b) std::swap(a, b);
-    const Node& na = nodes_[a];
-    const Node& nb = nodes_[b];
-    SphereQuadric q = na.quadric;
-    q += nb.quadric;
-    // The radius is bounded by the merged patch's mean local half width.
-    const double bound = (na.width_area + nb.width_area) / (na.area + nb.area);
-    const Sphere s = optimal_sphere(q, bound);
-    const double cost = q.evaluate(s);
-    if (!std::isfinite(cost) || !s.center.allFinite() || !std::isfinite(s.radius)) return;
-    queue_.push({std::max(cost, 0.0), a, b, na.version, nb.version, s});
+    Candidate c{};
+    if (!evaluate(a, b, c)) return;
+    queue_.push_back(c);
+    std::push_heap(queue_.begin(), queue_.end(), LaterFirst{});
   }
 
   // Pops the cheapest valid candidate and applies it; false when none is left.
   bool collapse_next(CollapseStep& step) {
     while (!queue_.empty()) {
-      const Candidate c = queue_.top();
-      queue_.pop();
-      Node& a = nodes_[c.a];
-      Node& b = nodes_[c.b];
+      std::pop_heap(queue_.begin(), queue_.end(), LaterFirst{});
+      const Candidate c = queue_.back();
+      queue_.pop_back();
+      const Node& a = nodes_[c.a];
+      const Node& b = nodes_[c.b];
       if (!a.alive || !b.alive || a.version != c.version_a || b.version != c.version_b) continue;
-      merge(c.a, c.b, c.sphere);
-      step = {c.a, c.b, c.sphere, c.cost};
+      const Sphere sphere = merged_sphere(a, b).first;
+      merge(c.a, c.b, sphere);
+      step = {c.a, c.b, sphere, c.cost};
       for (int k : nodes_[c.a].neighbors) push(c.a, k);
       return true;
     }
@@ -249,6 +288,27 @@ class Collapser {
   [[nodiscard]] std::vector<Node>& nodes() { return nodes_; }
 
  private:
+  // The optimal sphere of two merged nodes and its quadric error.
+  static std::pair<Sphere, double> merged_sphere(const Node& na, const Node& nb) {
+    SphereQuadric q = na.quadric;
+    q += nb.quadric;
+    // The radius is bounded by the merged patch's mean local half width.
+    const double bound = (na.width_area + nb.width_area) / (na.area + nb.area);
+    const Sphere s = optimal_sphere(q, bound);
+    return {s, q.evaluate(s)};
+  }
+
+  // The queue entry for collapsing a and b; false if the merged sphere is not finite.
+  bool evaluate(int a, int b, Candidate& out) const {
+    if (a > b) std::swap(a, b);
+    const Node& na = nodes_[a];
+    const Node& nb = nodes_[b];
+    const auto [s, cost] = merged_sphere(na, nb);
+    if (!std::isfinite(cost) || !s.center.allFinite() || !std::isfinite(s.radius)) return false;
+    out = {std::max(cost, 0.0), a, b, na.version, nb.version};
+    return true;
+  }
+
   void merge(int keep, int gone, const Sphere& s) {
     Node& a = nodes_[keep];
     Node& b = nodes_[gone];
@@ -273,13 +333,26 @@ class Collapser {
   }
 
   std::vector<Node> nodes_;
-  std::priority_queue<Candidate, std::vector<Candidate>, LaterFirst> queue_;
+  std::vector<Candidate> queue_;  // a heap under LaterFirst: the cheapest on top
 };
 
 }  // namespace
 
 CollapseHistory build_collapse_history(const PreparedMesh& mesh, const SphereMeshOptions& options,
                                        const Progress& progress) {
+  const RayScene rays(mesh.positions, mesh.triangles);
+  if (!rays.ok()) {
+    CollapseHistory failed;
+    failed.error = rays.error();
+    return failed;
+  }
+  return build_collapse_history(mesh, rays, options, progress);
+}
+
+CollapseHistory build_collapse_history(const PreparedMesh& mesh, const RayScene& rays,
+                                       const SphereMeshOptions& options, const Progress& progress) {
+  const int threads = resolve_threads(options.threads);
+  const auto start = std::chrono::steady_clock::now();
   CollapseHistory history;
   const auto n = static_cast<int>(mesh.positions.rows());
   Eigen::MatrixX3d normals;
@@ -302,7 +375,7 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const SphereMes
   // point below it), weighted by its area: the planes alone leave a sphere free to slide along a
   // cylinder or to shrink onto a strip of surface, and the pull settles that the way a medial
   // axis would. Open surfaces pull towards the surface itself.
-  const std::vector<double> widths = local_half_widths(mesh, normals);
+  const std::vector<double> widths = local_half_widths(mesh, normals, rays, threads);
   const std::vector<double> part_size = part_half_diagonals(mesh);
   history.initial.resize(static_cast<std::size_t>(n));
   for (int v = 0; v < n; ++v) {
@@ -317,6 +390,8 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const SphereMes
     node.width_area = areas(v) * (closed ? widths[v] : std::min(part_size[v], kOpenHalfWidth));
     history.initial[v] = node.sphere;
   }
+  const auto widths_done = std::chrono::steady_clock::now();
+  history.width_seconds = std::chrono::duration<double>(widths_done - start).count();
   history.candidates = candidate_pairs(mesh, options.bridge_distance, history.bridges);
   for (const auto& [a, b] : history.candidates) {
     nodes[a].neighbors.push_back(b);
@@ -324,7 +399,7 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const SphereMes
   }
 
   Collapser collapser(std::move(nodes));
-  for (const auto& [a, b] : history.candidates) collapser.push(a, b);
+  collapser.push_all(history.candidates, threads);
   const int target = std::max(options.stop_at, 1);
   history.steps.reserve(static_cast<std::size_t>(std::max(n - target, 0)));
   CollapseStep step;
@@ -336,6 +411,8 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const SphereMes
       break;
     }
   }
+  history.collapse_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - widths_done).count();
   return history;
 }
 

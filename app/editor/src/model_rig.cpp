@@ -43,10 +43,11 @@ void apply_rig(const rigging::Rig& rig, scene::Model& model) {
 }
 
 ModelRigger::Created ModelRigger::create(const scene::Model& model,
-                                         const rigging::Progress& progress) {
+                                         const rigging::Progress& progress,
+                                         const rigging::RiggerOptions& options) {
   Created out;
   const FlatMesh flat = flatten(model);
-  rigging::RiggerResult made = rigging::Rigger::create(flat.input(), progress);
+  rigging::RiggerResult made = rigging::Rigger::create(flat.input(), progress, options);
   out.error = made.error;
   out.cancelled = made.cancelled;
   if (made.ok()) out.rigger.reset(new ModelRigger(std::move(made.rigger)));

@@ -24,31 +24,55 @@ struct HeatOptions {
   int max_visibility_tests = 16;
   /// Smallest distance used in H = 1/d², relative to the bounding-box diagonal.
   double min_distance = 1e-3;
+  /// Threads for the nearest-bone search and the solves (0: one per hardware thread). The
+  /// weights are the same, bit for bit, for any count.
+  int threads = 0;
 };
 
 /// One row per vertex, one column per bone; rows are what skinning reads, so they are contiguous.
 using WeightMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+/// Where a solve spent its time, in seconds.
+struct HeatTimes {
+  double nearest = 0.0;  // nearest visible bone of every vertex (distances and rays)
+  double factor = 0.0;   // numeric factorization of L + M H
+  double solve = 0.0;    // the solves for every bone, clamping and normalizing
+};
+
 struct HeatWeights {
   WeightMatrix weights;  // welded vertices x bones; non-negative, rows sum to 1
   WeightStats stats;
+  HeatTimes times;
   std::string error;
   bool cancelled = false;
   [[nodiscard]] bool ok() const { return error.empty() && !cancelled; }
 };
 
+class RayScene;
+
 /// The per-mesh part of the solve (Laplacian, areas, ray queries, symbolic factorization), built
-/// once and reused for every set of bones. One thread at a time may call solve().
+/// once and reused for every set of bones.
+///
+/// The solver keeps a reference to `mesh`, which must outlive it (Rigger keeps both in one
+/// state). Construction takes the time of the fill-reducing ordering (METIS); any thread.
 class HeatSolver {
  public:
   explicit HeatSolver(const PreparedMesh& mesh, const HeatOptions& options = {});
+  /// Shares a ray scene already built over `mesh` (as Rigger does with the collapse history's)
+  /// instead of building another; the solver keeps it alive. Null builds one.
+  HeatSolver(const PreparedMesh& mesh, std::shared_ptr<const RayScene> rays,
+             const HeatOptions& options = {});
   ~HeatSolver();
   HeatSolver(const HeatSolver&) = delete;
   HeatSolver& operator=(const HeatSolver&) = delete;
 
   /// Weights of `bones` (spheres: the nearest bone is the one whose surface is closest, its heat
   /// uses the distance to its centre) on every welded vertex.
-  HeatWeights solve(const std::vector<Sphere>& bones, const Progress& progress = {});
+  ///
+  /// Any thread. Calls share one factorization workspace, so concurrent calls run one after the
+  /// other. Each call uses up to HeatOptions::threads threads; `progress` is called on the calling
+  /// thread only.
+  HeatWeights solve(const std::vector<Sphere>& bones, const Progress& progress = {}) const;
 
  private:
   struct Impl;

@@ -20,7 +20,15 @@ struct PreparationReport {
   int bridges = 0;                   // candidate pairs joining different parts
   int groups = 0;                    // parts still apart after bridging: the fewest handles
   double scale = 1.0;                // model units per normalized unit
-  double preprocess_seconds = 0.0;   // preparation plus the collapse history
+  double preprocess_seconds = 0.0;   // all of Rigger::create: the phases below
+  // Its phases. The heat solver's set-up runs beside the widths and collapses where there are
+  // two threads or more, so the phases may add up to more than the whole.
+  double prepare_seconds = 0.0;      // welding, cleaning, parts
+  double scene_seconds = 0.0;        // the ray-query BVH
+  double width_seconds = 0.0;        // inner widths (rays) and quadrics
+  double collapse_seconds = 0.0;     // candidates and the collapse history
+  double solver_seconds = 0.0;       // Laplacian and fill-reducing ordering (METIS)
+  int threads = 1;                   // threads it used
 };
 
 struct WeightStats {
@@ -38,8 +46,12 @@ struct RigReport {
   int handles = 0;
   int roots = 0;
   double rig_seconds = 0.0;          // spheres from the history and the skeleton
-  double skin_seconds = 0.0;         // bone-heat weights
+  double skin_seconds = 0.0;         // bone-heat weights: the three parts below
+  double nearest_seconds = 0.0;      // nearest visible bone of every vertex
+  double factor_seconds = 0.0;       // factorization of the heat equation
+  double solve_seconds = 0.0;        // solves for every bone, normalization
   double post_seconds = 0.0;         // top-4 skin on the input vertices
+  int threads = 1;                   // threads it used
   WeightStats weights;
   std::vector<std::string> notes;    // things a person should know (clamped counts, fallbacks)
 };

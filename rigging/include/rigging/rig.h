@@ -44,6 +44,12 @@ struct RigResult {
 
 class Rigger;
 
+struct RiggerOptions {
+  /// Threads for creating and rigging (0: one per hardware thread). Rigs are the same, bit for
+  /// bit, for any count.
+  int threads = 0;
+};
+
 struct RiggerResult {
   std::unique_ptr<Rigger> rigger;  // null on failure
   std::string error;
@@ -51,13 +57,16 @@ struct RiggerResult {
   [[nodiscard]] bool ok() const { return rigger != nullptr; }
 };
 
-/// Per-model rigging state. Create on a worker thread; afterwards rig() may be called from one
-/// thread at a time (it reuses internal buffers).
+/// Per-model rigging state: the prepared mesh, its collapse history and the heat solver's
+/// analysis. It copies what it needs from the input, which may go once create() returns.
 class Rigger {
  public:
-  /// Prepares the mesh (normalize, weld, clean, find parts) and records the full collapse
-  /// history. Fails with a message on empty, degenerate or non-finite input.
-  static RiggerResult create(const RigInput& input, const Progress& progress = {});
+  /// Prepares the mesh (normalize, weld, clean, find parts), records the full collapse history
+  /// and analyses the heat equation. Fails with a message on empty, degenerate or non-finite
+  /// input. Any thread (a worker, since it takes a while); it starts up to options.threads
+  /// threads of its own and calls `progress` on the calling thread only.
+  static RiggerResult create(const RigInput& input, const Progress& progress = {},
+                             const RiggerOptions& options = {});
 
   ~Rigger();
   Rigger(const Rigger&) = delete;
@@ -71,6 +80,9 @@ class Rigger {
   [[nodiscard]] const PreparationReport& preparation() const;
 
   /// Rigs at `handles` joints (clamped to [min_handles, max_handles], the report says so).
+  /// Any thread, and from several at once: calls share the heat solver's factorization
+  /// workspace, so they run one at a time (each using the Rigger's threads). `progress` is
+  /// called on the calling thread only. The Rigger's logical state does not change.
   RigResult rig(int handles, const Progress& progress = {}) const;
 
   struct State;

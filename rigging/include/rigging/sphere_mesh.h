@@ -4,6 +4,7 @@
 // and their adjacency at any count come out of it without collapsing again.
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include <rigging/prepare.h>
@@ -22,6 +23,9 @@ struct SphereMeshOptions {
   double bridge_distance = 0.02;
   /// Stop once this many spheres remain (1 records the whole history).
   int stop_at = 1;
+  /// Threads for the ray queries and the first costs (0: one per hardware thread). The collapses
+  /// themselves run in order on the calling thread; the history is the same for any count.
+  int threads = 0;
 };
 
 /// One collapse: sphere `removed` merges into sphere `kept`, which becomes `sphere`.
@@ -38,6 +42,9 @@ struct CollapseHistory {
   std::vector<CollapseStep> steps;            // in order
   int bridges = 0;
   bool cancelled = false;
+  std::string error;  // set (and the history empty) when the ray queries could not be set up
+  double width_seconds = 0.0;     // inner widths (rays) and quadrics
+  double collapse_seconds = 0.0;  // candidates and the collapses
 
   [[nodiscard]] int max_count() const { return static_cast<int>(initial.size()); }
   /// Spheres left after the last step: one per group of parts that no candidate joins.
@@ -51,8 +58,8 @@ struct SphereMesh {
   std::vector<int> sphere_of;             // welded vertex -> sphere
 };
 
-/// Records the collapse history of a prepared mesh. Any thread; reports progress and can be
-/// cancelled (the history is then marked cancelled and incomplete).
+/// Records the collapse history of a prepared mesh. Any thread; reports progress (on the calling
+/// thread) and can be cancelled (the history is then marked cancelled and incomplete).
 CollapseHistory build_collapse_history(const PreparedMesh& mesh,
                                        const SphereMeshOptions& options = {},
                                        const Progress& progress = {});

@@ -33,7 +33,8 @@ class ModelRigger {
     std::string error;
     bool cancelled = false;
   };
-  static Created create(const scene::Model& model, const rigging::Progress& progress = {});
+  static Created create(const scene::Model& model, const rigging::Progress& progress = {},
+                        const rigging::RiggerOptions& options = {});
 
   [[nodiscard]] const rigging::Rigger& rigger() const { return *rigger_; }
 
