@@ -1,7 +1,12 @@
 # rigging_bench: the phases of rigging on the sample models, scaling with mesh size (with peak
-# memory), and re-rigging at a new handle count as a slider does. Prints tables of medians.
+# memory), re-rigging at a new handle count as a slider does, and posable-rig end to end on mesh
+# files given as arguments (against Blender's automatic weights where blender is installed).
+# Prints tables of medians.
 #   build/<preset>/tests/bench/rigging/rigging_bench [--models] [--scaling] [--slider]
+#       [--repeats N] [MESH...]
 add_executable(rigging_bench rigging_bench.cpp)
 target_link_libraries(rigging_bench PRIVATE posable::editor posable::scene posable::rigging
-  posable_warnings)
-target_compile_definitions(rigging_bench PRIVATE POSABLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  nlohmann_json::nlohmann_json posable_warnings)
+target_compile_definitions(rigging_bench PRIVATE POSABLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  POSABLE_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}" POSABLE_RIG="$<TARGET_FILE:posable-rig>")
+add_dependencies(rigging_bench posable-rig)

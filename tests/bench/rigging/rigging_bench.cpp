@@ -1,10 +1,18 @@
-// Rigging benchmark. Three tables, each a median over repeated runs on one core:
+// Rigging benchmark. Tables of medians over repeated runs:
 //  1. the phases of the thesis's Table 5.1 (pre-processing, rig generation, skinning,
 //     post-processing) for every sample model at 6, 10, 20, 50 and 100 handles;
 //  2. scaling: a sample model subdivided to about 10k, 50k, 100k and 250k vertices, rigged at 20
 //     and 100 handles, with the peak resident memory of a process doing only that;
-//  3. the slider: a ~10k-vertex model re-rigged at a new handle count, from the stored history.
+//  3. the slider: a ~10k-vertex model (and every scan given) re-rigged at a new handle count,
+//     from the stored history;
+//  4. end to end, for every mesh file given on the command line (real scans: they are read where
+//     they lie, never copied here): `posable-rig IN -n N -o OUT.glb` on 1 thread and on all, its
+//     phases, peak memory, whether both thread counts give the same GLB byte for byte, and, where
+//     `blender` is on the PATH, Blender's automatic weights alone on the same mesh and joints
+//     (blender_weights.py) and the ratio.
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,8 +22,12 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -228,20 +240,191 @@ void scaling_table(int repeats) {
   for (int k : {2, 4, 6, 9}) scaling_row(base, k, repeats);
 }
 
-void slider_table(int repeats) {
-  const FlatMesh mesh =
-      subdivide(load(std::string(POSABLE_SOURCE_DIR) + "/tests/data/meshes/spot.obj"), 2);
+void slider_rows(const std::string& name, const FlatMesh& mesh, int repeats) {
   const auto rigger = make_rigger(mesh, nullptr);
-  std::printf("\nTable 3: re-rig at a new handle count (%zu vertices; rig = spheres from the"
-              " history + skeleton + heat weights + top-4 skin; medians of %d runs)\n",
-              mesh.positions.size() / 3, repeats);
-  std::printf("| handles | rig ms | skinning ms | post ms | total ms |\n|---|---|---|---|---|\n");
-  std::vector<double> totals;
-  for (int handles : {5, 8, 10, 15, 20, 30, 40, 60, 100}) {
-    const RigTimes t = time_rig(*rigger, handles, repeats);
-    totals.push_back(t.total());
-    std::printf("| %d | %.2f | %.2f | %.2f | %.2f |\n", t.handles, 1e3 * t.rig, 1e3 * t.skin,
-                1e3 * t.post, 1e3 * t.total());
+  std::printf("\nTable 3: re-rig at a new handle count, %s (%zu vertices, %d threads; rig = spheres"
+              " from the history + skeleton + heat weights + top-4 skin; medians of %d runs)\n",
+              name.c_str(), mesh.positions.size() / 3, rigger->preparation().threads, repeats);
+  std::printf("| handles | rig ms | nearest ms | factor ms | solve ms | post ms | total ms |\n"
+              "|---|---|---|---|---|---|---|\n");
+  double worst = 0.0;
+  for (int handles : {2, 5, 8, 10, 15, 20, 30, 40, 60, 100}) {
+    std::vector<double> rig, nearest, factor, solve, post, total;
+    int got = 0;
+    for (int r = 0; r < repeats; ++r) {
+      const auto result = rigger->rig(handles);
+      if (!result.ok()) {
+        std::fprintf(stderr, "rig failed: %s\n", result.error.c_str());
+        std::exit(1);
+      }
+      const auto& rep = result.rig.report;
+      rig.push_back(rep.rig_seconds);
+      nearest.push_back(rep.nearest_seconds);
+      factor.push_back(rep.factor_seconds);
+      solve.push_back(rep.solve_seconds);
+      post.push_back(rep.post_seconds);
+      total.push_back(rep.rig_seconds + rep.skin_seconds + rep.post_seconds);
+      got = rep.handles;
+    }
+    worst = std::max(worst, median(total));
+    std::printf("| %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", got, 1e3 * median(rig),
+                1e3 * median(nearest), 1e3 * median(factor), 1e3 * median(solve),
+                1e3 * median(post), 1e3 * median(total));
+  }
+  std::printf("slowest count: %.2f ms\n", 1e3 * worst);
+  std::fflush(stdout);
+}
+
+void slider_table(int repeats, const std::vector<std::string>& scans) {
+  slider_rows("spot.obj split 2 ways",
+              subdivide(load(std::string(POSABLE_SOURCE_DIR) + "/tests/data/meshes/spot.obj"), 2),
+              repeats);
+  for (const std::string& path : scans) {
+    slider_rows(std::filesystem::path(path).filename().string(), load(path), repeats);
+  }
+}
+
+// One run of a child process: wall seconds (start to exit), peak resident MB, exit status.
+struct Run {
+  double seconds = 0.0;
+  double peak_mb = 0.0;
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Run run(const std::vector<std::string>& argv) {
+  Run r;
+  const std::string log = "/tmp/posable_rigging_bench_" + std::to_string(getpid()) + ".log";
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const auto start = Clock::now();
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ) != 0) {
+    posix_spawn_file_actions_destroy(&actions);
+    return r;
+  }
+  posix_spawn_file_actions_destroy(&actions);
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  r.seconds = seconds_since(start);
+  r.peak_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  r.output.assign(std::istreambuf_iterator<char>(in), {});
+  std::filesystem::remove(log);
+  return r;
+}
+
+bool on_path(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return false;
+  std::string dirs = path;
+  for (std::size_t start = 0; start <= dirs.size();) {
+    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+    if (std::filesystem::exists(std::filesystem::path(dirs.substr(start, end - start)) / program)) {
+      return true;
+    }
+    start = end + 1;
+  }
+  return false;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+struct EndToEnd {
+  double seconds = 0.0, peak_mb = 0.0;
+  std::map<std::string, double> phases;  // medians
+  int threads = 0;
+  int vertices = 0;
+};
+
+// `posable-rig path -n handles -j threads`, `repeats` times; the GLB and report of the last run
+// stay at `out` and `report`.
+EndToEnd posable_rig(const std::string& path, int handles, int threads, int repeats,
+                     const std::string& out, const std::string& report) {
+  std::vector<double> seconds, peak;
+  std::map<std::string, std::vector<double>> phases;
+  EndToEnd e;
+  for (int r = 0; r < repeats; ++r) {
+    const Run run_ = run({POSABLE_RIG, path, "-n", std::to_string(handles), "-j",
+                          std::to_string(threads), "-o", out, "--report", report, "-q"});
+    if (run_.status != 0) {
+      std::fprintf(stderr, "posable-rig failed on %s:\n%s\n", path.c_str(), run_.output.c_str());
+      std::exit(1);
+    }
+    seconds.push_back(run_.seconds);
+    peak.push_back(run_.peak_mb);
+    const nlohmann::json j = nlohmann::json::parse(slurp(report));
+    for (const auto& [key, value] : j["phases"].items()) phases[key].push_back(value.get<double>());
+    e.vertices = j["counts"]["vertices"].get<int>();
+  }
+  e.seconds = median(seconds);
+  e.peak_mb = median(peak);
+  for (auto& [key, values] : phases) e.phases[key] = median(values);
+  e.threads = static_cast<int>(e.phases["threads"]);
+  return e;
+}
+
+double blender_weights(const std::string& mesh, const std::string& report, int repeats) {
+  std::vector<double> seconds;
+  for (int r = 0; r < repeats; ++r) {
+    const Run b = run({"blender", "-b", "--factory-startup", "-noaudio", "--python-exit-code", "1",
+                       "-P", POSABLE_BENCH_DIR "/blender_weights.py", "--", mesh, report});
+    const std::size_t at = b.output.find("blender_weights_seconds ");
+    if (b.status != 0 || at == std::string::npos) {
+      std::fprintf(stderr, "blender failed on %s:\n%s\n", mesh.c_str(), b.output.c_str());
+      return -1.0;
+    }
+    seconds.push_back(std::atof(b.output.c_str() + at + 24));
+  }
+  return median(seconds);
+}
+
+void end_to_end_table(const std::vector<std::string>& scans, int repeats) {
+  const bool blender = on_path("blender");
+  const std::string tmp = std::filesystem::temp_directory_path().string() + "/posable_bench_" +
+                          std::to_string(getpid());
+  std::printf("\nTable 4: end to end, posable-rig IN -n N -o OUT.glb (wall clock from process start"
+              " to exit; medians of %d runs; phases in ms, from --report; the heat analysis runs"
+              " beside the widths and collapses when there are 2 threads or more)%s\n",
+              repeats, blender ? "" : " [blender not on PATH: no comparison]");
+  std::printf("| mesh | vertices | N | threads | total s | load | prepare | BVH | widths |"
+              " collapses | heat analysis | nearest | factor | solve | top-4 + save |"
+              " peak MB | 1 = N threads | Blender weights s | ratio |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const std::string& path : scans) {
+    const std::string name = std::filesystem::path(path).filename().string();
+    for (int handles : {20, 100}) {
+      const std::string one = tmp + "_1.glb", all = tmp + "_n.glb", report = tmp + ".json";
+      const EndToEnd single = posable_rig(path, handles, 1, repeats, one, report);
+      const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      const EndToEnd multi = posable_rig(path, handles, threads, repeats, all, report);
+      const bool same = slurp(one) == slurp(all);
+      const double b = blender ? blender_weights(path, report, std::min(repeats, 3)) : -1.0;
+      for (const EndToEnd* e : {&single, &multi}) {
+        auto ms = [&](const char* key) { return 1e3 * e->phases.at(key); };
+        std::printf("| %s | %d | %d | %d | %.3f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f |"
+                    " %.0f | %.0f | %.0f | %.0f | %s |",
+                    name.c_str(), e->vertices, handles, e->threads, e->seconds, ms("load"),
+                    ms("prepare"), ms("ray_scene"), ms("inner_widths"), ms("collapse_history"),
+                    ms("heat_analysis"), ms("nearest_bones"), ms("heat_factor"),
+                    ms("heat_solve"), ms("top4_skin") + ms("save"), e->peak_mb,
+                    same ? "same" : "DIFFERENT");
+        if (b > 0) std::printf(" %.3f | %.1fx |\n", b, b / e->seconds);
+        else std::printf(" - | - |\n");
+      }
+      std::fflush(stdout);
+      for (const std::string& f : {one, all, report}) std::filesystem::remove(f);
+    }
   }
 }
 
@@ -250,19 +433,24 @@ void slider_table(int repeats) {
 int main(int argc, char** argv) {
   bool models = false, scaling = false, slider = false;
   int repeats = 5;
+  std::vector<std::string> scans;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--models")) models = true;
     else if (!std::strcmp(argv[i], "--scaling")) scaling = true;
     else if (!std::strcmp(argv[i], "--slider")) slider = true;
     else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::atoi(argv[++i]);
+    else if (argv[i][0] != '-') scans.emplace_back(argv[i]);
     else {
-      std::fprintf(stderr, "usage: rigging_bench [--models] [--scaling] [--slider] [--repeats N]\n");
+      std::fprintf(stderr, "usage: rigging_bench [--models] [--scaling] [--slider] [--repeats N]"
+                           " [MESH...]\n");
       return 2;
     }
   }
-  if (!models && !scaling && !slider) models = scaling = slider = true;
-  if (slider) slider_table(repeats);
+  if (!models && !scaling && !slider && scans.empty()) models = scaling = slider = true;
+  repeats = std::max(1, repeats);
+  if (slider) slider_table(repeats, scans);
   if (models) models_table(repeats);
   if (scaling) scaling_table(std::max(1, repeats / 2));
+  if (!scans.empty()) end_to_end_table(scans, repeats);
   return 0;
 }
