@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -73,6 +74,164 @@ void solve_block(const Eigen::SparseMatrix<double>& factor, RowBlock<Width>& x) 
   }
 }
 
+using Metis = Eigen::MetisOrdering<int>;
+using SimplicialLLT = Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Metis>;
+
+// Eigen's simplicial LLT with its numeric factorization spread over threads. Row k of L (the
+// up-looking algorithm Eigen uses) reads and extends only the columns of k's subtree in the
+// elimination tree, so disjoint subtrees are factored side by side, and the nodes above them
+// after, in order. Each row is computed exactly as Eigen computes it, operation for operation,
+// so the factor is the same, bit for bit, for any thread count.
+class ParallelLLT : public SimplicialLLT {
+ public:
+  // Splits the elimination tree into subtrees for `threads` after analyzePattern().
+  void plan(int threads) {
+    const auto n = static_cast<int>(m_parent.size());
+    const int* lp = m_matrix.outerIndexPtr();
+    subtrees_.clear();
+    top_.clear();
+    if (threads <= 1 || n < 2048) return;
+    // Work of a node ~ its column count squared; a subtree's is the sum over its nodes.
+    std::vector<double> work(static_cast<std::size_t>(n));
+    std::vector<std::vector<int>> children(static_cast<std::size_t>(n));
+    std::vector<int> roots;
+    for (int k = 0; k < n; ++k) {
+      const double c = lp[k + 1] - lp[k];
+      work[k] += c * c;
+      if (m_parent[k] >= 0) {
+        work[m_parent[k]] += work[k];
+        children[m_parent[k]].push_back(k);
+      } else {
+        roots.push_back(k);
+      }
+    }
+    double total = 0.0;
+    for (int r : roots) total += work[r];
+    // Take the heaviest subtree apart (its root joins the top) until every piece is small next
+    // to a thread's share, or the top holds too much of the work to be worth it.
+    const double piece = total / (4.0 * threads);
+    std::vector<int> pieces = roots;
+    double top_work = 0.0;
+    const auto heavier = [&](int a, int b) {
+      return work[a] < work[b] || (work[a] == work[b] && a < b);
+    };
+    std::make_heap(pieces.begin(), pieces.end(), heavier);
+    while (!pieces.empty() && work[pieces.front()] > piece && top_work < 0.3 * total) {
+      std::pop_heap(pieces.begin(), pieces.end(), heavier);
+      const int k = pieces.back();
+      pieces.pop_back();
+      double own = work[k];
+      for (int c : children[k]) {
+        own -= work[c];
+        pieces.push_back(c);
+        std::push_heap(pieces.begin(), pieces.end(), heavier);
+      }
+      top_.push_back(k);
+      top_work += own;
+    }
+    if (pieces.size() < 2) {
+      top_.clear();
+      return;
+    }
+    std::sort(top_.begin(), top_.end());
+    // Heaviest first, so threads finish together; each subtree's nodes in ascending order
+    // (children come before parents).
+    std::sort(pieces.begin(), pieces.end(), [&](int a, int b) { return heavier(b, a); });
+    for (int root : pieces) {
+      std::vector<int> nodes;
+      std::vector<int> stack = {root};
+      while (!stack.empty()) {
+        const int k = stack.back();
+        stack.pop_back();
+        nodes.push_back(k);
+        stack.insert(stack.end(), children[k].begin(), children[k].end());
+      }
+      std::sort(nodes.begin(), nodes.end());
+      subtrees_.push_back(std::move(nodes));
+    }
+  }
+
+  // factorize(), on up to `threads` threads.
+  void factorize_parallel(const Eigen::SparseMatrix<double>& a, int threads) {
+    const auto n = static_cast<int>(a.cols());
+    Eigen::SparseMatrix<double> ap(n, n);
+    // What Eigen's factorize() does: ap's upper triangle = P a Pᵀ.
+    Eigen::internal::permute_symm_to_symm<Eigen::Lower, Eigen::Upper>(a, ap, m_P.indices().data());
+    m_diag.resize(0);
+    std::atomic<bool> ok{true};
+    const auto rows = [&](const auto& order) {
+      std::vector<double> y(static_cast<std::size_t>(n), 0.0);
+      std::vector<int> pattern(static_cast<std::size_t>(n));
+      std::vector<int> tags(static_cast<std::size_t>(n), -1);
+      for (int k : order) {
+        if (!row(ap, k, y.data(), pattern.data(), tags.data())) {
+          ok = false;
+          return;
+        }
+      }
+    };
+    if (subtrees_.empty() || threads <= 1) {
+      std::vector<int> all(static_cast<std::size_t>(n));
+      std::iota(all.begin(), all.end(), 0);
+      rows(all);
+    } else {
+      parallel_chunks(static_cast<int>(subtrees_.size()), 1, threads,
+                      [&](int, int begin, int) { rows(subtrees_[begin]); });
+      if (ok) rows(top_);
+    }
+    m_info = ok ? Eigen::Success : Eigen::NumericalIssue;
+    m_factorizationIsOk = true;
+  }
+
+ private:
+  // Row k of L, as Eigen's factorize_preordered computes it (LLT, no shift).
+  bool row(const Eigen::SparseMatrix<double>& ap, int k, double* y, int* pattern, int* tags) {
+    const int n = static_cast<int>(ap.cols());
+    const int* lp = m_matrix.outerIndexPtr();
+    int* li = m_matrix.innerIndexPtr();
+    double* lx = m_matrix.valuePtr();
+    y[k] = 0.0;
+    int top = n;
+    tags[k] = k;
+    m_nonZerosPerCol[k] = 0;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(ap, k); it; ++it) {
+      int i = static_cast<int>(it.index());
+      if (i <= k) {
+        y[i] += it.value();
+        int len = 0;
+        for (; tags[i] != k; i = m_parent[i]) {
+          pattern[len++] = i;
+          tags[i] = k;
+        }
+        while (len > 0) pattern[--top] = pattern[--len];
+      }
+    }
+    double d = y[k] * m_shiftScale + m_shiftOffset;
+    y[k] = 0.0;
+    for (; top < n; ++top) {
+      const int i = pattern[top];
+      double yi = y[i];
+      y[i] = 0.0;
+      const double l_ki = yi = yi / lx[lp[i]];
+      const int p2 = lp[i] + m_nonZerosPerCol[i];
+      int p = lp[i] + 1;
+      for (; p < p2; ++p) y[li[p]] -= lx[p] * yi;
+      d -= l_ki * yi;
+      li[p] = k;
+      lx[p] = l_ki;
+      ++m_nonZerosPerCol[i];
+    }
+    const int p = lp[k] + m_nonZerosPerCol[k]++;
+    li[p] = k;
+    if (d <= 0.0) return false;
+    lx[p] = std::sqrt(d);
+    return true;
+  }
+
+  std::vector<std::vector<int>> subtrees_;  // disjoint subtrees, heaviest first
+  std::vector<int> top_;                    // the nodes above them, ascending
+};
+
 }  // namespace
 
 struct HeatSolver::Impl {
@@ -88,7 +247,7 @@ struct HeatSolver::Impl {
   std::mutex mutex;
   Eigen::SparseMatrix<double> system;  // stiffness + M H, same pattern
   std::vector<Eigen::Index> diagonal;  // position of each diagonal entry in system's values
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::MetisOrdering<int>> solver;
+  ParallelLLT solver;
 
   Impl(const PreparedMesh& m, std::shared_ptr<const RayScene> r, const HeatOptions& o)
       : mesh(m), options(o), threads(resolve_threads(o.threads)), rays(std::move(r)) {
@@ -105,6 +264,7 @@ struct HeatSolver::Impl {
       }
     }
     solver.analyzePattern(system);
+    solver.plan(threads);
   }
 };
 
@@ -259,7 +419,7 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const Progress& 
   const double* base = s.stiffness.valuePtr();
   std::copy(base, base + s.stiffness.nonZeros(), values);
   for (int i = 0; i < n; ++i) values[s.diagonal[i]] += mh(i);
-  s.solver.factorize(s.system);
+  s.solver.factorize_parallel(s.system, s.threads);
   if (s.solver.info() != Eigen::Success) {
     out.error = "the heat equation could not be factored (the mesh is too degenerate)";
     return out;

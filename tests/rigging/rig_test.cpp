@@ -1,5 +1,7 @@
 #include <rigging/rig.h>
 
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include "shapes.h"
@@ -62,6 +64,55 @@ TEST(Rig, FailsCleanlyOnBadInputAndCancels) {
   RiggerResult made = Rigger::create({s.positions, s.triangles});
   const RigResult stopped = made.rigger->rig(10, [](double f) { return f < 0.5; });
   EXPECT_TRUE(stopped.cancelled);
+}
+
+TEST(Rig, SameRigOnOneThreadAndOnSeveral) {
+  // Large enough (over 2048 welded vertices) for the factorization to split its elimination
+  // tree, with two parts so the bridges and the forest are exercised too.
+  test::Shape s = test::bent_tube(0.2, 1.0, 40, 48);
+  s.append(test::uv_sphere({0.3, 1.4, 0}, 0.25, 24, 48));
+  std::vector<Rig> rigs;
+  for (int threads : {1, 2, 3}) {
+    RiggerOptions options;
+    options.threads = threads;
+    RiggerResult made = Rigger::create({s.positions, s.triangles}, {}, options);
+    ASSERT_TRUE(made.ok()) << made.error;
+    EXPECT_EQ(made.rigger->preparation().threads, threads);
+    for (int handles : {3, 17, 40}) {
+      const RigResult r = made.rigger->rig(handles);
+      ASSERT_TRUE(r.ok()) << r.error;
+      rigs.push_back(r.rig);
+    }
+  }
+  ASSERT_GT(s.vertex_count(), 2048);
+  for (std::size_t k = 3; k < rigs.size(); ++k) {
+    const Rig& a = rigs[k % 3];
+    const Rig& b = rigs[k];
+    EXPECT_EQ(a.parent, b.parent);
+    EXPECT_EQ(a.position, b.position);
+    EXPECT_EQ(a.radius, b.radius);
+    EXPECT_EQ(a.joints, b.joints);
+    EXPECT_EQ(a.weights, b.weights);  // bit for bit
+  }
+}
+
+TEST(Rig, ConcurrentRigsOfOneRiggerAgree) {
+  const test::Shape s = test::capsule({0, 0, 0}, 0.3, 2.0, 16, 32);
+  RiggerResult made = Rigger::create({s.positions, s.triangles});
+  ASSERT_TRUE(made.ok()) << made.error;
+  const Rigger& rigger = *made.rigger;
+  const RigResult expected = rigger.rig(6);
+  ASSERT_TRUE(expected.ok());
+  std::vector<RigResult> results(4);
+  std::vector<std::thread> threads;
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    threads.emplace_back([&, k] { results[k] = rigger.rig(k % 2 ? 6 : 9); });
+  }
+  for (std::thread& t : threads) t.join();
+  for (std::size_t k = 1; k < results.size(); k += 2) {
+    ASSERT_TRUE(results[k].ok());
+    EXPECT_EQ(results[k].rig.weights, expected.rig.weights);
+  }
 }
 
 }  // namespace
