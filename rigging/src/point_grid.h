@@ -14,15 +14,18 @@ class PointGrid {
   /// Indexes rows of `points` (kept by reference) with cubic cells of side `cell`.
   PointGrid(const Eigen::MatrixX3d& points, double cell);
 
-  /// Calls f(index, squared distance) for every point within `radius` of p (radius <= cell).
+  /// Calls f(index, squared distance) for every point within `radius` of p (radius <= cell), in
+  /// no particular order. Only the cells the ball overlaps are visited (at most 2 per axis).
   template <class F>
   void for_each_near(const Eigen::Vector3d& p, double radius, F&& f) const {
-    const Key k = key_of(p);
+    const double reach = radius * (1.0 + 1e-9);  // rounding may not move a point out of range
+    const Key lo = key_of(p - Eigen::Vector3d::Constant(reach));
+    const Key hi = key_of(p + Eigen::Vector3d::Constant(reach));
     const double r2 = radius * radius;
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          auto it = cells_.find(pack({k.x + dx, k.y + dy, k.z + dz}));
+    for (std::int64_t x = lo.x; x <= hi.x; ++x)
+      for (std::int64_t y = lo.y; y <= hi.y; ++y)
+        for (std::int64_t z = lo.z; z <= hi.z; ++z) {
+          auto it = cells_.find(pack({x, y, z}));
           if (it == cells_.end()) continue;
           for (int i : it->second) {
             const double d2 = (points_.row(i).transpose() - p).squaredNorm();

@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <memory>
-#include <unordered_set>
 
 #include <Eigen/Geometry>
 
@@ -13,20 +12,6 @@
 
 namespace posable::rigging {
 namespace {
-
-struct TriangleKey {
-  std::array<int, 3> v;
-  bool operator==(const TriangleKey&) const = default;
-};
-
-struct TriangleKeyHash {
-  std::size_t operator()(const TriangleKey& k) const {
-    std::size_t h = static_cast<std::size_t>(k.v[0]);
-    h = h * 1000003u ^ static_cast<std::size_t>(k.v[1]);
-    h = h * 1000003u ^ static_cast<std::size_t>(k.v[2]);
-    return h;
-  }
-};
 
 std::string validate(std::span<const float> positions, std::span<const std::uint32_t> triangles) {
   if (positions.size() % 3 != 0) return "positions are not a multiple of 3 floats";
@@ -129,11 +114,10 @@ PrepareResult prepare_mesh(std::span<const float> positions,
     }
   }
 
-  // Clean triangles: drop repeated indices, zero area and duplicates (either orientation).
+  // Clean triangles: drop repeated indices, zero area and duplicates (either orientation; the
+  // first in input order stays). Duplicates are found by sorting the sorted index triples.
   std::vector<std::array<int, 3>> kept;
   kept.reserve(static_cast<std::size_t>(m));
-  std::unordered_set<TriangleKey, TriangleKeyHash> seen;
-  seen.reserve(static_cast<std::size_t>(m));
   const double min_double_area = 1e-14;  // relative to a unit diagonal
   for (int t = 0; t < m; ++t) {
     std::array<int, 3> tri{};
@@ -153,13 +137,28 @@ PrepareResult prepare_mesh(std::span<const float> positions,
       ++report.degenerate_triangles;
       continue;
     }
-    TriangleKey key{tri};
-    std::sort(key.v.begin(), key.v.end());
-    if (!seen.insert(key).second) {
-      ++report.duplicate_triangles;
-      continue;
-    }
     kept.push_back(tri);
+  }
+  {
+    std::vector<std::pair<std::array<int, 3>, int>> keys(kept.size());
+    for (std::size_t t = 0; t < kept.size(); ++t) {
+      keys[t] = {kept[t], static_cast<int>(t)};
+      std::sort(keys[t].first.begin(), keys[t].first.end());
+    }
+    std::sort(keys.begin(), keys.end());
+    std::vector<char> duplicate(kept.size(), 0);
+    for (std::size_t k = 1; k < keys.size(); ++k) {
+      if (keys[k].first == keys[k - 1].first) duplicate[keys[k].second] = 1;
+    }
+    std::size_t out = 0;
+    for (std::size_t t = 0; t < kept.size(); ++t) {
+      if (duplicate[t]) {
+        ++report.duplicate_triangles;
+      } else {
+        kept[out++] = kept[t];
+      }
+    }
+    kept.resize(out);
   }
   if (kept.empty()) {
     result.error = "the mesh has no triangle of positive area";
