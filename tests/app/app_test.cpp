@@ -175,3 +175,76 @@ TEST(App, ReplacesItsCameraAndRefusesAHostWithoutFolders) {
   EXPECT_EQ(app::App::create(std::move(host), {}, error), nullptr);
   EXPECT_NE(error.find("folder"), std::string::npos) << error;
 }
+
+// In placement mode a finger drags the model over the table, and two pinch it to twice its size
+// and twist it; one autosave follows each gesture, none comes during it.
+TEST(App, PlacesScalesAndTurnsTheModelByHand) {
+  AppRun run;
+  ASSERT_TRUE(run.start("placing"));
+  ASSERT_TRUE(run.settle());
+  run.app->command(app::command::Pause{});
+  run.frame();
+  ASSERT_EQ(run.app->command(app::command::SetPlacementTool{true}), "");
+  const editor::Placement before = run.app->session().placement();
+  run.app->session().io().wait_idle();
+  const std::uint64_t saves = run.app->session().autosave_count();
+
+  // Drag: the model follows the ground under the finger.
+  camera::Camera cam;  // the paused frame's, as the scripted source gives it
+  cam.camera_to_world = run.app->session().view_state().camera_to_world;
+  cam.intrinsics = {520.0f, 520.0f, 319.5f, 239.5f, 640, 480};
+  cam.display.view_size = run.input.view_size;
+  const glm::vec2 from = glm::vec2(camera::project_to_view(cam, before.position));
+  const glm::vec2 to = from + glm::vec2(60.0f, 25.0f);
+  run.app->touch({1, posing::TouchPhase::Began, from, run.time});
+  run.frame();
+  for (int i = 1; i <= 3; ++i) {
+    run.app->touch({1, posing::TouchPhase::Moved, from + (to - from) * (i / 3.0f), run.time});
+    run.frame();
+  }
+  run.app->session().io().wait_idle();
+  EXPECT_EQ(run.app->session().autosave_count(), saves) << "saved during the gesture";
+  run.app->touch({1, posing::TouchPhase::Ended, to, run.time});
+  run.frame();
+  run.app->session().io().wait_idle();
+  EXPECT_EQ(run.app->session().autosave_count(), saves + 1);
+  const glm::vec3 moved = run.app->session().placement().position;
+  EXPECT_LT(glm::length(glm::vec2(camera::project_to_view(cam, moved)) - to), 0.5f);
+  EXPECT_NEAR(moved.y, before.position.y, 1e-5f);
+
+  // Pinch out to twice the fingers' distance and twist them 40 degrees counter-clockwise.
+  const glm::vec2 c(320.0f, 240.0f);
+  const float a = glm::radians(40.0f);
+  run.app->touch({2, posing::TouchPhase::Began, c - glm::vec2(50, 0), run.time});
+  run.app->touch({3, posing::TouchPhase::Began, c + glm::vec2(50, 0), run.time});
+  run.frame();
+  const glm::vec2 arm = 100.0f * glm::vec2(std::cos(a), -std::sin(a));
+  run.app->touch({2, posing::TouchPhase::Moved, c - arm, run.time});
+  run.app->touch({3, posing::TouchPhase::Moved, c + arm, run.time});
+  run.frame();
+  run.app->touch({2, posing::TouchPhase::Ended, c - arm, run.time});
+  run.app->touch({3, posing::TouchPhase::Ended, c + arm, run.time});
+  run.frame();
+  const editor::Placement after = run.app->session().placement();
+  EXPECT_NEAR(after.scale / before.scale, 2.0f, 1e-4f);
+  // The camera looks down at the table, so counter-clockwise on screen is so from above too.
+  EXPECT_NEAR(after.yaw - before.yaw, a, 1e-4f);
+  EXPECT_EQ(after.position, moved);
+}
+
+// The bundled model over a camera 55 cm away stands at a size that leaves room around it.
+TEST(App, FirstPlacementFitsTheModelToTheView) {
+  AppRun run;
+  ASSERT_TRUE(run.start("fit"));
+  ASSERT_TRUE(run.settle());
+  for (int f = 0; f < 3; ++f) run.frame();
+  const glm::vec4 r = run.app->report().model_rect;
+  ASSERT_TRUE(run.app->report().model_shown);
+  EXPECT_GT(r.x, 0.0f);
+  EXPECT_GT(r.y, 0.0f);
+  EXPECT_LT(r.z, 640.0f);
+  EXPECT_LT(r.w, 480.0f);
+  const float longest = std::max(r.z - r.x, r.w - r.y);
+  EXPECT_GT(longest, 0.15f * 480.0f) << "too small to see";
+  EXPECT_LT(longest, 0.7f * 480.0f) << "no room around it";
+}

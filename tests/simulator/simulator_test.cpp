@@ -204,3 +204,23 @@ TEST(Simulator, ParsesItsCommandLine) {
   EXPECT_NE(posable::simulator::parse_command_line(3, marker, config).find("--calibration"),
             std::string::npos);
 }
+
+// The bundled model stands on the bundled board whole in the view in every tracked frame of the
+// bundled session, as the camera walks around and comes closer.
+TEST(Simulator, TheBundledModelStaysWholeInTheViewThroughTheSession) {
+  const fs::path dir = temp_dir("whole");
+  ASSERT_EQ(run(dir, "", 149, "--no-frames"), 0) << log_of(dir);
+  const json frames = frames_of(dir);
+  ASSERT_EQ(frames.size(), 149u);
+  int shown = 0;
+  for (const json& f : frames) {
+    if (!f["model_shown"].get<bool>()) continue;
+    ++shown;
+    const json& r = f["model_rect"];
+    EXPECT_GE(r[0].get<float>(), 0.0f) << "frame " << f["frame"];
+    EXPECT_GE(r[1].get<float>(), 0.0f) << "frame " << f["frame"];
+    EXPECT_LE(r[2].get<float>(), float(size.x)) << "frame " << f["frame"];
+    EXPECT_LE(r[3].get<float>(), float(size.y)) << "frame " << f["frame"];
+  }
+  EXPECT_GE(shown, 140);
+}

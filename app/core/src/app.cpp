@@ -8,6 +8,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <ar/hit_test.h>
 #include <ar/pose_source.h>
 #include <camera/camera.h>
 #include <posing/joint_drag.h>
@@ -115,7 +116,7 @@ void App::next_camera_frame() {
     // A frame without a pose keeps the last known camera, so nothing jumps to the origin.
     if (frame_.tracking.has_pose()) {
       last_pose_ = frame_.camera_to_world;
-      ever_tracked_ = true;
+      ever_tracked_ |= frame_.tracking.state == ar::TrackingState::Normal;
     } else {
       frame_.camera_to_world = last_pose_;
     }
@@ -166,17 +167,57 @@ void App::route_touches(const posing::GestureView& view, bool ui_shown) {
       }
       continue;
     }
-    if (placement_tool_) {
-      if (event.phase == posing::TouchPhase::Began || event.phase == posing::TouchPhase::Moved) {
-        ar::CameraFrame hit_frame = frame_;
-        hit_frame.camera_to_world = view.camera.camera_to_world;
-        session_.place_at(hit_frame, view.camera.display, event.position);
-      }
+    if (placement_tool_ || placing_.active()) {
+      place_touch(event, view);
     } else {
       session_.touch(event, view);
     }
   }
   touches_.clear();
+}
+
+void App::place_touch(const posing::TouchEvent& event, const posing::GestureView& view) {
+  const bool was_active = placing_.active();
+  const posing::PlacementChange change = placing_.touch(event);
+  auto ground_under = [&](glm::vec2 pixel) {
+    return ar::hit_test(frame_.planes, camera::view_ray(view.camera, pixel));
+  };
+  using Kind = posing::PlacementChange::Kind;
+  switch (change.kind) {
+    case Kind::None:
+      break;
+    case Kind::Start:
+      if (!was_active) gesture_start_ = session_.placement();
+      stretch_start_ = session_.placement();
+      stretch_anchor_.reset();
+      if (const auto hit = ground_under(event.position)) stretch_anchor_ = hit->position;
+      session_.hold_autosave(true);
+      break;
+    case Kind::Drag:
+      if (const auto hit = ground_under(change.to); hit && stretch_anchor_) {
+        editor::Placement placement = stretch_start_;
+        placement.position = stretch_start_.position + (hit->position - *stretch_anchor_);
+        session_.set_placement(placement);
+      }
+      break;
+    case Kind::Pinch: {
+      editor::Placement placement = stretch_start_;
+      placement.scale = stretch_start_.scale * std::clamp(change.scale, 0.05f, 20.0f);
+      // Counter-clockwise on the screen is counter-clockwise from above when the camera looks
+      // down at the ground, as it does over a table.
+      const glm::vec3 forward = -glm::vec3(view.camera.camera_to_world[2]);
+      placement.yaw = stretch_start_.yaw + (forward.y <= 0.0f ? change.turn : -change.turn);
+      session_.set_placement(placement);
+      break;
+    }
+    case Kind::Cancel:
+      session_.set_placement(gesture_start_);
+      [[fallthrough]];
+    case Kind::End:
+      session_.hold_autosave(false);
+      placed_ = true;
+      break;
+  }
 }
 
 void App::fill_report(const posing::GestureView& view) {
@@ -189,6 +230,20 @@ void App::fill_report(const posing::GestureView& view) {
   report_.selected = session_.poser().selected();
   report_.pose_version = session_.poser().pose_version();
   report_.handle_pixels.clear();
+  report_.model_shown = false;
+  if (session_.has_model() && ever_tracked_) {
+    const auto [lo, hi] = session_.model().bounds();
+    glm::vec2 a(1e30f), b(-1e30f);
+    for (int c = 0; c < 8; ++c) {
+      const glm::vec3 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
+      const glm::vec3 world(view.model_to_world * glm::vec4(corner, 1.0f));
+      const glm::vec3 p = camera::project_to_view(view.camera, world);
+      a = glm::min(a, glm::vec2(p));
+      b = glm::max(b, glm::vec2(p));
+    }
+    report_.model_rect = {a.x, a.y, b.x, b.y};
+    report_.model_shown = true;
+  }
   if (!session_.rigged()) return;
   const auto& globals = session_.poser().globals();
   for (std::size_t j = 0; j < globals.size(); ++j) {
@@ -220,16 +275,16 @@ void App::frame(const FrameInput& input) {
     placed_ = session_.placement_restored();
     handle_slider_ = session_.handle_count();
   }
-  if (!placed_ && session_.has_model() && !frame_.planes.empty()) {
-    // First sight of the ground: stand the model at the centre of the first plane.
-    editor::Placement placement = session_.placement();
-    placement.position = glm::vec3(frame_.planes.front().center_to_world[3]);
-    session_.set_placement(placement);
-    placed_ = true;
-  }
-
   posing::GestureView view;
   view.camera = camera(input);
+  if (!placed_ && session_.has_model() && !frame_.planes.empty() &&
+      frame_.tracking.state == ar::TrackingState::Normal) {
+    // First sight of the ground: stand the model at the centre of the first plane, facing the
+    // camera and sized to the view.
+    session_.set_placement(editor::placement_in_view(
+        session_.model(), glm::vec3(frame_.planes.front().center_to_world[3]), view.camera));
+    placed_ = true;
+  }
   view.model_to_world = session_.model_to_world();
   view.tracking_normal =
       input.camera_override.has_value() || frame_.tracking.state == ar::TrackingState::Normal;
@@ -240,7 +295,7 @@ void App::frame(const FrameInput& input) {
     ui_->begin_frame(*renderer_, input, dt);
     build_panel(input);
     ui = &ui_->end_frame();
-    session_.hold_autosave(ui_->interacting());
+    session_.hold_autosave(ui_->interacting() || placing_.active());
     report_.ui_controls = ui_->controls();
     report_.ui_windows = ui_->windows();
   } else {

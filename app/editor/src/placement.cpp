@@ -1,6 +1,7 @@
 #include <editor/placement.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -24,6 +25,28 @@ float fit_scale(const scene::Model& model, float size_metres) {
   const glm::vec3 size = hi - lo;
   const float largest = std::max({size.x, size.y, size.z});
   return largest > 0.0f ? size_metres / largest : 1.0f;
+}
+
+Placement placement_in_view(const scene::Model& model, const glm::vec3& ground,
+                            const camera::Camera& camera, float view_share) {
+  constexpr float min_metres = 0.03f;
+  constexpr float max_metres = 2.0f;
+  constexpr float three_quarter = 0.61f;  // 35 degrees
+  Placement placement;
+  placement.position = ground;
+  const glm::vec3 eye(camera.camera_to_world[3]);
+  const glm::vec3 to_eye = eye - ground;
+  if (std::abs(to_eye.x) + std::abs(to_eye.z) > 0.0f) {
+    placement.yaw = std::atan2(to_eye.x, to_eye.z) + three_quarter;
+  }
+  const camera::Intrinsics& k = camera.intrinsics;
+  float field = 0.5f;  // metres across at the model's distance, when the intrinsics are unknown
+  if (k.fx > 0.0f && k.fy > 0.0f && k.width > 0 && k.height > 0) {
+    field = glm::length(to_eye) * std::min(static_cast<float>(k.width) / k.fx,
+                                           static_cast<float>(k.height) / k.fy);
+  }
+  placement.scale = fit_scale(model, std::clamp(view_share * field, min_metres, max_metres));
+  return placement;
 }
 
 }  // namespace posable::editor

@@ -33,6 +33,8 @@ nlohmann::json frame_json(int f, const app::FrameReport& r) {
           {"selected_pixel", {r.selected_pixel.x, r.selected_pixel.y}},
           {"pose_version", r.pose_version},
           {"handles", handles},
+          {"model_rect", {r.model_rect.x, r.model_rect.y, r.model_rect.z, r.model_rect.w}},
+          {"model_shown", r.model_shown},
           {"ui_controls", controls},
           {"cpu_ms", r.draw_ms}};
 }

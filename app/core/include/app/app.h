@@ -21,6 +21,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -31,6 +32,7 @@
 #include <app/host.h>
 #include <ar/frame.h>
 #include <editor/editing_session.h>
+#include <posing/placement_gesture.h>
 #include <posing/touch.h>
 #include <render/renderer.h>
 
@@ -57,6 +59,10 @@ struct FrameReport {
   glm::vec2 selected_pixel{0.0f};  // view pixels of the selected handle
   float selected_depth = 0.0f;
   std::vector<glm::vec2> handle_pixels;  // every handle, view pixels
+  /// Where the model's rest bounding box falls in the view (x0, y0, x1, y1 pixels); `model_shown`
+  /// is false before it is drawn.
+  glm::vec4 model_rect{0.0f};
+  bool model_shown = false;
   std::uint64_t pose_version = 0;
   bool rigged = false;
   double draw_ms = 0.0;  // CPU time of the frame's work (GPU time excluded)
@@ -127,6 +133,7 @@ class App {
   [[nodiscard]] camera::Camera camera(const FrameInput& input) const;
   void upload_if_changed();
   void route_touches(const posing::GestureView& view, bool ui_shown);
+  void place_touch(const posing::TouchEvent& event, const posing::GestureView& view);
   void fill_report(const posing::GestureView& view);
   void build_panel(const FrameInput& input);
   void build_file_page();
@@ -155,6 +162,10 @@ class App {
   std::uint64_t uploaded_model_ = 0;
   std::uint64_t uploaded_pose_ = ~std::uint64_t{0};
   bool placement_tool_ = false;
+  posing::PlacementGesture placing_;
+  editor::Placement gesture_start_;  // the placement before the placing gesture
+  editor::Placement stretch_start_;  // ... and since its finger count last changed
+  std::optional<glm::vec3> stretch_anchor_;  // the ground under the first finger then
   double last_time_ = -1.0;
   render::ShadeMode shade_ = render::ShadeMode::Lit;
   bool draw_handles_ = true;

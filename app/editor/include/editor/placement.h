@@ -4,6 +4,7 @@
 
 #include <glm/glm.hpp>
 
+#include <camera/camera.h>
 #include <scene/model.h>
 
 namespace posable::editor {
@@ -26,5 +27,12 @@ glm::mat4 placement_matrix(const Placement& placement, const glm::vec3& base);
 /// The scale that makes a model's largest bounding-box side `size_metres` long (1 for an empty or
 /// flat-to-a-point model).
 float fit_scale(const scene::Model& model, float size_metres);
+
+/// How a model is first stood on the ground in front of a camera: at `ground` (world), turned to
+/// show the camera a three-quarter view (its front, +Z as in glTF, 35 degrees off the line to the
+/// camera), and sized so that its largest side spans `view_share` of the narrower field of view
+/// at its distance (between 3 cm and 2 m), leaving room around it as the camera comes closer.
+Placement placement_in_view(const scene::Model& model, const glm::vec3& ground,
+                            const camera::Camera& camera, float view_share = 0.25f);
 
 }  // namespace posable::editor
