@@ -38,17 +38,50 @@ target_compile_options(posable_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
   -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
   $<$<BOOL:${POSABLE_WERROR}>:-Werror>)
 
+# The C++ standard library of this build: libstdc++ (GCC's, Debian's default) or LLVM's libc++
+# (the Android NDK's and Xcode's; the `libcxx` preset). Debian builds its C++ libraries against
+# libstdc++, so those whose interface carries std types (GoogleTest, TinyGLTF) cannot be linked
+# from libc++ code; a libc++ build compiles them from the sources Debian ships. Libraries with a C
+# interface (Embree, METIS, EGL, stb) and Dear ImGui's core (no std types; Debian's libimgui.a
+# needs only the Itanium C++ ABI that libc++abi provides) are linked as packaged.
+include(CheckCXXSymbolExists)
+check_cxx_symbol_exists(_LIBCPP_VERSION version POSABLE_LIBCXX)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(embree 3 REQUIRED)
 find_package(glm REQUIRED)
-find_package(TinyGLTF REQUIRED)
 find_package(FastFloat REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
+if(POSABLE_LIBCXX)
+  # TinyGLTF's implementation is its header compiled once with TINYGLTF_IMPLEMENTATION, as
+  # Debian's shared library is; stb (a C library) decodes and encodes its images.
+  find_path(POSABLE_TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(posable_stb REQUIRED IMPORTED_TARGET stb)
+  file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/third_party/tiny_gltf.cpp
+    CONTENT "#define TINYGLTF_IMPLEMENTATION\n#include <tiny_gltf.h>\n")
+  add_library(posable_tinygltf STATIC ${CMAKE_BINARY_DIR}/third_party/tiny_gltf.cpp)
+  target_include_directories(posable_tinygltf SYSTEM PUBLIC ${POSABLE_TINYGLTF_INCLUDE_DIR})
+  target_link_libraries(posable_tinygltf PRIVATE nlohmann_json::nlohmann_json PkgConfig::posable_stb)
+  add_library(TinyGLTF::TinyGLTF ALIAS posable_tinygltf)
+else()
+  find_package(TinyGLTF REQUIRED)
+endif()
+
 if(POSABLE_TESTS)
   enable_testing()
-  find_package(GTest REQUIRED)
+  if(POSABLE_LIBCXX)
+    # GoogleTest from the sources Debian's googletest package ships (libgtest-dev depends on it).
+    set(POSABLE_GTEST_SOURCE_DIR /usr/src/googletest CACHE PATH "GoogleTest's sources")
+    set(BUILD_GMOCK OFF CACHE BOOL "")
+    set(INSTALL_GTEST OFF CACHE BOOL "")
+    add_subdirectory(${POSABLE_GTEST_SOURCE_DIR} ${CMAKE_BINARY_DIR}/third_party/googletest
+      EXCLUDE_FROM_ALL SYSTEM)
+  else()
+    find_package(GTest REQUIRED)
+  endif()
   if(POSABLE_BENCHMARKS)
     find_package(benchmark QUIET)
   endif()
