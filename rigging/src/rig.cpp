@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
+#include <new>
+#include <string>
 
 #include <rigging/heat_weights.h>
 #include <rigging/prepare.h>
@@ -26,6 +29,28 @@ Progress sub_progress(const Progress& progress, double from, double to) {
   return [progress, from, to](double f) { return progress(from + (to - from) * f); };
 }
 
+// Runs a public entry point's body; anything it throws (std::bad_alloc above all: a large mesh
+// on a phone) becomes the result's error, so that no exception leaves the module or the worker
+// thread it runs on.
+template <class Result, class Body>
+Result guarded(const char* what, Body&& body) {
+  try {
+    return body();
+  } catch (const std::bad_alloc&) {
+    Result r;
+    r.error = std::string("ran out of memory while ") + what;
+    return r;
+  } catch (const std::exception& e) {
+    Result r;
+    r.error = std::string(what) + " failed: " + e.what();
+    return r;
+  } catch (...) {
+    Result r;
+    r.error = std::string(what) + " failed with an unknown error";
+    return r;
+  }
+}
+
 }  // namespace
 
 // Declared in this order so that the solver (which refers to the mesh) goes before the mesh.
@@ -41,6 +66,12 @@ Rigger::~Rigger() = default;
 
 RiggerResult Rigger::create(const RigInput& input, const Progress& progress,
                             const RiggerOptions& options) {
+  return guarded<RiggerResult>("preparing the mesh for rigging",
+                               [&] { return create_unguarded(input, progress, options); });
+}
+
+RiggerResult Rigger::create_unguarded(const RigInput& input, const Progress& progress,
+                                      const RiggerOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   RiggerResult result;
   PrepareResult prepared = prepare_mesh(input.positions, input.triangles);
@@ -109,6 +140,10 @@ int Rigger::max_handles() const { return state_->history.max_count(); }
 const PreparationReport& Rigger::preparation() const { return state_->mesh.report; }
 
 RigResult Rigger::rig(int handles, const Progress& progress) const {
+  return guarded<RigResult>("rigging", [&] { return rig_unguarded(handles, progress); });
+}
+
+RigResult Rigger::rig_unguarded(int handles, const Progress& progress) const {
   RigResult result;
   RigReport& report = result.rig.report;
   report.requested_handles = handles;

@@ -2,3 +2,5 @@ posable_add_test(rigging_tests
   SOURCES prepare_test.cpp sphere_quadric_test.cpp sphere_mesh_test.cpp skeleton_test.cpp
           heat_weights_test.cpp rig_test.cpp shapes.cpp
   LIBS posable::rigging)
+# Its own executable: it replaces the global operator new to make allocations fail on purpose.
+posable_add_test(rigging_oom_tests SOURCES out_of_memory_test.cpp shapes.cpp LIBS posable::rigging)

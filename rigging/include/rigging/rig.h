@@ -63,8 +63,9 @@ class Rigger {
  public:
   /// Prepares the mesh (normalize, weld, clean, find parts), records the full collapse history
   /// and analyses the heat equation. Fails with a message on empty, degenerate or non-finite
-  /// input. Any thread (a worker, since it takes a while); it starts up to options.threads
-  /// threads of its own and calls `progress` on the calling thread only.
+  /// input, and when memory runs out (nothing is thrown, here or from rig()). Any thread (a
+  /// worker, since it takes a while); it starts up to options.threads threads of its own and
+  /// calls `progress` on the calling thread only.
   static RiggerResult create(const RigInput& input, const Progress& progress = {},
                              const RiggerOptions& options = {});
 
@@ -89,6 +90,9 @@ class Rigger {
 
  private:
   explicit Rigger(std::unique_ptr<State> state);
+  static RiggerResult create_unguarded(const RigInput& input, const Progress& progress,
+                                       const RiggerOptions& options);
+  [[nodiscard]] RigResult rig_unguarded(int handles, const Progress& progress) const;
   std::unique_ptr<State> state_;
 };
 
