@@ -17,6 +17,7 @@ uniform vec3 u_light_dir;      // unit, world, towards the light
 uniform vec3 u_light_color;    // colour x intensity
 uniform float u_ambient;       // share of the light that is ambient
 uniform float u_opacity;
+uniform float u_lighten;  // pose mode: share of the way to white, so dark models stay readable
 
 layout(location = 0) out vec4 o_color;
 
@@ -54,5 +55,6 @@ void main() {
   } else {
     rgb = linear_to_srgb(albedo.rgb * u_light_color * (u_ambient + (1.0 - u_ambient) * diffuse));
   }
+  rgb = mix(rgb, vec3(1.0), u_lighten);
   o_color = vec4(clamp(rgb, 0.0, 1.0), albedo.a * u_opacity);
 }

@@ -2,21 +2,22 @@
 // Runs the app core as a platform would: an offscreen GL context, a host with the tests' own
 // camera and temporary folders, and frames with a chosen view.
 
+#include <app/app.h>
+#include <gtest/gtest.h>
+#include <render/offscreen.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <memory>
 #include <string>
-
-#include <gtest/gtest.h>
-
-#include <app/app.h>
-#include <render/offscreen.h>
 
 #include "scripted_source.h"
 
 namespace posable::test {
 
 inline std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("posable_app_" + name);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("posable_app_" + std::to_string(getpid()) + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -42,7 +43,8 @@ struct AppRun {
     if (!keep_dir) {
       dir = fresh_dir(name);
     } else {
-      dir = std::filesystem::temp_directory_path() / ("posable_app_" + name);
+      dir = std::filesystem::temp_directory_path() /
+            ("posable_app_" + std::to_string(getpid()) + "_" + name);
     }
     app::Host host;
     auto camera = std::make_unique<ScriptedSource>(ScriptedSource::orbit(3000, 0.55f, 0.2f),

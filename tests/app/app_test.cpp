@@ -1,13 +1,12 @@
 // The app core driven as a phone shell drives it, over a camera of the tests' own: it places the
 // model on the detected plane, rigs it off the frame thread, poses it by touch, saves on pause,
 // survives losing its GL surface and never waits for a file in a frame.
-#include <filesystem>
-#include <future>
-
+#include <camera/camera.h>
+#include <editor/session_file.h>
 #include <gtest/gtest.h>
 
-#include <editor/session_file.h>
-#include <camera/camera.h>
+#include <filesystem>
+#include <future>
 
 #include "app_fixture.h"
 

@@ -1,12 +1,11 @@
 // The one list of commands: every name leads back to its command, and each command does what the
 // panel's button or the script line says, reporting what it cannot do.
+#include <gtest/gtest.h>
+#include <scene/import.h>
+
 #include <filesystem>
 #include <set>
 #include <string>
-
-#include <gtest/gtest.h>
-
-#include <scene/import.h>
 
 #include "app_fixture.h"
 
@@ -65,8 +64,7 @@ TEST(Commands, ExportsAndScreenshotsGoToNewFilesInTheExportFolder) {
   run.frame();
   ASSERT_EQ(run.app->command(app::command::Screenshot{(run.dir / "ui.png").string(), true}), "");
   run.frame();
-  ASSERT_EQ(run.app->command(app::command::Screenshot{(run.dir / "bare.png").string(), false}),
-            "");
+  ASSERT_EQ(run.app->command(app::command::Screenshot{(run.dir / "bare.png").string(), false}), "");
   run.frame();
   ASSERT_EQ(run.app->command(app::command::Screenshot{}), "");
   run.frame();
@@ -82,8 +80,8 @@ TEST(Commands, PlaceSizeAndTurnTheModel) {
   ASSERT_TRUE(run.start("placement"));
   ASSERT_TRUE(run.settle());
   ASSERT_EQ(run.app->command(app::command::SetSize{0.4f}), "");
-  EXPECT_NEAR(largest_side(run.app->session().model(), run.app->session().placement().scale),
-              0.4f, 1e-5f);
+  EXPECT_NEAR(largest_side(run.app->session().model(), run.app->session().placement().scale), 0.4f,
+              1e-5f);
   ASSERT_EQ(run.app->command(app::command::SetTurn{1.25f}), "");
   EXPECT_FLOAT_EQ(run.app->session().placement().yaw, 1.25f);
   EXPECT_NE(run.app->command(app::command::SetSize{-1.0f}), "");

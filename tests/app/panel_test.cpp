@@ -108,15 +108,15 @@ TEST(Panel, FoldsAwayToItsFirstRow) {
   phone(run, {1170, 2532});
   run.frame();
   run.frame();
-  const float open_height = run.app->report().ui_windows.front().w -
-                            run.app->report().ui_windows.front().y;
+  const float open_height =
+      run.app->report().ui_windows.front().w - run.app->report().ui_windows.front().y;
   const app::UiControl* hide = run.control("Hide");
   ASSERT_NE(hide, nullptr);
   run.tap(test::centre(hide->rect));
   run.frame();
   ASSERT_NE(run.control("Menu"), nullptr);
   EXPECT_EQ(run.control("handles"), nullptr);
-  const float folded = run.app->report().ui_windows.front().w -
-                       run.app->report().ui_windows.front().y;
+  const float folded =
+      run.app->report().ui_windows.front().w - run.app->report().ui_windows.front().y;
   EXPECT_LT(folded, 0.5f * open_height);
 }

@@ -3,14 +3,13 @@
 // that walks around a table top on a script (one pose and tracking state per frame), with the
 // table as a detected plane. It shows that a platform can hand the app core any PoseSource.
 
+#include <ar/pose_source.h>
+
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <glm/gtc/matrix_transform.hpp>
-
-#include <ar/pose_source.h>
 
 namespace posable::test {
 

@@ -3,6 +3,8 @@
 // autosave, and bad input.
 #include <chrono>
 #include <cmath>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <future>
@@ -27,7 +29,9 @@ namespace {
 const std::string trex = std::string(POSABLE_ASSETS) + "/models/trex.glb";
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("posable_session_" + name);
+  // One folder per test process: the same tests may run in other checkouts at once.
+  const fs::path dir =
+      fs::temp_directory_path() / ("posable_session_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

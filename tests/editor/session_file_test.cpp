@@ -1,4 +1,6 @@
 // The session file: a bit-exact round trip, atomic writes, and clear errors for bad files.
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -33,7 +35,9 @@ editor::SessionState sample_state() {
 }
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("posable_editor_" + name);
+  // One folder per test process: the same tests may run in other checkouts at once.
+  const fs::path dir =
+      fs::temp_directory_path() / ("posable_editor_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

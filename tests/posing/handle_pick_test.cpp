@@ -1,4 +1,5 @@
 #include <posing/handle_pick.h>
+#include <scene/handle_size.h>
 
 #include <gtest/gtest.h>
 
@@ -42,14 +43,18 @@ TEST(HandlePick, SmallHandleGetsANineMillimetreTarget) {
 
 TEST(HandlePick, LargeHandleIsHitWhereverItIsDrawn) {
   scene::Skeleton s;
-  s.joints.push_back({"a", -1, {0.0f, 0.0f, 0.0f}, 0.1f});  // 50 px radius at 1 m
+  // A sphere of 0.1 (drawn at 0.6 of it, scene/handle_size.h: 30 px at 1 m), in a skeleton long
+  // enough that the size cap leaves it alone.
+  s.joints.push_back({"a", -1, {0.0f, 0.0f, 0.0f}, 0.1f});
+  s.joints.push_back({"far", 0, {10.0f, 0.0f, 0.0f}, 0.1f});
+  ASSERT_FLOAT_EQ(scene::handle_radii(s)[0], 0.06f);
   const camera::Camera camera = camera_at({0.0f, 0.0f, 1.0f});
   const auto globals = rest_globals(s);
   const glm::vec2 centre(319.5f, 239.5f);
-  EXPECT_TRUE(pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(49.5f, 0)).hit());
+  EXPECT_TRUE(pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(29.5f, 0)).hit());
   EXPECT_FALSE(
-      pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(50.5f, 0)).hit());
-  // The model's scale scales the drawn sphere.
+      pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(30.5f, 0)).hit());
+  // Half the model's scale draws it at 15 px: the 9 mm touch target (27 px) governs then.
   const glm::mat4 half = glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
   EXPECT_TRUE(pick_handle(s, globals, half, camera, centre + glm::vec2(26.5f, 0)).hit());
   EXPECT_FALSE(pick_handle(s, globals, half, camera, centre + glm::vec2(27.5f, 0)).hit());

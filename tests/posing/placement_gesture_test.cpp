@@ -1,10 +1,9 @@
 // Placing the model by hand: one finger drags, two pinch and twist, relative to where each stretch
 // began; a change of finger count starts a new stretch; a cancel asks for the start back.
-#include <cmath>
-
 #include <gtest/gtest.h>
-
 #include <posing/placement_gesture.h>
+
+#include <cmath>
 
 using posable::posing::PlacementChange;
 using posable::posing::PlacementGesture;

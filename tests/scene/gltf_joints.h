@@ -3,12 +3,12 @@
 // through its chain of parents, and the skin's inverse bind matrices. For checks of exported
 // rigs against Posable's own pose and palette.
 
-#include <cstring>
-#include <vector>
+#include <tiny_gltf.h>
 
+#include <cstring>
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
-#include <tiny_gltf.h>
+#include <vector>
 
 namespace posable::test {
 
@@ -20,7 +20,8 @@ inline glm::mat4 node_local(const tinygltf::Node& node) {
   }
   glm::mat4 m(1.0f);
   if (node.scale.size() == 3) {
-    m = glm::mat4(glm::vec4(float(node.scale[0]), 0, 0, 0), glm::vec4(0, float(node.scale[1]), 0, 0),
+    m = glm::mat4(glm::vec4(float(node.scale[0]), 0, 0, 0),
+                  glm::vec4(0, float(node.scale[1]), 0, 0),
                   glm::vec4(0, 0, float(node.scale[2]), 0), glm::vec4(0, 0, 0, 1));
   }
   if (node.rotation.size() == 4) {

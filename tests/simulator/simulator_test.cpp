@@ -2,6 +2,8 @@
 // script. The dragged handle ends under the script's last touch and the frames change where the
 // model moved and nowhere far from it.
 #include <cstdlib>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -22,7 +24,9 @@ namespace {
 const glm::ivec2 size{640, 360};
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("posable_simulator_" + name);
+  // One folder per test process: the same tests may run in other checkouts at once.
+  const fs::path dir =
+      fs::temp_directory_path() / ("posable_simulator_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -1,17 +1,15 @@
 #include <app/app.h>
+#include <ar/hit_test.h>
+#include <ar/pose_source.h>
+#include <camera/camera.h>
+#include <posing/joint_drag.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-
 #include <glm/gtc/matrix_transform.hpp>
-
-#include <ar/hit_test.h>
-#include <ar/pose_source.h>
-#include <camera/camera.h>
-#include <posing/joint_drag.h>
 
 #include "ui.h"
 
@@ -65,7 +63,9 @@ std::unique_ptr<App> App::create(Host host, const Options& options, std::string&
   return app;
 }
 
-std::string App::state_file() const { return (fs::path(host_.state_dir) / state_file_name).string(); }
+std::string App::state_file() const {
+  return (fs::path(host_.state_dir) / state_file_name).string();
+}
 
 void App::set_source(std::unique_ptr<ar::PoseSource> source, std::string folder) {
   host_.source = std::move(source);
@@ -88,8 +88,12 @@ void App::synthetic_frame(glm::ivec2 view_size) {
   frame_ = ar::CameraFrame{};
   frame_.index = 0;
   const float f = 0.9f * static_cast<float>(view_size.x);
-  frame_.intrinsics = {f, f, 0.5f * static_cast<float>(view_size.x - 1),
-                       0.5f * static_cast<float>(view_size.y - 1), view_size.x, view_size.y};
+  frame_.intrinsics = {f,
+                       f,
+                       0.5f * static_cast<float>(view_size.x - 1),
+                       0.5f * static_cast<float>(view_size.y - 1),
+                       view_size.x,
+                       view_size.y};
   frame_.camera_to_world = glm::inverse(
       glm::lookAt(glm::vec3(0.0f, 0.22f, 0.5f), glm::vec3(0.0f, 0.07f, 0.0f), glm::vec3(0, 1, 0)));
   frame_.tracking.state = ar::TrackingState::Normal;
@@ -137,9 +141,29 @@ camera::Camera App::camera(const FrameInput& input) const {
   return camera;
 }
 
+void App::log(const std::string& line) const {
+  if (host_.log) {
+    host_.log(line);
+  } else {
+    std::fprintf(stderr, "posable: %s\n", line.c_str());
+  }
+}
+
 void App::upload_if_changed() {
   if (!session_.has_model()) return;
   if (session_.model_version() != uploaded_model_) {
+    // A new rig (or model): its details go to the log, the panel says what to do about them.
+    const editor::RigStatus status = session_.rig_status();
+    if (session_.rigged()) {
+      const rigging::RigReport& r = status.report;
+      log("rigged " + session_.model_path() + " at " + std::to_string(r.handles) + " handles (" +
+          std::to_string(r.weights.unseen_vertices) + " of " +
+          std::to_string(status.welded_vertices) +
+          " vertices see no bone; mean weight dropped by "
+          "the 4-influence limit " +
+          std::to_string(r.weights.mean_dropped) + ")");
+      for (const std::string& note : r.notes) log(note);
+    }
     if (std::string error = renderer_->upload(session_.model()); !error.empty()) message_ = error;
     uploaded_model_ = session_.model_version();
     uploaded_pose_ = ~std::uint64_t{0};
@@ -320,7 +344,8 @@ void App::frame(const FrameInput& input) {
   params.camera = view.camera;
   params.model_to_world = view.model_to_world;
   params.draw_model = session_.has_model() && (ever_tracked_ || input.camera_override);
-  if (!frame_.image.empty() && frame_.image.stride == frame_.image.width * frame_.image.channels()) {
+  if (!frame_.image.empty() &&
+      frame_.image.stride == frame_.image.width * frame_.image.channels()) {
     params.background = render::ImageView{frame_.image.data(), frame_.image.width,
                                           frame_.image.height, frame_.image.channels()};
   }
@@ -383,10 +408,11 @@ std::string App::new_export_path(const char* suffix, const char* extension) {
 }
 
 void App::pause() {
-  if (host_.source && host_.source->playback() != nullptr) host_.source->playback()->set_paused(true);
+  if (host_.source && host_.source->playback() != nullptr)
+    host_.source->playback()->set_paused(true);
   if (session_.has_model()) {
     if (std::string error = session_.save(state_file()); !error.empty()) {
-      std::fprintf(stderr, "posable: %s\n", error.c_str());
+      log(error);
     }
   }
 }
@@ -417,9 +443,7 @@ std::string App::surface_created(render::Renderer::GetProcAddress get_proc) {
 
 void App::shutdown() {
   if (session_.has_model()) {
-    if (std::string error = session_.save(state_file()); !error.empty()) {
-      std::fprintf(stderr, "posable: %s\n", error.c_str());
-    }
+    if (std::string error = session_.save(state_file()); !error.empty()) log(error);
   }
   session_.io().wait_idle();
 }

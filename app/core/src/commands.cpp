@@ -1,10 +1,9 @@
 // App::command: what each typed command does.
 #include <app/app.h>
+#include <ar/pose_source.h>
 
 #include <algorithm>
 #include <type_traits>
-
-#include <ar/pose_source.h>
 
 namespace posable::app {
 namespace {

@@ -1,16 +1,16 @@
 // The app's panel: Dear ImGui laid out for fingers. In landscape it is a column on the left, in
 // portrait a sheet along the bottom, inside the safe area either way; its first row (the menu
 // toggle, the drag modes, undo and redo) stays when the rest is folded away.
+#include <app/app.h>
+#include <ar/pose_source.h>
+#include <imgui.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <system_error>
 
-#include <imgui.h>
-
-#include <app/app.h>
-#include <ar/pose_source.h>
-
+#include "advice.h"
 #include "ui.h"
 
 namespace posable::app {
@@ -19,13 +19,20 @@ namespace {
 
 const char* phase_name(editor::RigPhase phase) {
   switch (phase) {
-    case editor::RigPhase::None: return "not rigged";
-    case editor::RigPhase::Loading: return "opening the model";
-    case editor::RigPhase::Preparing: return "studying the shape";
-    case editor::RigPhase::Rigging: return "placing the handles";
-    case editor::RigPhase::Ready: return "ready";
-    case editor::RigPhase::Failed: return "failed";
-    case editor::RigPhase::Cancelled: return "cancelled";
+    case editor::RigPhase::None:
+      return "not rigged";
+    case editor::RigPhase::Loading:
+      return "opening the model";
+    case editor::RigPhase::Preparing:
+      return "studying the shape";
+    case editor::RigPhase::Rigging:
+      return "placing the handles";
+    case editor::RigPhase::Ready:
+      return "ready";
+    case editor::RigPhase::Failed:
+      return "failed";
+    case editor::RigPhase::Cancelled:
+      return "cancelled";
   }
   return "";
 }
@@ -140,9 +147,10 @@ void App::build_panel(const FrameInput& input) {
       ui.control("handles");
       if (session_.rig_busy()) {
         const float cancel = button_width(ui, "Cancel");
-        ImGui::ProgressBar(static_cast<float>(rig.progress),
-                           ImVec2(-cancel - ImGui::GetStyle().ItemSpacing.x, ui.mm(touch_target_mm)),
-                           phase_name(rig.phase));
+        ImGui::ProgressBar(
+            static_cast<float>(rig.progress),
+            ImVec2(-cancel - ImGui::GetStyle().ItemSpacing.x, ui.mm(touch_target_mm)),
+            phase_name(rig.phase));
         ImGui::SameLine();
         if (touch_button(ui, "Cancel")) command(command::CancelRig{});
       }
@@ -218,7 +226,9 @@ void App::build_panel(const FrameInput& input) {
       if (!session_.poser().status().empty()) {
         ImGui::TextWrapped("%s", session_.poser().status().c_str());
       }
-      if (!rig.message.empty()) ImGui::TextWrapped("%s", rig.message.c_str());
+      if (const std::string advice = rig_advice(rig); !advice.empty()) {
+        ImGui::TextWrapped("%s", advice.c_str());
+      }
       if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
       if (!session_.autosave_error().empty()) {
         ImGui::TextWrapped("autosave: %s", session_.autosave_error().c_str());

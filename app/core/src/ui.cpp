@@ -1,5 +1,7 @@
 #include "ui.h"
 
+#include <imgui.h>
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -7,17 +9,15 @@
 #include <cstdio>
 #include <utility>
 
-#include <imgui.h>
-
 namespace posable::app {
 namespace {
 
-constexpr float font_mm = 2.7f;       // text height: about a phone's body text
+constexpr float font_mm = 2.7f;  // text height: about a phone's body text
 constexpr float min_font_pixels = 14.0f;
 
 // Latin-1 and the punctuation the panel uses (the bundled font holds these and no more).
-const ImWchar glyph_ranges[] = {0x0020, 0x00FF, 0x2013, 0x2014, 0x2018, 0x201D,
-                                0x2022, 0x2022, 0x2026, 0x2026, 0x2190, 0x2193, 0};
+const ImWchar glyph_ranges[] = {0x0020, 0x00FF, 0x2013, 0x2014, 0x2018, 0x201D, 0x2022,
+                                0x2022, 0x2026, 0x2026, 0x2190, 0x2193, 0};
 
 bool file_exists(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
@@ -119,14 +119,14 @@ void Ui::feed_touches() {
 void Ui::begin_frame(render::Renderer& renderer, const FrameInput& input, double dt) {
   ImGui::SetCurrentContext(context_);
   pixels_per_mm_ = std::max(1.0f, input.pixels_per_mm);
-  if (atlas_texture_ == 0 || std::abs(pixels_per_mm_ - atlas_pixels_per_mm_) >
-                                 0.05f * atlas_pixels_per_mm_) {
+  if (atlas_texture_ == 0 ||
+      std::abs(pixels_per_mm_ - atlas_pixels_per_mm_) > 0.05f * atlas_pixels_per_mm_) {
     build_fonts(renderer);
   }
   apply_style();
   ImGuiIO& io = ImGui::GetIO();
-  io.DisplaySize = ImVec2(static_cast<float>(input.view_size.x),
-                          static_cast<float>(input.view_size.y));
+  io.DisplaySize =
+      ImVec2(static_cast<float>(input.view_size.x), static_cast<float>(input.view_size.y));
   io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
   io.DeltaTime = dt > 0.0 ? static_cast<float>(dt) : 1.0f / 60.0f;
   feed_touches();

@@ -3,19 +3,18 @@
 // density, fed by the touches that land on it and drawn through the renderer's UI pass. Private
 // to posable::app. GL thread only.
 
-#include <cstdint>
-#include <deque>
-#include <memory>
-#include <string>
-#include <vector>
-
-#include <glm/glm.hpp>
-
 #include <app/app.h>
 #include <app/host.h>
 #include <posing/touch.h>
 #include <render/renderer.h>
 #include <render/ui_drawing.h>
+
+#include <cstdint>
+#include <deque>
+#include <glm/glm.hpp>
+#include <memory>
+#include <string>
+#include <vector>
 
 struct ImGuiContext;
 

@@ -310,7 +310,8 @@ void EditingSession::install(Done done) {
   if (restored_pose_) {
     if (restored_pose_->local.size() == pose.local.size()) pose = *restored_pose_;
     restored_pose_.reset();
-  } else if (rigged() && model_base_ == base_ && poser_.pose() != scene::rest_pose(model_->skeleton)) {
+  } else if (rigged() && model_base_ == base_ &&
+             poser_.pose() != scene::rest_pose(model_->skeleton)) {
     pose = fit_pose(*done.model, posed_positions(*model_, poser_.pose()));
   }
   const posing::DragMode mode = poser_.mode();
@@ -327,10 +328,9 @@ void EditingSession::install(Done done) {
   status_.handles = done.report.handles;
   status_.rig_seconds = done.report.rig_seconds;
   status_.skin_seconds = done.report.skin_seconds + done.report.post_seconds;
-  status_.message.clear();
-  for (const std::string& note : done.report.notes) {
-    status_.message += (status_.message.empty() ? "" : "; ") + note;
-  }
+  status_.report = done.report;
+  if (rigger_) status_.welded_vertices = rigger_->rigger().preparation().welded_vertices;
+  status_.message.clear();  // rigging's notes stay in the report
   saved_pose_version_ = poser_.pose_version();
   autosave();
 }

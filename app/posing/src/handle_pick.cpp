@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <posing/joint_drag.h>
+#include <scene/handle_size.h>
 
 namespace posable::posing {
 
@@ -17,6 +18,7 @@ Pick pick_handle(const scene::Skeleton& skeleton, const std::vector<glm::mat4>& 
   }
   const float world_scale = std::cbrt(std::abs(glm::determinant(glm::mat3(model_to_world))));
   const float min_radius = 0.5f * options.min_target_mm * camera.pixels_per_mm;
+  const std::vector<float> radii = scene::handle_radii(skeleton);
 
   struct Candidate {
     int joint;
@@ -34,7 +36,7 @@ Pick pick_handle(const scene::Skeleton& skeleton, const std::vector<glm::mat4>& 
       return false;
     }
     const float drawn =
-        camera::projected_size(camera, skeleton.joints[j].radius * world_scale, projected.z);
+        camera::projected_size(camera, radii[j] * world_scale, projected.z);
     const float distance = glm::length(glm::vec2(projected) - view_pixel);
     if (!(distance <= std::max(drawn, min_radius))) return false;
     out = {static_cast<int>(j), distance, projected.z};

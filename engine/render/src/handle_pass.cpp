@@ -1,6 +1,7 @@
 #include "handle_pass.h"
 
 #include <camera/camera.h>
+#include <scene/handle_size.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -75,12 +76,12 @@ void HandlePass::spheres(const PassContext& frame, std::vector<glm::vec4>& out) 
   const float min_px = params.handle_min_radius_mm * cam.pixels_per_mm;
   const glm::mat4 view = camera::view_matrix(cam);
   const float scale = uniform_scale(params.model_to_world);
-  const std::vector<scene::Joint>& joints = frame.model.skeleton().joints;
+  const std::vector<float> radii = scene::handle_radii(frame.model.skeleton());
   const std::vector<glm::vec3>& positions = frame.model.joint_positions();
-  for (std::size_t j = 0; j < joints.size() && j < positions.size(); ++j) {
+  for (std::size_t j = 0; j < radii.size() && j < positions.size(); ++j) {
     const glm::vec3 c = glm::vec3(params.model_to_world * glm::vec4(positions[j], 1.0f));
     const float depth = -(view * glm::vec4(c, 1.0f)).z;
-    float r = joints[j].radius * scale * params.handle_shrink;
+    float r = radii[j] * scale;
     if (depth > 0.0f && pixels_per_metre > 0.0f) {
       r = std::max(r, min_px * depth / pixels_per_metre);
     }

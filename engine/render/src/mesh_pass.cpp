@@ -58,6 +58,9 @@ void MeshPass::draw_meshes(const PassContext& frame, Layer layer, float opacity)
   gl.Uniform3fv(p["u_light_color"], 1, glm::value_ptr(light));
   gl.Uniform1f(p["u_ambient"], std::clamp(params.light.ambient, 0.0f, 1.0f));
   gl.Uniform1f(p["u_opacity"], opacity);
+  gl.Uniform1f(p["u_lighten"], params.pose_mode && layer != Layer::DepthOnly
+                                   ? std::clamp(params.pose_mode_lighten, 0.0f, 1.0f)
+                                   : 0.0f);
   gl.Uniform1i(p["u_base_texture"], 0);
   const ShaderSkin skin = params.skinning == scene::SkinningMethod::Linear
                               ? ShaderSkin::Linear

@@ -19,15 +19,6 @@
 // Thread: every member is called on the GL thread. frame() never waits for rigging or for a
 // file: rigging runs on the editing session's worker, file work on its I/O thread.
 
-#include <cstdint>
-#include <memory>
-#include <optional>
-#include <set>
-#include <string>
-#include <vector>
-
-#include <glm/glm.hpp>
-
 #include <app/command.h>
 #include <app/host.h>
 #include <ar/frame.h>
@@ -35,6 +26,14 @@
 #include <posing/placement_gesture.h>
 #include <posing/touch.h>
 #include <render/renderer.h>
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
 
 namespace posable::app {
 
@@ -132,6 +131,7 @@ class App {
   void synthetic_frame(glm::ivec2 view_size);
   [[nodiscard]] camera::Camera camera(const FrameInput& input) const;
   void upload_if_changed();
+  void log(const std::string& line) const;
   void route_touches(const posing::GestureView& view, bool ui_shown);
   void place_touch(const posing::TouchEvent& event, const posing::GestureView& view);
   void fill_report(const posing::GestureView& view);
@@ -163,8 +163,8 @@ class App {
   std::uint64_t uploaded_pose_ = ~std::uint64_t{0};
   bool placement_tool_ = false;
   posing::PlacementGesture placing_;
-  editor::Placement gesture_start_;  // the placement before the placing gesture
-  editor::Placement stretch_start_;  // ... and since its finger count last changed
+  editor::Placement gesture_start_;          // the placement before the placing gesture
+  editor::Placement stretch_start_;          // ... and since its finger count last changed
   std::optional<glm::vec3> stretch_anchor_;  // the ground under the first finger then
   double last_time_ = -1.0;
   render::ShadeMode shade_ = render::ShadeMode::Lit;

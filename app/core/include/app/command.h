@@ -5,14 +5,13 @@
 //
 // Thread-safe: plain data and pure functions.
 
+#include <posing/pose_editor.h>
+#include <render/renderer.h>
+
+#include <glm/glm.hpp>
 #include <string>
 #include <string_view>
 #include <variant>
-
-#include <glm/glm.hpp>
-
-#include <posing/pose_editor.h>
-#include <render/renderer.h>
 
 namespace posable::app {
 
@@ -95,12 +94,12 @@ struct ShowHandles {
 
 }  // namespace command
 
-using Command = std::variant<command::SetMode, command::SetHandleCount, command::CancelRig,
-                             command::Undo, command::Redo, command::ResetPose, command::Commit,
-                             command::Play, command::Pause, command::Step, command::Seek,
-                             command::PlaceAt, command::SetPlacementTool, command::SetSize,
-                             command::SetTurn, command::OpenModel, command::Export,
-                             command::Screenshot, command::SetShading, command::ShowHandles>;
+using Command =
+    std::variant<command::SetMode, command::SetHandleCount, command::CancelRig, command::Undo,
+                 command::Redo, command::ResetPose, command::Commit, command::Play, command::Pause,
+                 command::Step, command::Seek, command::PlaceAt, command::SetPlacementTool,
+                 command::SetSize, command::SetTurn, command::OpenModel, command::Export,
+                 command::Screenshot, command::SetShading, command::ShowHandles>;
 
 /// The script word of a command.
 const char* name_of(const Command& command);

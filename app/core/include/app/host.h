@@ -6,16 +6,15 @@
 //
 // Thread-safe: plain data.
 
+#include <ar/pose_source.h>
+#include <render/renderer.h>
+
 #include <functional>
+#include <glm/glm.hpp>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
-
-#include <ar/pose_source.h>
-#include <render/renderer.h>
 
 namespace posable::app {
 
@@ -36,6 +35,9 @@ struct Host {
   std::string export_dir;
   /// Folders whose models the panel's file list offers besides the bundled ones.
   std::vector<std::string> model_dirs;
+  /// Where the details go that the panel leaves out (rigging's notes and numbers, errors): the
+  /// platform's log. Empty: standard error.
+  std::function<void(const std::string& line)> log;
   /// Desktop only: controls of the platform's own (free camera, opening a recorded session),
   /// drawn at the end of the panel with Dear ImGui. Empty elsewhere.
   std::function<void()> extra_panel;

@@ -51,7 +51,9 @@ struct RigStatus {
   double prepare_seconds = 0.0;  // building the ModelRigger (once per model)
   double rig_seconds = 0.0;      // spheres and skeleton at this count
   double skin_seconds = 0.0;     // bone-heat weights and the 4-influence skin
-  std::string message;           // the failure, or rigging's notes
+  std::string message;           // why rigging or opening a model failed; "" otherwise
+  rigging::RigReport report;     // of the rig in use
+  int welded_vertices = 0;       // of the model being rigged, once prepared
 };
 
 enum class ExportKind {

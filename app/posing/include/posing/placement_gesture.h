@@ -7,23 +7,22 @@
 //
 // Thread: the app's frame thread; events in order. Nothing here locks, blocks or throws.
 
-#include <cstdint>
-#include <optional>
-
-#include <glm/glm.hpp>
-
 #include <posing/touch.h>
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <optional>
 
 namespace posable::posing {
 
 struct PlacementChange {
   enum class Kind {
-    None,     // nothing to apply
-    Start,    // a new stretch began: take the current placement as its start
-    Drag,     // one finger: move by the ground offset between `from` and `to`
-    Pinch,    // two fingers: `scale` and `turn` relative to the stretch's start
-    End,      // the last finger lifted: the placement is final
-    Cancel,   // the system took the touches: put back the placement the gesture began with
+    None,    // nothing to apply
+    Start,   // a new stretch began: take the current placement as its start
+    Drag,    // one finger: move by the ground offset between `from` and `to`
+    Pinch,   // two fingers: `scale` and `turn` relative to the stretch's start
+    End,     // the last finger lifted: the placement is final
+    Cancel,  // the system took the touches: put back the placement the gesture began with
   };
   Kind kind = Kind::None;
   glm::vec2 from{0.0f};  // Drag: view pixels of the finger at the stretch's start, and now

@@ -67,13 +67,13 @@ struct FrameParams {
   int heat_joint = 0;
   bool draw_model = true;
   bool pose_mode = false;  // model semi-transparent (depth pre-pass) so the handles inside show
-  float pose_mode_opacity = 0.45f;
+  float pose_mode_opacity = 0.72f;
+  float pose_mode_lighten = 0.3f;  // the model's own colours, lifted towards white
   bool draw_handles = false;
   int selected_handle = -1;
   /// On-screen minimum radius, via camera.pixels_per_mm. Smaller than posing's 9 mm touch target
   /// on purpose: it keeps a far handle visible without covering the model.
-  float handle_min_radius_mm = 2.5f;
-  float handle_shrink = 0.6f;         // sphere radius factor, so neighbours do not overlap
+  float handle_min_radius_mm = 1.5f;
   /// Ground shadow: one soft blob per handle (or one for an unrigged model) on this plane,
   /// darkening what is behind by up to `shadow_strength`, fading with height above the plane.
   std::optional<GroundPlane> plane;
