@@ -6,7 +6,7 @@ file(GLOB ar_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(posable_ar ${ar_sources})
 add_library(posable::ar ALIAS posable_ar)
 target_include_directories(posable_ar PUBLIC include PRIVATE src)
-target_link_libraries(posable_ar PUBLIC posable::camera glm::glm
+target_link_libraries(posable_ar PUBLIC posable::base posable::camera glm::glm
   PRIVATE posable_warnings nlohmann_json::nlohmann_json FastFloat::fast_float)
 
 # The bridges. ARKit's conversion to frames is plain C++ built everywhere (tested on the

@@ -20,7 +20,8 @@ endif()
 
 # Each test folder with the target it tests; folders whose target this build leaves out (the
 # simulator without POSABLE_DESKTOP) are skipped.
-set(tested_targets rigging posable::rigging camera posable::camera scene posable::scene
+set(tested_targets base posable::base rigging posable::rigging camera posable::camera
+  scene posable::scene
   render posable::render
   ar posable::ar posing posable::posing editor posable::editor cli posable-rig
   app posable::app simulator posable::simulator)

@@ -188,8 +188,8 @@ int main(int argc, char** argv) {
   times.skinning = report.skin_seconds;
 
   start = std::chrono::steady_clock::now();
-  if (const std::string error = posable::scene::save_glb(model, args.output); !error.empty()) {
-    std::cerr << "posable-rig: " << error << "\n";
+  if (const posable::Status saved = posable::scene::save_glb(model, args.output); !saved) {
+    std::cerr << "posable-rig: " << saved.message() << "\n";
     return kCannotWrite;
   }
   times.save = seconds_since(start);

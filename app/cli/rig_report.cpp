@@ -1,9 +1,6 @@
 #include "rig_report.h"
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <system_error>
+#include <base/atomic_file.h>
 
 namespace posable::cli {
 
@@ -75,24 +72,7 @@ nlohmann::json rig_report(const std::string& input, const scene::Model& model,
 }
 
 std::string write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string temp = path + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) return "cannot write " + temp;
-    out << text;
-    out.close();
-    if (!out) {
-      std::remove(temp.c_str());
-      return "cannot write " + temp + " (disk full?)";
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::remove(temp.c_str());
-    return "cannot move " + temp + " to " + path + ": " + ec.message();
-  }
-  return {};
+  return write_file_atomic(path, text).message();
 }
 
 }  // namespace posable::cli

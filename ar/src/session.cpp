@@ -1,5 +1,4 @@
 #include <ar/session.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -403,28 +402,6 @@ Result<std::vector<FrameTime>> read_frame_times(const fs::path& file) {
   } catch (const std::exception& e) {
     return Result<std::vector<FrameTime>>::failure(file.string() + ": " + e.what());
   }
-}
-
-Status write_file_atomic(const fs::path& file, const std::string& text) {
-  const fs::path temp = file.string() + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) return Status::failure(file.string() + ": cannot create (no write permission?)");
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(temp, ec);
-      return Status::failure(file.string() + ": write failed (disk full?)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(temp, file, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    return Status::failure(file.string() + ": cannot replace the file (" + ec.message() + ")");
-  }
-  return {};
 }
 
 }  // namespace posable::ar

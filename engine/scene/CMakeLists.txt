@@ -6,6 +6,6 @@ file(GLOB scene_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(posable_scene ${scene_sources})
 add_library(posable::scene ALIAS posable_scene)
 target_include_directories(posable_scene PUBLIC include PRIVATE src)
-target_link_libraries(posable_scene PUBLIC glm::glm
+target_link_libraries(posable_scene PUBLIC posable::base glm::glm
   PRIVATE posable_warnings TinyGLTF::TinyGLTF FastFloat::fast_float nlohmann_json::nlohmann_json
   PkgConfig::stb)

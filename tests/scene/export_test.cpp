@@ -91,7 +91,7 @@ TEST(Export, RoundTripKeepsVerticesWeightsAndJoints) {
   Model& model = r.model;
   add_synthetic_skin(model, 3);
   const std::string path = dir.file("truck.glb");
-  ASSERT_EQ(save_glb(model, path), "");
+  ASSERT_TRUE(save_glb(model, path).ok());
 
   const tinygltf::Model m = load_with_tinygltf(path);
   ASSERT_EQ(m.skins.size(), 1u);
@@ -185,7 +185,7 @@ TEST(Export, PoseIsWrittenAsJointTransforms) {
   ExportOptions options;
   options.pose = &pose;
   const std::string path = dir.file("posed.glb");
-  ASSERT_EQ(save_glb(r.model, path, options), "");
+  ASSERT_TRUE(save_glb(r.model, path, options).ok());
   // Any viewer's joint world transform times its inverse bind matrix is Posable's palette.
   const tinygltf::Model m = load_with_tinygltf(path);
   const std::vector<glm::mat4> globals = test::node_globals(m);
@@ -200,7 +200,7 @@ TEST(Export, PoseIsWrittenAsJointTransforms) {
   Pose wrong = pose;
   wrong.local.pop_back();
   options.pose = &wrong;
-  const std::string error = save_glb(r.model, dir.file("wrong.glb"), options);
+  const std::string error = save_glb(r.model, dir.file("wrong.glb"), options).message();
   EXPECT_NE(error.find("pose"), std::string::npos) << error;
   EXPECT_FALSE(std::filesystem::exists(dir.file("wrong.glb")));
 }
@@ -211,11 +211,11 @@ TEST(Export, RiggedMeshWithoutSkinIsAnError) {
   ASSERT_TRUE(r.ok());
   add_synthetic_skin(r.model, 2);
   r.model.meshes[0].weights.clear();
-  const std::string error = save_glb(r.model, dir.file("x.glb"));
+  const std::string error = save_glb(r.model, dir.file("x.glb")).message();
   EXPECT_NE(error.find("x.glb"), std::string::npos);
   EXPECT_NE(error.find("skin"), std::string::npos);
-  EXPECT_NE(save_glb(Model{}, dir.file("empty.glb")), "");
-  EXPECT_NE(save_glb(r.model, "/nonexistent/folder/x.glb"), "");
+  EXPECT_FALSE(save_glb(Model{}, dir.file("empty.glb")).ok());
+  EXPECT_FALSE(save_glb(r.model, "/nonexistent/folder/x.glb").ok());
 }
 
 // A textured quad built in code, its image only decoded pixels (export encodes it as PNG).
@@ -254,7 +254,7 @@ TEST(Export, CodeBuiltModelGetsPngImageTangentsAndHandleRadii) {
   Model model = code_built_quad();
   add_synthetic_skin(model, 2);
   const std::string path = dir.file("quad.glb");
-  ASSERT_EQ(save_glb(model, path), "");
+  ASSERT_TRUE(save_glb(model, path).ok());
   const tinygltf::Model m = load_with_tinygltf(path);
   ASSERT_EQ(m.images.size(), 1u);
   EXPECT_EQ(m.images[0].mimeType, "image/png");
@@ -295,17 +295,17 @@ TEST(Export, EverySampleModelPassesTheValidatorStaticAndSkinned) {
     ASSERT_TRUE(r.ok()) << r.error;
     const std::string stem = std::filesystem::path(path).stem().string();
     written.push_back(dir.file(stem + "_static.glb"));
-    ASSERT_EQ(save_glb(r.model, written.back()), "");
+    ASSERT_TRUE(save_glb(r.model, written.back()).ok());
     add_synthetic_skin(r.model, 3);
     written.push_back(dir.file(stem + "_skinned.glb"));
-    ASSERT_EQ(save_glb(r.model, written.back()), "");
+    ASSERT_TRUE(save_glb(r.model, written.back()).ok());
   }
   // A forest of 300 joints in two chains: unsigned short joints and a common root node.
   LoadResult spot = load_model(POSABLE_TEST_DATA "/meshes/spot.obj");
   ASSERT_TRUE(spot.ok());
   add_synthetic_skin(spot.model, 300, 2);
   written.push_back(dir.file("spot_forest.glb"));
-  ASSERT_EQ(save_glb(spot.model, written.back()), "");
+  ASSERT_TRUE(save_glb(spot.model, written.back()).ok());
   const tinygltf::Model forest = load_with_tinygltf(written.back());
   EXPECT_EQ(forest.skins.at(0).joints.size(), 300u);
   EXPECT_EQ(forest.nodes.at(static_cast<std::size_t>(forest.skins[0].skeleton)).name, "skeleton");

@@ -447,12 +447,14 @@ std::string EditingSession::commit() {
 
 std::string EditingSession::export_glb(const std::string& path, ExportKind kind) const {
   if (!model_) return path + ": no model to export";
-  if (!rigged()) return scene::save_glb(*model_, path);
-  if (kind == ExportKind::Baked) return scene::save_glb(bake_pose(*model_, poser_.pose()), path);
+  if (!rigged()) return scene::save_glb(*model_, path).message();
+  if (kind == ExportKind::Baked) {
+    return scene::save_glb(bake_pose(*model_, poser_.pose()), path).message();
+  }
   scene::ExportOptions options;
   const scene::Pose pose = poser_.pose();
   options.pose = &pose;
-  return scene::save_glb(*model_, path, options);
+  return scene::save_glb(*model_, path, options).message();
 }
 
 std::string EditingSession::export_glb_async(const std::string& path, ExportKind kind,
@@ -465,13 +467,13 @@ std::string EditingSession::export_glb_async(const std::string& path, ExportKind
     std::string error;
     if (const std::string thrown = guarded([&] {
           if (!pose) {
-            error = scene::save_glb(*model, path);
+            error = scene::save_glb(*model, path).message();
           } else if (kind == ExportKind::Baked) {
-            error = scene::save_glb(bake_pose(*model, *pose), path);
+            error = scene::save_glb(bake_pose(*model, *pose), path).message();
           } else {
             scene::ExportOptions options;
             options.pose = &*pose;
-            error = scene::save_glb(*model, path, options);
+            error = scene::save_glb(*model, path, options).message();
           }
         });
         !thrown.empty()) {
@@ -515,7 +517,7 @@ void EditingSession::post_save(const std::string& path,
                                 done = std::move(done)]() -> IoWorker::Completion {
     std::string error;
     if (const std::string thrown = guarded([&] {
-          if (committed) error = scene::save_glb(*committed, committed_path);
+          if (committed) error = scene::save_glb(*committed, committed_path).message();
           if (error.empty()) error = save_session_file(snapshot, path);
         });
         !thrown.empty()) {

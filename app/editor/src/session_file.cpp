@@ -6,8 +6,7 @@
 #include <sstream>
 #include <system_error>
 
-#include <unistd.h>
-
+#include <base/atomic_file.h>
 #include <nlohmann/json.hpp>
 
 namespace posable::editor {
@@ -169,28 +168,7 @@ bool session_from_json(const std::string& text, SessionState& state, std::string
 }
 
 std::string write_file_atomic(const std::string& path, const std::string& bytes) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
-  const fs::path temp = target.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) return path + ": cannot write (" + temp.string() + " cannot be created)";
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      fs::remove(temp, ec);
-      return path + ": cannot write (disk full?)";
-    }
-  }
-  fs::rename(temp, target, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    return path + ": cannot replace the file (" + ec.message() + ")";
-  }
-  return {};
+  return posable::write_file_atomic(path, bytes, {.create_folder = true}).message();
 }
 
 std::string save_session_file(const SessionState& state, const std::string& path) {

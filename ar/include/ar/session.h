@@ -8,6 +8,7 @@
 #include <ar/frame.h>
 #include <ar/pose_track.h>
 #include <ar/result.h>
+#include <base/atomic_file.h>  // posable::write_file_atomic, which session files are written with
 
 #include <filesystem>
 #include <string>
@@ -57,7 +58,5 @@ struct FrameTime {
 };
 Result<std::vector<FrameTime>> read_frame_times(const std::filesystem::path& file);
 
-/// Writes `text` to `file` atomically (a temporary file beside it, then rename).
-Status write_file_atomic(const std::filesystem::path& file, const std::string& text);
 
 }  // namespace posable::ar

@@ -1,6 +1,6 @@
 #include <ar/conventions.h>
 #include <ar/marker_source.h>
-#include <unistd.h>
+#include <base/atomic_file.h>
 
 #include <cmath>
 #include <opencv2/aruco/dictionary.hpp>
@@ -12,21 +12,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// FileStorage writes to a path; write beside the target, then rename.
-Status rename_into_place(const fs::path& temp, const fs::path& file) {
-  std::error_code ec;
-  fs::rename(temp, file, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    return Status::failure(file.string() + ": cannot replace the file (" + ec.message() + ")");
-  }
-  return {};
-}
-
-fs::path temp_beside(const fs::path& file) {
-  // FileStorage picks the format from the extension, so keep it last.
-  return file.parent_path() /
-         (file.stem().string() + ".tmp-" + std::to_string(::getpid()) + file.extension().string());
+// FileStorage writes into memory in the format its file name's extension picks (.yml, .json,
+// .xml); the text then goes to disk through the atomic writer.
+std::string memory_name(const fs::path& file) {
+  const std::string ext = file.extension().string();
+  return ext.empty() ? std::string(".yml") : ext;
 }
 
 }  // namespace
@@ -83,9 +73,9 @@ Result<MarkerBoard> read_marker_board(const fs::path& file, int dictionary) {
 }
 
 Status write_marker_board(const MarkerBoard& board, const fs::path& file) {
-  const fs::path temp = temp_beside(file);
+  std::string text;
   try {
-    cv::FileStorage out(temp.string(), cv::FileStorage::WRITE);
+    cv::FileStorage out(memory_name(file), cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
     if (!out.isOpened()) return Status::failure(file.string() + ": cannot be written");
     out << "aruco_bc_nmarkers" << static_cast<int>(board.ids.size());
     out << "aruco_bc_mInfoType" << 1;
@@ -103,11 +93,11 @@ Status write_marker_board(const MarkerBoard& board, const fs::path& file) {
           << "}";
     }
     out << "]";
-    out.release();
+    text = out.releaseAndGetString();
   } catch (const cv::Exception& e) {
     return Status::failure(file.string() + ": cannot be written (" + e.msg + ")");
   }
-  return rename_into_place(temp, file);
+  return write_file_atomic(file, text);
 }
 
 int dictionary_from_name(const std::string& name) {
@@ -204,9 +194,9 @@ Result<Calibration> read_calibration(const fs::path& file) {
 }
 
 Status write_calibration(const Calibration& c, const fs::path& file) {
-  const fs::path temp = temp_beside(file);
+  std::string text;
   try {
-    cv::FileStorage out(temp.string(), cv::FileStorage::WRITE);
+    cv::FileStorage out(memory_name(file), cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
     if (!out.isOpened()) return Status::failure(file.string() + ": cannot be written");
     const camera::Intrinsics& k = c.intrinsics;
     out << "image_width" << k.width << "image_height" << k.height;
@@ -214,11 +204,11 @@ Status write_calibration(const Calibration& c, const fs::path& file) {
     out << "distortion_coefficients"
         << cv::Mat(cv::Matx<double, 1, 5>(c.distortion.k1, c.distortion.k2, c.distortion.p1,
                                           c.distortion.p2, c.distortion.k3));
-    out.release();
+    text = out.releaseAndGetString();
   } catch (const cv::Exception& e) {
     return Status::failure(file.string() + ": cannot be written (" + e.msg + ")");
   }
-  return rename_into_place(temp, file);
+  return write_file_atomic(file, text);
 }
 
 }  // namespace posable::ar

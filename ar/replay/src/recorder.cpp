@@ -149,6 +149,16 @@ Result<RecordSummary> record_session(PoseSource& source, const fs::path& folder,
       }
     }
 
+    // Everything on the disk before the folder is renamed in, so that a crash leaves the old
+    // session or the new one, whole (the text files are flushed as they are written).
+    const bool has_video = fs::exists(temp / video_name, ec);
+    for (const Status& s : {has_video ? sync_file(temp / video_name) : Status(), sync_folder(temp)}) {
+      if (!s) {
+        remove_quietly(temp);
+        return R::failure(s.message());
+      }
+    }
+
     // Swap the finished folder in; an older session there goes only after the new one is in place.
     const fs::path old = target.string() + ".old-" + std::to_string(::getpid());
     const bool replacing = fs::exists(target, ec);
@@ -167,6 +177,10 @@ Result<RecordSummary> record_session(PoseSource& source, const fs::path& folder,
       return R::failure(target.string() + ": cannot put the new session in place");
     }
     if (replacing) remove_quietly(old);
+    if (Status s = sync_folder(target.parent_path().empty() ? fs::path(".") : target.parent_path());
+        !s) {
+      return R::failure(target.string() + ": recorded, but " + s.message());
+    }
     return summary;
   } catch (const std::exception& e) {
     remove_quietly(temp);

@@ -1,10 +1,8 @@
+#include <base/atomic_file.h>
 #include <render/renderer.h>
 #include <stb/stb_image_write.h>
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <system_error>
+#include <string_view>
 
 namespace posable::render {
 namespace {
@@ -29,21 +27,9 @@ std::string write_png(const std::string& path, const std::vector<std::uint8_t>& 
       0) {
     return "cannot encode " + path + " as PNG";
   }
-  const std::string temp = path + ".tmp";
-  {
-    std::ofstream file(temp, std::ios::binary | std::ios::trunc);
-    if (!file) return "cannot open " + temp + " for writing";
-    file.write(reinterpret_cast<const char*>(encoded.data()),
-               static_cast<std::streamsize>(encoded.size()));
-    if (!file) return "cannot write " + temp;
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    return "cannot move " + temp + " to " + path;
-  }
-  return {};
+  return write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(encoded.data()),
+                                                  encoded.size()))
+      .message();
 }
 
 }  // namespace posable::render

@@ -3,20 +3,16 @@
 
 #include <scene/export.h>
 
+#include <base/atomic_file.h>
 #include <scene/bone_frames.h>
 
 #include <algorithm>
 #include <array>
-#include <atomic>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <exception>
 #include <filesystem>
 #include <limits>
-
-#include <fcntl.h>
-#include <unistd.h>
 
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
@@ -507,58 +503,24 @@ std::string build(const Model& model, const ExportOptions& options,
   return {};
 }
 
-std::string write_atomically(const std::string& path, const std::vector<std::uint8_t>& bytes) {
-  static std::atomic<unsigned> counter{0};
-  const fs::path target(path);
-  fs::path temp = target;
-  temp += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  // Written and flushed to disk before the rename, so the target is either the old file or the
-  // whole new one, also after a power cut.
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return "can't create " + temp.string() + " (" + std::strerror(errno) + ")";
-  std::size_t written = 0;
-  while (written < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    written += static_cast<std::size_t>(n);
-  }
-  bool ok = written == bytes.size();
-  int write_errno = errno;
-  if (ok && ::fsync(fd) != 0) {
-    ok = false;
-    write_errno = errno;
-  }
-  ::close(fd);
-  if (!ok) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    return "writing " + temp.string() + " failed (" + std::strerror(write_errno) + ")";
-  }
-  std::error_code ec;
-  fs::rename(temp, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    return "can't move the written file into place (" + ec.message() + ")";
-  }
-  return {};
-}
 
 }  // namespace
 
-std::string save_glb(const Model& model, const std::string& path, const ExportOptions& options) {
+Status save_glb(const Model& model, const std::string& path, const ExportOptions& options) {
   std::string error;
   try {
     std::vector<std::uint8_t> glb;
     error = build(model, options, glb);
-    if (error.empty()) error = write_atomically(path, glb);
+    if (error.empty()) {
+      return write_file_atomic(
+          path, std::string_view(reinterpret_cast<const char*>(glb.data()), glb.size()));
+    }
   } catch (const std::bad_alloc&) {
     error = "ran out of memory while writing";
   } catch (const std::exception& e) {
     error = std::string("writing failed: ") + e.what();
   }
-  return error.empty() ? std::string() : path + ": " + error;
+  return Status::failure(path + ": " + error);
 }
 
 }  // namespace posable::scene

@@ -4,10 +4,13 @@
 
 #include <string>
 
+#include <base/result.h>
 #include <scene/model.h>
 #include <scene/pose.h>
 
 namespace posable::scene {
+
+using posable::Status;
 
 struct ExportOptions {
   /// When set, the joint nodes carry this pose's local transforms (the posed model); otherwise the
@@ -20,7 +23,7 @@ struct ExportOptions {
   std::string generator = "Posable";
 };
 
-/// Writes `model` to `path` as GLB, atomically (a temporary file beside it, then a rename).
+/// Writes `model` to `path` as GLB, through the atomic writer (base/atomic_file.h).
 ///
 /// Layout: one buffer; one glTF mesh with one primitive per scene::Mesh (meshes without triangles
 /// are left out), each drawn by its own root node with no transform, so positions stay in model
@@ -37,8 +40,7 @@ struct ExportOptions {
 /// weight 0). skin.skeleton is the root joint when there is one; a forest of several roots hangs
 /// under one extra node, "skeleton", which is then skin.skeleton.
 ///
-/// Returns an empty string on success, otherwise a message naming the file and the problem.
-std::string save_glb(const Model& model, const std::string& path,
-                     const ExportOptions& options = {});
+/// The failure's message names the file and the problem.
+Status save_glb(const Model& model, const std::string& path, const ExportOptions& options = {});
 
 }  // namespace posable::scene
