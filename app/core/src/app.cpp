@@ -1,6 +1,7 @@
 #include <app/app.h>
 #include <ar/hit_test.h>
 #include <ar/pose_source.h>
+#include <ar/yuv.h>
 #include <camera/camera.h>
 #include <posing/joint_drag.h>
 
@@ -344,10 +345,27 @@ void App::frame(const FrameInput& input) {
   params.camera = view.camera;
   params.model_to_world = view.model_to_world;
   params.draw_model = session_.has_model() && (ever_tracked_ || input.camera_override);
-  if (!frame_.image.empty() &&
-      frame_.image.stride == frame_.image.width * frame_.image.channels()) {
-    params.background = render::ImageView{frame_.image.data(), frame_.image.width,
-                                          frame_.image.height, frame_.image.channels()};
+  if (!frame_.yuv.empty()) {
+    // A phone's YCbCr planes go to the GPU as they are; the shader makes them RGB.
+    const ar::YuvImage& yuv = frame_.yuv;
+    auto plane = [](const ar::ImagePlane& p) {
+      return render::YuvView::Plane{p.data, p.width, p.height, p.row_stride, p.pixel_stride};
+    };
+    const render::YuvView view{plane(yuv.y), plane(yuv.cb), plane(yuv.cr),
+                               yuv.range == ar::YuvRange::Full, yuv.matrix == ar::YuvMatrix::Bt709};
+    if (render::can_draw_yuv(view)) {
+      params.background_yuv = view;
+    } else if (frame_.image.empty()) {
+      // A layout the GPU path does not take: converted once on the CPU, kept with the frame.
+      std::string error;
+      frame_.image = ar::yuv_to_rgba(yuv, &error);
+      if (!error.empty()) message_ = error;
+    }
+  }
+  if (!frame_.image.empty()) {
+    params.background =
+        render::ImageView{frame_.image.data(), frame_.image.width, frame_.image.height,
+                          frame_.image.channels(), frame_.image.stride};
   }
   if (frame_.light.valid) {
     params.light.intensity = frame_.light.ambient_intensity;

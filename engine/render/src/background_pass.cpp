@@ -2,9 +2,11 @@
 
 #include <camera/display.h>
 
+#include <algorithm>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render_shaders.h"
+#include "shader_modes.h"
 
 namespace posable::render::detail {
 
@@ -15,59 +17,93 @@ std::string BackgroundPass::init(const Gl& gl) {
       !e.empty()) {
     return e;
   }
+  if (std::string e = yuv_program_.link(gl, shaders::fullscreen_vert, "fullscreen.vert",
+                                        shaders::background_yuv_frag, "background_yuv.frag");
+      !e.empty()) {
+    return e;
+  }
   empty_vao_ = GlVertexArray(gl);
-  texture_ = GlTexture(gl);
-  pixel_buffer_ = GlBuffer(gl);
+  for (PlaneTexture* p : {&rgb_, &y_, &chroma_a_, &chroma_b_}) {
+    p->texture = GlTexture(gl);
+    p->pixel_buffer = GlBuffer(gl);
+  }
   return {};
 }
 
-void BackgroundPass::upload(const ImageView& image) {
+void BackgroundPass::upload(PlaneTexture& plane, const std::uint8_t* data, int width, int height,
+                            int channels, int row_stride) {
+  static constexpr GLenum formats[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
+  static constexpr GLenum internals[] = {GL_R8, GL_RG8, GL_RGB8, GL_RGBA8};
+  const GLenum format = formats[channels - 1];
   const Gl& gl = *gl_;
-  const GLenum format = image.channels == 3 ? GL_RGB : GL_RGBA;
-  const GLenum internal = image.channels == 3 ? GL_RGB8 : GL_RGBA8;
-  gl.ActiveTexture(GL_TEXTURE0);
-  gl.BindTexture(GL_TEXTURE_2D, texture_.id());
+  gl.BindTexture(GL_TEXTURE_2D, plane.texture.id());
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  if (image.width != width_ || image.height != height_ || image.channels != channels_) {
-    gl.TexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal), image.width, image.height, 0,
+  if (width != plane.width || height != plane.height || channels != plane.channels) {
+    gl.TexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internals[channels - 1]), width, height, 0,
                   format, GL_UNSIGNED_BYTE, nullptr);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    width_ = image.width;
-    height_ = image.height;
-    channels_ = image.channels;
+    plane.width = width;
+    plane.height = height;
+    plane.channels = channels;
   }
-  const int row = image.width * image.channels;
-  const int stride = image.stride_bytes > 0 ? image.stride_bytes : row;
-  const auto bytes = static_cast<GLsizeiptr>(stride) * (image.height - 1) + row;
-  gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, pixel_buffer_.id());
+  const int row = width * channels;
+  const auto bytes = static_cast<GLsizeiptr>(row_stride) * (height - 1) + row;
+  gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, plane.pixel_buffer.id());
   gl.BufferData(GL_PIXEL_UNPACK_BUFFER, bytes, nullptr, GL_STREAM_DRAW);
-  gl.BufferSubData(GL_PIXEL_UNPACK_BUFFER, 0, bytes, image.pixels);
-  gl.PixelStorei(GL_UNPACK_ROW_LENGTH, stride / image.channels);
-  gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, format, GL_UNSIGNED_BYTE,
-                   nullptr);
+  gl.BufferSubData(GL_PIXEL_UNPACK_BUFFER, 0, bytes, data);
+  gl.PixelStorei(GL_UNPACK_ROW_LENGTH, row_stride / channels);
+  gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, format, GL_UNSIGNED_BYTE, nullptr);
   gl.PixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   gl.BindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
 }
 
-void BackgroundPass::draw(const PassContext& frame) {
-  if (!frame.params.background) return;
-  const ImageView& image = *frame.params.background;
-  if (image.pixels == nullptr || image.width <= 0 || image.height <= 0 ||
-      (image.channels != 3 && image.channels != 4) ||
-      (image.stride_bytes != 0 && (image.stride_bytes < image.width * image.channels ||
-                                   image.stride_bytes % image.channels != 0))) {
-    return;  // not an image this path can show; the clear colour stays
+namespace {
+
+bool plane_ok(const YuvView::Plane& p, int width, int height, int pixel_stride) {
+  return p.data != nullptr && p.width >= width && p.height >= height &&
+         p.pixel_stride == pixel_stride && p.row_stride >= (width - 1) * pixel_stride + 1;
+}
+
+// How the chroma of a drawable image is laid out.
+ShaderChroma chroma_layout(const YuvView& image) {
+  if (image.cb.pixel_stride == 2 && image.cr.data == image.cb.data + 1) return ShaderChroma::CbCr;
+  if (image.cb.pixel_stride == 2 && image.cb.data == image.cr.data + 1) return ShaderChroma::CrCb;
+  return ShaderChroma::Planar;
+}
+
+}  // namespace
+
+bool BackgroundPass::upload_yuv(const YuvView& image) {
+  if (!can_draw_yuv(image)) return false;
+  const Gl& gl = *gl_;
+  const int cw = (image.y.width + 1) / 2;
+  const int ch = (image.y.height + 1) / 2;
+  gl.ActiveTexture(GL_TEXTURE0);
+  upload(y_, image.y.data, image.y.width, image.y.height, 1, image.y.row_stride);
+  gl.ActiveTexture(GL_TEXTURE1);
+  if (chroma_layout(image) == ShaderChroma::Planar) {
+    upload(chroma_a_, image.cb.data, cw, ch, 1, image.cb.row_stride);
+    gl.ActiveTexture(GL_TEXTURE2);
+    upload(chroma_b_, image.cr.data, cw, ch, 1, image.cr.row_stride);
+  } else {
+    upload(chroma_a_, std::min(image.cb.data, image.cr.data), cw, ch, 2, image.cb.row_stride);
+    gl.ActiveTexture(GL_TEXTURE2);
+    gl.BindTexture(GL_TEXTURE_2D, chroma_a_.texture.id());
   }
-  upload(image);
+  gl.ActiveTexture(GL_TEXTURE0);
+  return true;
+}
+
+void BackgroundPass::draw_quad(const PassContext& frame, Program& program, int width, int height) {
   // The view corners (edges of the corner pixels) mapped back into the image give the texture
   // coordinates; the mapping is affine, so interpolating them across the quad is exact.
   const camera::Camera& cam = frame.params.camera;
   camera::Intrinsics k = cam.intrinsics;
-  k.width = image.width;
-  k.height = image.height;
+  k.width = width;
+  k.height = height;
   const glm::mat3 view_to_image = camera::view_to_image(k, cam.display);
   const auto vw = static_cast<float>(cam.display.view_size.x);
   const auto vh = static_cast<float>(cam.display.view_size.y);
@@ -76,13 +112,11 @@ void BackgroundPass::draw(const PassContext& frame) {
   glm::vec2 uv[4];
   for (int i = 0; i < 4; ++i) {
     const glm::vec3 p = view_to_image * glm::vec3(corners[i], 1.0f);
-    uv[i] = (glm::vec2(p) + 0.5f) /
-            glm::vec2(static_cast<float>(image.width), static_cast<float>(image.height));
+    uv[i] = (glm::vec2(p) + 0.5f) / glm::vec2(static_cast<float>(width), static_cast<float>(height));
   }
   const Gl& gl = *gl_;
-  gl.UseProgram(program_.id());
-  gl.Uniform2fv(program_["u_corner_uv"], 4, glm::value_ptr(uv[0]));
-  gl.Uniform1i(program_["u_image"], 0);
+  gl.UseProgram(program.id());
+  gl.Uniform2fv(program["u_corner_uv"], 4, glm::value_ptr(uv[0]));
   gl.Disable(GL_DEPTH_TEST);
   gl.DepthMask(GL_FALSE);
   gl.BindVertexArray(empty_vao_.id());
@@ -90,4 +124,57 @@ void BackgroundPass::draw(const PassContext& frame) {
   ++frame.stats.draw_calls;
 }
 
+void BackgroundPass::draw(const PassContext& frame) {
+  const Gl& gl = *gl_;
+  if (frame.params.background_yuv && upload_yuv(*frame.params.background_yuv)) {
+    const YuvView& image = *frame.params.background_yuv;
+    Program& p = yuv_program_;
+    gl.UseProgram(p.id());
+    gl.Uniform1i(p["u_y"], 0);
+    gl.Uniform1i(p["u_chroma_a"], 1);
+    gl.Uniform1i(p["u_chroma_b"], 2);
+    gl.Uniform1i(p["u_chroma"], static_cast<int>(chroma_layout(image)));
+    gl.Uniform1i(p["u_full_range"], image.full_range ? 1 : 0);
+    gl.Uniform1i(p["u_bt709"], image.bt709 ? 1 : 0);
+    draw_quad(frame, p, image.y.width, image.y.height);
+    return;
+  }
+  if (!frame.params.background) return;
+  const ImageView& image = *frame.params.background;
+  if (image.pixels == nullptr || image.width <= 0 || image.height <= 0 ||
+      (image.channels != 3 && image.channels != 4) ||
+      (image.stride_bytes != 0 && (image.stride_bytes < image.width * image.channels ||
+                                   image.stride_bytes % image.channels != 0))) {
+    return;  // not an image this path can show; the clear colour stays
+  }
+  gl.ActiveTexture(GL_TEXTURE0);
+  upload(rgb_, image.pixels, image.width, image.height, image.channels,
+         image.stride_bytes > 0 ? image.stride_bytes : image.width * image.channels);
+  gl.UseProgram(program_.id());
+  gl.Uniform1i(program_["u_image"], 0);
+  draw_quad(frame, program_, image.width, image.height);
+}
+
 }  // namespace posable::render::detail
+
+namespace posable::render {
+
+bool can_draw_yuv(const YuvView& image) {
+  const int w = image.y.width;
+  const int h = image.y.height;
+  if (w <= 0 || h <= 0 || !detail::plane_ok(image.y, w, h, 1)) return false;
+  const int cw = (w + 1) / 2;
+  const int ch = (h + 1) / 2;
+  const bool interleaved = image.cb.pixel_stride == 2 && image.cr.pixel_stride == 2 &&
+                           image.cb.row_stride == image.cr.row_stride &&
+                           (image.cr.data == image.cb.data + 1 || image.cb.data == image.cr.data + 1);
+  if (interleaved) {
+    // One two-channel texture over both: its rows must hold whole CbCr pairs.
+    return detail::plane_ok(image.cb, cw, ch, 2) &&
+           detail::plane_ok(image.cr, cw, ch, 2) && image.cb.row_stride % 2 == 0;
+  }
+  return detail::plane_ok(image.cb, cw, ch, 1) &&
+         detail::plane_ok(image.cr, cw, ch, 1);
+}
+
+}  // namespace posable::render

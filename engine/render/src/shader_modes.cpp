@@ -17,6 +17,9 @@ std::string shader_mode_constants() {
       {"SKIN_DUAL_QUATERNION", static_cast<int>(ShaderSkin::DualQuaternion)},
       {"HANDLE_SPHERE", static_cast<int>(ShaderHandle::Sphere)},
       {"HANDLE_LINK", static_cast<int>(ShaderHandle::Link)},
+      {"CHROMA_CBCR", static_cast<int>(ShaderChroma::CbCr)},
+      {"CHROMA_CRCB", static_cast<int>(ShaderChroma::CrCb)},
+      {"CHROMA_PLANAR", static_cast<int>(ShaderChroma::Planar)},
   };
   std::string text;
   for (const Constant& c : constants) {

@@ -17,6 +17,9 @@ enum class ShaderSkin : int { None = 0, Linear = 1, DualQuaternion = 2 };
 /// handle.vert / handle.frag: u_handle_kind.
 enum class ShaderHandle : int { Sphere = 0, Link = 1 };
 
+/// background_yuv.frag: u_chroma, how Cb and Cr are laid out.
+enum class ShaderChroma : int { CbCr = 0, CrCb = 1, Planar = 2 };
+
 /// GLSL declarations of every mode above ("const int SHADE_LIT = 0;" and so on), one per line.
 std::string shader_mode_constants();
 

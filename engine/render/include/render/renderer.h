@@ -35,6 +35,30 @@ struct ImageView {
   int stride_bytes = 0;
 };
 
+/// A 4:2:0 YCbCr camera image as phones deliver it (ARKit's bi-planar pixel buffer, Android's
+/// YUV_420_888), for the background without a conversion on the CPU: a full-size Y plane and
+/// half-size Cb and Cr planes, row 0 at the top. Sample (c, r) of a plane is at
+/// data[r * row_stride + c * pixel_stride]. The renderer takes Cb and Cr interleaved in either
+/// order (pixel stride 2, one buffer: NV12 or NV21) or as two planes (pixel stride 1); other
+/// layouts need a conversion first (ar/yuv.h). The pointers need only live until draw() returns.
+struct YuvView {
+  struct Plane {
+    const std::uint8_t* data = nullptr;
+    int width = 0;
+    int height = 0;
+    int row_stride = 0;
+    int pixel_stride = 1;
+  };
+  Plane y;
+  Plane cb;
+  Plane cr;
+  bool full_range = true;  // codes 0..255; else video range (Y 16..235, Cb and Cr 16..240)
+  bool bt709 = false;      // else BT.601
+};
+
+/// True when the background pass can draw `image` as it is.
+bool can_draw_yuv(const YuvView& image);
+
 /// The frame's light estimate (ARKit/ARCore style): intensity 1 is neutral, colour is a white
 /// balance tint. The directional part comes from `direction` (world, towards the light).
 struct Light {
@@ -60,6 +84,7 @@ struct FrameParams {
   camera::Camera camera;                // view size = viewport size in pixels
   glm::mat4 model_to_world{1.0f};       // placement of the model (may scale uniformly)
   std::optional<ImageView> background;  // none: clear to clear_color
+  std::optional<YuvView> background_yuv;  // drawn instead of `background` when set and drawable
   glm::vec4 clear_color{0.12f, 0.12f, 0.14f, 1.0f};
   Light light;
   ShadeMode shade = ShadeMode::Lit;
