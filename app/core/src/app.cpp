@@ -351,10 +351,11 @@ void App::frame(const FrameInput& input) {
     auto plane = [](const ar::ImagePlane& p) {
       return render::YuvView::Plane{p.data, p.width, p.height, p.row_stride, p.pixel_stride};
     };
-    const render::YuvView view{plane(yuv.y), plane(yuv.cb), plane(yuv.cr),
-                               yuv.range == ar::YuvRange::Full, yuv.matrix == ar::YuvMatrix::Bt709};
-    if (render::can_draw_yuv(view)) {
-      params.background_yuv = view;
+    const render::YuvView planes{plane(yuv.y), plane(yuv.cb), plane(yuv.cr),
+                                 yuv.range == ar::YuvRange::Full,
+                                 yuv.matrix == ar::YuvMatrix::Bt709};
+    if (render::can_draw_yuv(planes)) {
+      params.background_yuv = planes;
     } else if (frame_.image.empty()) {
       // A layout the GPU path does not take: converted once on the CPU, kept with the frame.
       std::string error;
