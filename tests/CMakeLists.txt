@@ -24,7 +24,7 @@ set(tested_targets base posable::base rigging posable::rigging camera posable::c
   scene posable::scene
   render posable::render
   ar posable::ar posing posable::posing editor posable::editor cli posable-rig
-  app posable::app simulator posable::simulator)
+  app posable::app simulator posable::simulator mobile posable::mobile)
 while(tested_targets)
   list(POP_FRONT tested_targets module target)
   if(TARGET ${target} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)

@@ -21,6 +21,9 @@ struct TouchEvent {
   TouchPhase phase = TouchPhase::Began;
   glm::vec2 position{0.0f};  // view pixels
   double time = 0.0;         // seconds, monotonic; kept for the caller, posing orders by arrival
+  /// Radius of the finger's contact, view pixels, as the phone measures it (Android's touch
+  /// major / 2, UITouch.majorRadius); 0 when unknown (the mouse, scripts).
+  float radius = 0.0f;
 };
 
 }  // namespace posable::posing

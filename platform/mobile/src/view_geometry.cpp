@@ -1,0 +1,41 @@
+#include <mobile/view_geometry.h>
+
+#include <algorithm>
+
+namespace posable::mobile {
+
+int android_surface_rotation_degrees(int surface_rotation) {
+  return 90 * (((surface_rotation % 4) + 4) % 4);
+}
+
+int android_image_rotation(int sensor_orientation, int surface_rotation) {
+  const int turn = sensor_orientation - android_surface_rotation_degrees(surface_rotation);
+  const int rounded = 90 * static_cast<int>((((turn % 360) + 360) % 360 + 45) / 90);
+  return rounded % 360;
+}
+
+app::SafeArea android_safe_area(glm::ivec2 window_size, glm::ivec4 content_rect, float view_scale) {
+  // content_rect: left, top, right, bottom (ARect's order).
+  const auto edge = [&](int covered, int size) {
+    return static_cast<float>(std::clamp(covered, 0, std::max(size, 0))) * view_scale;
+  };
+  if (content_rect.z <= content_rect.x || content_rect.w <= content_rect.y) return {};
+  app::SafeArea safe;
+  safe.left = edge(content_rect.x, window_size.x);
+  safe.top = edge(content_rect.y, window_size.y);
+  safe.right = edge(window_size.x - content_rect.z, window_size.x);
+  safe.bottom = edge(window_size.y - content_rect.w, window_size.y);
+  return safe;
+}
+
+app::SafeArea ios_safe_area(float top, float left, float bottom, float right, float content_scale) {
+  const auto edge = [&](float points) { return std::max(points, 0.0f) * content_scale; };
+  app::SafeArea safe;
+  safe.top = edge(top);
+  safe.left = edge(left);
+  safe.bottom = edge(bottom);
+  safe.right = edge(right);
+  return safe;
+}
+
+}  // namespace posable::mobile
