@@ -47,6 +47,12 @@ target_compile_options(posable_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 include(CheckCXXSymbolExists)
 check_cxx_symbol_exists(_LIBCPP_VERSION version POSABLE_LIBCXX)
 
+# Phones have no system packages: platform/phone_dependencies.cmake builds the libraries from their
+# sources, and the find_package() calls below find those.
+if(ANDROID OR IOS)
+  include(platform/phone_dependencies.cmake)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(embree 3 REQUIRED)
 find_package(glm REQUIRED)
@@ -54,7 +60,7 @@ find_package(FastFloat REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
-if(POSABLE_LIBCXX)
+if(POSABLE_LIBCXX AND NOT (ANDROID OR IOS))  # the phones build it with their other libraries
   # TinyGLTF's implementation is its header compiled once with TINYGLTF_IMPLEMENTATION, as
   # Debian's shared library is; stb (a C library) decodes and encodes its images.
   find_path(POSABLE_TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)

@@ -1,6 +1,8 @@
 # posable::scene: model, skeleton, skin and pose as plain data; CPU skinning; import and export.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
+if(NOT TARGET PkgConfig::stb)  # the phone builds make it (platform/phone_dependencies.cmake)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
+endif()
 
 file(GLOB scene_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(posable_scene ${scene_sources})

@@ -2,7 +2,7 @@
 # state machines (the Android one also against the fake ARCore API, through the bridge, as the
 # shell drives it), bundled assets, picked documents and exports.
 file(GLOB mobile_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-set(mobile_test_libs posable::mobile posable::ar_arkit_frames)
+set(mobile_test_libs posable::mobile)
 if(TARGET posable::android_ar)
   list(APPEND mobile_test_libs posable::android_ar posable_fake_arcore)
 else()

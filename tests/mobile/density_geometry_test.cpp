@@ -1,6 +1,4 @@
-// Pixels per millimetre from what each phone says of its screen, the camera image's turn for each
-// display rotation (the same on both phones for the same way of holding them), and safe areas.
-#include <ar/arkit_frames.h>
+// Pixels per millimetre from what each phone says of its screen, and safe areas.
 #include <gtest/gtest.h>
 #include <mobile/screen_density.h>
 #include <mobile/view_geometry.h>
@@ -44,23 +42,6 @@ TEST(ScreenDensity, IosUsesPublishedDensitiesAndEstimatesTheRest) {
   for (const float ppi : {458.0f, 460.0f}) EXPECT_NEAR(unknown3x, ppi / 25.4f, 0.06f * ppi / 25.4f);
   EXPECT_NEAR(mobile::ios_pixels_per_mm("iPhone99,1", false, 2.0f, 2.0f), 326.0f / 25.4f, 0.1f);
   EXPECT_NEAR(mobile::ios_pixels_per_mm("iPad99,1", true, 2.0f, 2.0f), 264.0f / 25.4f, 0.1f);
-}
-
-TEST(ViewGeometry, AndroidImageRotationMatchesArkitForTheSameGrip) {
-  using ar::InterfaceOrientation;
-  // ROTATION_0: portrait; 90: turned counter-clockwise (UIKit's landscapeRight); 180: upside
-  // down; 270: turned clockwise (landscapeLeft).
-  const InterfaceOrientation grips[4] = {
-      InterfaceOrientation::Portrait, InterfaceOrientation::LandscapeRight,
-      InterfaceOrientation::PortraitUpsideDown, InterfaceOrientation::LandscapeLeft};
-  for (int r = 0; r < 4; ++r) {
-    EXPECT_EQ(mobile::android_image_rotation(90, r), ar::arkit_image_rotation(grips[r])) << r;
-    EXPECT_EQ(mobile::android_surface_rotation_degrees(r), 90 * r);
-  }
-  // A sensor mounted the other way round (some tablets) turns every answer by 180.
-  EXPECT_EQ(mobile::android_image_rotation(270, 0), 270);
-  EXPECT_EQ(mobile::android_image_rotation(270, 1), 180);
-  EXPECT_EQ(mobile::android_image_rotation(0, 1), 270);
 }
 
 TEST(ViewGeometry, SafeAreasFromTheContentRectangleAndFromUikitInsets) {

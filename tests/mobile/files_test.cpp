@@ -6,6 +6,7 @@
 #include <mobile/bundled_assets.h>
 #include <mobile/exports.h>
 #include <mobile/inbox.h>
+#include <mobile/phone_folders.h>
 #include <mobile/picked_file.h>
 #include <unistd.h>
 
@@ -220,4 +221,26 @@ TEST(Inbox, TakesWhatEveryThreadPostedInOrder) {
     }
     EXPECT_EQ(last, t * 1000 + 99);
   }
+}
+
+TEST(PhoneFolders, TheCoreGetsItsFoldersAndResumesASavedSession) {
+  const fs::path dir = fresh_folder("folders");
+  const mobile::PhoneFolders f = mobile::folders_under(dir.string());
+  EXPECT_EQ(fs::path(f.assets), dir / "assets");
+  ASSERT_EQ(mobile::make_folders(f), "");
+  EXPECT_TRUE(fs::is_directory(f.state) && fs::is_directory(f.exports) &&
+              fs::is_directory(f.picked));
+  const app::Host host = mobile::phone_host(f, nullptr);
+  EXPECT_EQ(host.asset_dir, f.assets);
+  EXPECT_EQ(host.state_dir, f.state);
+  EXPECT_EQ(host.export_dir, f.exports);
+  EXPECT_EQ(host.model_dirs, (std::vector<std::string>{f.picked, f.exports}));
+  EXPECT_FALSE(host.source);
+  EXPECT_FALSE(mobile::phone_options(f).resume);
+  write(fs::path(f.state) / "session.json", "{}");
+  EXPECT_TRUE(mobile::phone_options(f).resume);
+
+  write(dir / "blocked", "a file where a folder should be");
+  const mobile::PhoneFolders bad = mobile::folders_under((dir / "blocked").string());
+  EXPECT_NE(mobile::make_folders(bad).find("blocked"), std::string::npos);
 }

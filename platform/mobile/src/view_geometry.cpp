@@ -4,16 +4,6 @@
 
 namespace posable::mobile {
 
-int android_surface_rotation_degrees(int surface_rotation) {
-  return 90 * (((surface_rotation % 4) + 4) % 4);
-}
-
-int android_image_rotation(int sensor_orientation, int surface_rotation) {
-  const int turn = sensor_orientation - android_surface_rotation_degrees(surface_rotation);
-  const int rounded = 90 * static_cast<int>((((turn % 360) + 360) % 360 + 45) / 90);
-  return rounded % 360;
-}
-
 app::SafeArea android_safe_area(glm::ivec2 window_size, glm::ivec4 content_rect, float view_scale) {
   // content_rect: left, top, right, bottom (ARect's order).
   const auto edge = [&](int covered, int size) {

@@ -1,7 +1,9 @@
 #pragma once
-// The view's geometry on a phone as the core wants it each frame (app::FrameInput): how the
-// camera image is turned to stand upright, and the edges that system bars, notches and rounded
-// corners cover.
+// The view's edges that system bars, notches and rounded corners cover, as the core wants them
+// each frame (app::FrameInput::safe_area). The camera image's turn (FrameInput::display_rotation)
+// comes from the bridges: ArcoreSource::display_rotation() on Android, ar::arkit_image_rotation
+// of the interface orientation on iOS; 0 while there is no camera (the still backdrop is drawn
+// upright for the view).
 //
 // Thread-safe: pure functions.
 
@@ -10,18 +12,6 @@
 #include <glm/glm.hpp>
 
 namespace posable::mobile {
-
-/// android.view.Surface's ROTATION_0..ROTATION_270 (Display.getRotation(), 0..3) in degrees: how
-/// far the screen's content is turned counter-clockwise from the device's natural orientation.
-int android_surface_rotation_degrees(int surface_rotation);
-
-/// The clockwise turn (0, 90, 180, 270) that stands a back camera's image upright on Android, for
-/// a sensor mounted `sensor_orientation` degrees (CameraCharacteristics.SENSOR_ORIENTATION,
-/// nearly always 90 on phones) and the display's ROTATION_* value. ARCore's own answer
-/// (ArcoreSource::display_rotation) replaces this once its first frame is in; before that, this
-/// keeps the first frames the right way up. Equals ar::arkit_image_rotation for the same
-/// physical orientation.
-int android_image_rotation(int sensor_orientation, int surface_rotation);
 
 /// The safe area from NativeActivity's content rectangle (android_app::contentRect: the part of
 /// the window that system bars and cutouts leave, window pixels) and the window's size; edges
