@@ -221,10 +221,9 @@ posable::mobile::PhoneFolders ios_folders() {
       [self run:_lifecycle->session_created(true)];
       break;
     case Action::AttachSource:
-      // The CPU image as RGBA: what the renderer takes today (ar/README.md says how the
-      // renderer could share ARKit's pixel buffer instead).
-      _app->set_source(
-          posable::ar::ArkitSource::create(_session, posable::ar::ImageDelivery::Rgba));
+      // The captured image's YCbCr planes, the pixel buffer retained while a frame points into
+      // it; the renderer uploads them and turns them into RGB in its shader.
+      _app->set_source(posable::ar::ArkitSource::create(_session, posable::ar::ImageDelivery::Yuv));
       break;
     case Action::ResumeSession: {
       ARWorldTrackingConfiguration* configuration = [[ARWorldTrackingConfiguration alloc] init];

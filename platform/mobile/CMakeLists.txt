@@ -7,4 +7,4 @@ add_library(posable_mobile STATIC ${mobile_sources})
 add_library(posable::mobile ALIAS posable_mobile)
 target_include_directories(posable_mobile PUBLIC include)
 target_link_libraries(posable_mobile PUBLIC posable::app posable::posing glm::glm
-  PRIVATE posable_warnings)
+  PRIVATE posable::base posable_warnings)

@@ -267,9 +267,9 @@ void Shell::run_one(const mobile::Step& step) {
       make_camera_texture();
       break;
     case Action::AttachSource: {
-      // The CPU image as RGBA: what the renderer takes today (see ar/README.md for the external
-      // texture the renderer should sample instead).
-      std::unique_ptr<ar::ArcoreSource> source = arcore_.make_source(ar::ImageDelivery::Rgba);
+      // The CPU image's YCbCr planes as ARCore holds them; the renderer turns them into RGB in
+      // its shader (see ar/README.md for the external texture it could sample instead).
+      std::unique_ptr<ar::ArcoreSource> source = arcore_.make_source(ar::ImageDelivery::Yuv);
       camera_ = source.get();
       app_->set_source(std::move(source));
       geometry_ = glm::ivec3(-1);

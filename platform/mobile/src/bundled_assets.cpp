@@ -1,8 +1,10 @@
+#include <base/atomic_file.h>
 #include <mobile/bundled_assets.h>
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <string_view>
 #include <system_error>
 
 namespace posable::mobile {
@@ -17,10 +19,7 @@ std::string read_text(const fs::path& path) {
 }
 
 bool write_bytes(const fs::path& path, const char* data, std::size_t size) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(data, static_cast<std::streamsize>(size));
-  out.flush();
-  return static_cast<bool>(out);
+  return write_file_atomic(path, std::string_view(data, size)).ok();
 }
 
 // A file name the APK may hold that stays inside its folder.
@@ -88,6 +87,7 @@ std::string extract_assets(AssetReader& reader, std::span<const std::string> fol
     return "bundled assets: cannot move " + fresh.string() + " into place: " + ec.message();
   }
   fs::remove_all(old, ec);
+  (void)sync_folder(dest.parent_path());
   return {};
 }
 

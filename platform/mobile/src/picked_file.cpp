@@ -1,3 +1,4 @@
+#include <base/atomic_file.h>
 #include <mobile/picked_file.h>
 #include <unistd.h>
 
@@ -102,6 +103,8 @@ std::string copy_picked_file(int fd, std::string_view display_name, const std::s
     fs::remove(temporary, ec);
     return error;
   }
+  // The rename itself survives a power cut too.
+  (void)sync_folder(folder);
   path = target.string();
   return {};
 }
