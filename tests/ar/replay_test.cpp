@@ -214,6 +214,121 @@ TEST(Replay, TumTrajectoryBesideAnImageFolderIsInterpolated) {
   EXPECT_EQ(source->update(frame).status, FrameStatus::Ended);
 }
 
+// The recipe of ar/README.md on a folder laid out exactly as TUM publishes its RGB-D datasets:
+// rgb/ and depth/ with their lists, whose names (`rgb/<time>.png`) are relative to the dataset's
+// root, TUM's header comments, ground truth with 4 decimals at its own rate, accelerometer data;
+// and the session.json the README gives, copied from the README itself.
+std::string readme_tum_session_json() {
+  std::ifstream in(POSABLE_SOURCE_DIR "/ar/README.md");
+  std::string line;
+  std::string json;
+  bool in_block = false;
+  while (std::getline(in, line)) {
+    if (line.find("is therefore a session once this") != std::string::npos) in_block = true;
+    if (!in_block) continue;
+    if (line.rfind("    ", 0) == 0) {
+      json += line.substr(4) + "\n";
+    } else if (!json.empty()) {
+      break;
+    }
+  }
+  return json;
+}
+
+TEST(Replay, TumDatasetAsPublishedReplays) {
+  const std::string json = readme_tum_session_json();
+  ASSERT_NE(json.find("\"rgb.txt\""), std::string::npos) << "the README's recipe moved:\n" << json;
+  const auto& g = shared_generated_session();
+  const fs::path dir = fresh_temp_folder("tum_published") / "rgbd_dataset_freiburg1_xyz";
+  fs::create_directories(dir / "rgb");
+  fs::create_directories(dir / "depth");
+  cv::VideoCapture video((g.folder / "video.avi").string());
+  const double t0 = 1305031102.175304;
+  std::string rgb = "# color images\n# file: 'rgbd_dataset_freiburg1_xyz.bag'\n"
+                    "# timestamp filename\n";
+  std::string depth = "# depth maps\n# file: 'rgbd_dataset_freiburg1_xyz.bag'\n"
+                      "# timestamp filename\n";
+  std::vector<double> stamps;
+  for (int i = 0; i < 8; ++i) {
+    cv::Mat bgr;
+    ASSERT_TRUE(video.read(bgr));
+    cv::Mat frame;
+    cv::resize(bgr, frame, cv::Size(640, 480));
+    char stamp[32];
+    std::snprintf(stamp, sizeof(stamp), "%.6f", t0 + i / 30.0);
+    stamps.push_back(std::stod(stamp));
+    ASSERT_TRUE(cv::imwrite((dir / "rgb" / (std::string(stamp) + ".png")).string(), frame));
+    rgb += std::string(stamp) + " rgb/" + stamp + ".png\n";
+    cv::Mat d(480, 640, CV_16UC1, cv::Scalar(5000));
+    ASSERT_TRUE(cv::imwrite((dir / "depth" / (std::string(stamp) + ".png")).string(), d));
+    depth += std::string(stamp) + " depth/" + stamp + ".png\n";
+  }
+  ASSERT_TRUE(write_file_atomic(dir / "rgb.txt", rgb));
+  ASSERT_TRUE(write_file_atomic(dir / "depth.txt", depth));
+  ASSERT_TRUE(write_file_atomic(dir / "accelerometer.txt",
+                                "# accelerometer data\n# timestamp ax ay az\n"
+                                "1305031102.1758 0.0 -9.8 0.0\n"));
+  // Ground truth at 100 Hz, 4 decimals, in TUM's axes (OpenCV camera, +Z-up world).
+  std::string truth = "# ground truth trajectory\n# file: 'rgbd_dataset_freiburg1_xyz.bag'\n"
+                      "# timestamp tx ty tz qx qy qz qw\n";
+  std::vector<TimedPose> poses;
+  for (int i = 0; i < 40; ++i) {
+    char stamp[32];
+    std::snprintf(stamp, sizeof(stamp), "%.4f", 1305031102.1600 + i * 0.01);
+    poses.push_back({std::stod(stamp), testing::generated_pose(std::stod(stamp) - t0, {})});
+  }
+  const std::string body = pose_file_text(poses, CameraAxes::OpenCv, WorldAxes::ZUp);
+  truth += body.substr(body.find('\n') + 1);  // TUM's own header instead of ours
+  ASSERT_TRUE(write_file_atomic(dir / "groundtruth.txt", truth));
+  ASSERT_TRUE(write_file_atomic(dir / "session.json", json));
+
+  auto source = open_stepping(dir);
+  ASSERT_TRUE(source);
+  EXPECT_EQ(source->info().intrinsics.width, 640);
+  CameraFrame frame;
+  for (int i = 0; i < 8; ++i) {
+    ASSERT_EQ(source->update(frame).status, FrameStatus::NewFrame) << i;
+    EXPECT_NEAR(frame.timestamp, stamps[static_cast<std::size_t>(i)], 1e-6);
+    EXPECT_EQ(frame.image.width, 640);
+    ASSERT_EQ(frame.tracking.state, TrackingState::Normal) << i;
+    // Between ground-truth samples 10 ms apart, the interpolated pose is close to the path.
+    const glm::dmat4 expected =
+        testing::generated_pose(stamps[static_cast<std::size_t>(i)] - t0, {});
+    EXPECT_LT(pose_error(frame.camera_to_world, expected), 2e-3) << i;
+  }
+  EXPECT_EQ(source->update(frame).status, FrameStatus::Ended);
+}
+
+// Names in a frame-time file come from whoever wrote it: none may reach outside the session.
+TEST(Replay, FrameTimeNamesStayInsideTheSession) {
+  const auto& g = shared_generated_session();
+  const fs::path root = fresh_temp_folder("tum_escape");
+  const fs::path dir = root / "session";
+  fs::create_directories(dir / "rgb");
+  cv::VideoCapture video((g.folder / "video.avi").string());
+  cv::Mat bgr;
+  ASSERT_TRUE(video.read(bgr));
+  ASSERT_TRUE(cv::imwrite((root / "outside.png").string(), bgr));
+  ASSERT_TRUE(cv::imwrite((dir / "rgb" / "0.png").string(), bgr));
+  ASSERT_TRUE(write_file_atomic(dir / "poses.txt", pose_file_text({g.poses[0], g.poses[1]},
+                                                                   CameraAxes::Gl, WorldAxes::YUp)));
+  SessionDescription d;
+  d.intrinsics = g.calibration.intrinsics;
+  d.images = "rgb";
+  d.frame_times = "rgb.txt";
+  ASSERT_TRUE(write_file_atomic(dir / "session.json", session_json(d)));
+  for (const std::string& name : {std::string("../outside.png"), std::string("../../outside.png"),
+                                  (root / "outside.png").string()}) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(write_file_atomic(dir / "rgb.txt", "0.0 " + name + "\n"));
+    const auto opened = ReplaySource::open(dir);
+    ASSERT_FALSE(opened);
+    EXPECT_TRUE(opened.message().find("leaves the session") != std::string::npos ||
+                opened.message().find("absolute") != std::string::npos)
+        << opened.message();
+  }
+}
+
 TEST(Replay, DistortedSessionsAreUndistortedOnReplay) {
   // The same frames declared with pincushion distortion come back pinhole: a straight row of the
   // stored image bends, so the replayed image differs near the borders but not at the centre.

@@ -132,6 +132,32 @@ bool is_image_file(const fs::path& p) {
          ext == ".tiff" || ext == ".ppm" || ext == ".pgm" || ext == ".webp";
 }
 
+// The image a frame-time line names: relative to the image folder, or, as TUM's rgb.txt writes
+// them (`rgb/<time>.png`), relative to the folder of the frame-time file. A name from a file may
+// not reach outside the session.
+Result<fs::path> named_image(const fs::path& images, const fs::path& times_file,
+                             const std::string& name) {
+  using R = Result<fs::path>;
+  const fs::path rel(name);
+  if (rel.is_absolute() || rel.has_root_name()) {
+    return R::failure(times_file.string() + ": image name '" + name +
+                      "' is absolute (names are relative to the session)");
+  }
+  for (const fs::path& part : rel) {
+    if (part == "..") {
+      return R::failure(times_file.string() + ": image name '" + name +
+                        "' leaves the session folder");
+    }
+  }
+  std::error_code ec;
+  const fs::path in_images = images / rel;
+  if (fs::is_regular_file(in_images, ec)) return in_images;
+  const fs::path beside_times = times_file.parent_path() / rel;
+  if (fs::is_regular_file(beside_times, ec)) return beside_times;
+  return R::failure(in_images.string() + ": image named by " + times_file.string() +
+                    " not found (nor " + beside_times.string() + ")");
+}
+
 std::string seconds(double s) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.3f s", s);
@@ -194,12 +220,9 @@ Result<std::unique_ptr<ReplaySource>> ReplaySource::open(const fs::path& folder,
             return R::failure((folder / d.frame_times).string() +
                               ": every line needs a file name when any has one");
           }
-          const fs::path p = dir / t.name;
-          if (!fs::is_regular_file(p, ec)) {
-            return R::failure(p.string() + ": image named by " + (folder / d.frame_times).string() +
-                              " not found");
-          }
-          impl->image_files.push_back(p);
+          auto p = named_image(dir, folder / d.frame_times, t.name);
+          if (!p) return R::failure(p.message());
+          impl->image_files.push_back(p.value());
         }
       } else {
         for (const auto& entry : fs::directory_iterator(dir, ec)) {
