@@ -111,7 +111,8 @@ TEST(PosableRig, BrokenFilesGetAnErrorNamingTheFile) {
         "undecodable_image.gltf", "uri_percent_encoded.gltf", "tristrips.ply",
         "big_endian_doubles.ply", "corner_texcoords.ply",    "negative_indices.obj",
         "binary_says_solid.stl", "ascii_two_solids.stl",    "colour_cube.off",
-        "spot_mutated_weld_overflow.stl"};
+        "spot_mutated_weld_overflow.stl", "quantized.gltf",   "texture_png16.gltf",
+        "texture_palette.gltf",    "texture_basisu.gltf"};
     const bool legal = name.starts_with("control_") || odd_but_legal.count(name) > 0;
     if (legal) continue;
     ++broken;

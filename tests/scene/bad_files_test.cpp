@@ -76,6 +76,13 @@ const std::map<std::string, std::string>& expected() {
       {"zero_index.obj", "out of range"},
       {"bad_vertex.stl", "3 numbers"},
       {"spot_mutated_weld_overflow.stl", ""},
+      {"draco_required.gltf", "KHR_draco_mesh_compression"},
+      {"draco_without_fallback.gltf", "KHR_draco_mesh_compression"},
+      {"meshopt_fallback_only.gltf", "EXT_meshopt_compression"},
+      {"quantized.gltf", ""},
+      {"texture_png16.gltf", ""},
+      {"texture_palette.gltf", ""},
+      {"texture_basisu.gltf", ""},
   };
   return table;
 }

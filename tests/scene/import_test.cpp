@@ -407,6 +407,55 @@ TEST(Import, StlBinaryOrAsciiByContentNotHeader) {
   EXPECT_EQ(ascii.model.bounds().second, glm::vec3(6.0f, 1.0f, 1.0f));
 }
 
+// Textures as real files hold them, in data URIs: 16-bit and palette PNGs decode to RGBA8.
+TEST(Import, SixteenBitAndPalettePngTextures) {
+  const LoadResult wide = load_model(POSABLE_TEST_DATA "/bad/texture_png16.gltf");
+  ASSERT_TRUE(wide.ok()) << wide.error;
+  ASSERT_EQ(wide.model.images.size(), 1u);
+  const Image& w = wide.model.images[0];
+  ASSERT_EQ(w.width, 2);
+  ASSERT_EQ(w.height, 1);
+  EXPECT_EQ(w.mime_type, "image/png");
+  // 16-bit (0x1234, 0x8000, 0xffff) and (0, 0x00ff, 0x0100) keep their high bytes.
+  EXPECT_EQ(w.rgba, (std::vector<std::uint8_t>{0x12, 0x80, 0xff, 255, 0, 0, 1, 255}));
+  EXPECT_EQ(wide.model.materials.at(0).base_color_texture.texture, 0);
+
+  const LoadResult indexed = load_model(POSABLE_TEST_DATA "/bad/texture_palette.gltf");
+  ASSERT_TRUE(indexed.ok()) << indexed.error;
+  ASSERT_EQ(indexed.model.images.size(), 1u);
+  // Indices 0 1 / 2 0 into red, green, half-transparent blue.
+  EXPECT_EQ(indexed.model.images[0].rgba,
+            (std::vector<std::uint8_t>{255, 0, 0, 255, 0, 255, 0, 255,  //
+                                       0, 0, 255, 128, 255, 0, 0, 255}));
+}
+
+TEST(Import, GltfExtensionsNamedWhenUnreadable) {
+  for (const char* name : {"draco_required.gltf", "draco_without_fallback.gltf"}) {
+    const LoadResult r = load_model(std::string(POSABLE_TEST_DATA "/bad/") + name);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error.find("KHR_draco_mesh_compression (Draco mesh compression)"),
+              std::string::npos)
+        << r.error;
+    EXPECT_NE(r.error.find("export it again without Draco"), std::string::npos) << r.error;
+  }
+  const LoadResult meshopt = load_model(POSABLE_TEST_DATA "/bad/meshopt_fallback_only.gltf");
+  EXPECT_NE(meshopt.error.find("EXT_meshopt_compression (meshoptimizer"), std::string::npos)
+      << meshopt.error;
+  // Quantized attributes are read.
+  const LoadResult quantized = load_model(POSABLE_TEST_DATA "/bad/quantized.gltf");
+  ASSERT_TRUE(quantized.ok()) << quantized.error;
+  EXPECT_EQ(quantized.model.bounds().second, glm::vec3(2.0f, 2.0f, 0.0f));
+  // Textures in a format Posable can't decode: the model loads without them, and says why.
+  const LoadResult basisu = load_model(POSABLE_TEST_DATA "/bad/texture_basisu.gltf");
+  ASSERT_TRUE(basisu.ok()) << basisu.error;
+  EXPECT_TRUE(basisu.model.images.empty());
+  bool named = false;
+  for (const std::string& w : basisu.warnings) named |= w.find("KHR_texture_basisu") == 0 ||
+                                                        w.find("KHR_texture_basisu (KTX2") !=
+                                                            std::string::npos;
+  EXPECT_TRUE(named);
+}
+
 // Files beyond the limits are refused with the limit in the message, before their data is read.
 TEST(Import, LimitsRefuseLargeModelsWithAMessage) {
   ImportLimits small;

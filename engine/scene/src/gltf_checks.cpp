@@ -14,6 +14,102 @@ using nlohmann::json;
 
 constexpr std::size_t max_json_depth = 64;
 
+struct Extension {
+  const char* name;
+  const char* what;
+  const char* advice;  // for a file Posable can't read because of it
+};
+
+// Compressed geometry Posable can't decode: with it, the file's meshes can't be read at all.
+constexpr Extension geometry_codecs[] = {
+    {"KHR_draco_mesh_compression", "Draco mesh compression",
+     "export it again without Draco compression"},
+    {"EXT_meshopt_compression", "meshoptimizer compression",
+     "export it again without meshopt compression"},
+    {"KHR_meshopt_compression", "meshoptimizer compression",
+     "export it again without meshopt compression"},
+};
+
+// Image formats stb_image can't decode: the model loads, those textures are left out.
+constexpr Extension texture_codecs[] = {
+    {"KHR_texture_basisu", "KTX2 / Basis Universal textures", ""},
+    {"EXT_texture_webp", "WebP textures", ""},
+    {"EXT_texture_avif", "AVIF textures", ""},
+};
+
+// Read as far as Posable needs them (quantized attributes are read like any other).
+bool readable(const std::string& name) {
+  return name == "KHR_mesh_quantization" || name == "KHR_texture_transform" ||
+         name == "KHR_materials_emissive_strength" || name.rfind("KHR_materials_", 0) == 0;
+}
+
+const Extension* geometry_codec(const std::string& name) {
+  for (const Extension& e : geometry_codecs) {
+    if (name == e.name) return &e;
+  }
+  return nullptr;
+}
+
+std::string cannot_read(const Extension& e) {
+  return std::string("the file's meshes are stored with the glTF extension ") + e.name + " (" +
+         e.what + "), which Posable can't read; " + e.advice;
+}
+
+bool has_extension(const json& object, const char* name) {
+  if (!object.is_object()) return false;
+  const auto ext = object.find("extensions");
+  return ext != object.end() && ext->is_object() && ext->contains(name);
+}
+
+// Geometry that only a compression extension holds, used but not required (the file then
+// claims to have uncompressed fallback data, which it may not): an accessor of a compressed
+// primitive without a buffer view, or a meshopt buffer view whose buffer is only a fallback.
+std::string compressed_only(const json& doc) {
+  const auto accessors = doc.find("accessors");
+  const auto meshes = doc.find("meshes");
+  if (meshes != doc.end() && meshes->is_array()) {
+    for (const json& mesh : *meshes) {
+      if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) {
+        continue;
+      }
+      for (const json& prim : mesh["primitives"]) {
+        if (!has_extension(prim, "KHR_draco_mesh_compression")) continue;
+        const auto attributes = prim.find("attributes");
+        if (attributes == prim.end() || !attributes->is_object()) continue;
+        const auto position = attributes->find("POSITION");
+        if (position == attributes->end() || !position->is_number_unsigned() ||
+            accessors == doc.end() || !accessors->is_array()) {
+          continue;
+        }
+        const auto index = position->get<std::size_t>();
+        if (index < accessors->size() && !(*accessors)[index].contains("bufferView")) {
+          return cannot_read(geometry_codecs[0]);
+        }
+      }
+    }
+  }
+  const auto views = doc.find("bufferViews");
+  const auto buffers = doc.find("buffers");
+  if (views == doc.end() || !views->is_array() || buffers == doc.end() || !buffers->is_array()) {
+    return {};
+  }
+  for (const json& view : *views) {
+    for (const char* name : {"EXT_meshopt_compression", "KHR_meshopt_compression"}) {
+      if (!has_extension(view, name)) continue;
+      const auto buffer = view.find("buffer");
+      if (buffer == view.end() || !buffer->is_number_unsigned()) continue;
+      const auto b = buffer->get<std::size_t>();
+      if (b >= buffers->size()) continue;
+      const json& target = (*buffers)[b];
+      const bool fallback_only =
+          has_extension(target, name) && target["extensions"][name].is_object() &&
+          target["extensions"][name].value("fallback", false);
+      if (fallback_only) return cannot_read(*geometry_codec(name));
+    }
+  }
+  return {};
+}
+
 // Nesting depth of a JSON text, counted outside strings; tinygltf parses extras recursively.
 std::size_t json_depth(const char* text, std::size_t size) {
   std::size_t depth = 0;
@@ -45,8 +141,6 @@ std::uint32_t read_u32(const Bytes& b, std::size_t at) {
 
 }  // namespace
 
-// Checks the JSON before tinygltf sees it: well-formed, not absurdly deep, URIs inside the folder,
-// no required extension Posable can't read.
 std::string check_json(const char* text, std::size_t size) {
   if (json_depth(text, size) > max_json_depth) return "the JSON is nested too deeply";
   json doc = json::parse(text, text + size, nullptr, false);
@@ -86,13 +180,32 @@ std::string check_json(const char* text, std::size_t size) {
     for (const json& e : *required) {
       if (!e.is_string()) continue;
       const std::string name = e.get<std::string>();
-      const bool readable = name == "KHR_mesh_quantization" || name == "KHR_texture_transform" ||
-                            name.rfind("KHR_materials_", 0) == 0;
-      if (!readable)
-        return "the file requires the extension " + name + ", which Posable can't read";
+      if (const Extension* codec = geometry_codec(name)) return cannot_read(*codec);
+      bool texture_codec = false;
+      for (const Extension& t : texture_codecs) texture_codec |= name == t.name;
+      if (!readable(name) && !texture_codec) {
+        return "the file needs the glTF extension " + name + ", which Posable can't read";
+      }
     }
   }
-  return {};
+  return compressed_only(doc);
+}
+
+std::string describe_extension(const std::string& name) {
+  for (const Extension& e : geometry_codecs) {
+    if (name == e.name) return name + " (" + e.what + ")";
+  }
+  for (const Extension& e : texture_codecs) {
+    if (name == e.name) return name + " (" + e.what + ")";
+  }
+  return name;
+}
+
+bool is_texture_codec(const std::string& name) {
+  for (const Extension& e : texture_codecs) {
+    if (name == e.name) return true;
+  }
+  return false;
 }
 
 // Validates the GLB container and finds its JSON chunk.

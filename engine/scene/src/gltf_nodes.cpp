@@ -10,6 +10,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "gltf_accessors.h"
+#include "gltf_checks.h"
 
 namespace posable::scene::detail {
 namespace {
@@ -105,8 +106,14 @@ class Converter {
     }
     if (has_morph_targets_) out_.warnings.push_back("morph targets dropped");
     for (const std::string& extension : m_.extensionsUsed) {
-      if (extension != "KHR_mesh_quantization") {
-        out_.warnings.push_back("the extension " + extension + " is not kept");
+      if (extension == "KHR_mesh_quantization") continue;
+      if (is_texture_codec(extension)) {
+        out_.warnings.push_back("textures stored with the extension " +
+                                describe_extension(extension) +
+                                " can't be decoded; the model is shown without them");
+      } else {
+        out_.warnings.push_back("the extension " + describe_extension(extension) +
+                                " is not kept");
       }
     }
     return {};

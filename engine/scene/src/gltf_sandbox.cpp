@@ -4,6 +4,7 @@
 #include <cctype>
 #include <fstream>
 #include <optional>
+#include <string_view>
 #include <system_error>
 #include <vector>
 
@@ -26,6 +27,41 @@ std::string decode_percent(const std::string& s) {
   return out;
 }
 
+// tinygltf reads data: URIs itself only for the media types it knows (PNG, JPEG, BMP, GIF, plain
+// buffers); any other (an image/ktx2 or image/webp texture) it takes for a file name and asks for
+// "<folder>/data:...". Such a request is answered here with the URI's payload, so that the image
+// reaches decode_image, which leaves it out with a warning, instead of failing the whole file.
+std::optional<std::vector<unsigned char>> data_uri_payload(const std::string& path) {
+  const std::size_t at = path.find("/data:");
+  if (at == std::string::npos) return std::nullopt;
+  const std::string uri = path.substr(at + 1);
+  const std::size_t comma = uri.find(',');
+  if (comma == std::string::npos) return std::nullopt;
+  const std::string header = uri.substr(0, comma);
+  const std::string payload = uri.substr(comma + 1);
+  std::vector<unsigned char> bytes;
+  if (header.size() >= 7 && header.compare(header.size() - 7, 7, ";base64") == 0) {
+    static constexpr std::string_view alphabet =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::uint32_t bits = 0;
+    int count = 0;
+    for (const char c : payload) {
+      if (c == '=') break;
+      const std::size_t v = alphabet.find(c);
+      if (v == std::string_view::npos) return std::nullopt;
+      bits = (bits << 6) | static_cast<std::uint32_t>(v);
+      count += 6;
+      if (count >= 8) {
+        count -= 8;
+        bytes.push_back(static_cast<unsigned char>((bits >> count) & 0xff));
+      }
+    }
+  } else {
+    const std::string text = decode_percent(payload);
+    bytes.assign(text.begin(), text.end());
+  }
+  return bytes;
+}
 
 std::optional<fs::path> inside(const Sandbox& box, const std::string& path) {
   std::error_code ec;
@@ -38,6 +74,7 @@ std::optional<fs::path> inside(const Sandbox& box, const std::string& path) {
 }
 
 bool sandbox_exists(const std::string& path, void* user) {
+  if (data_uri_payload(path)) return true;
   auto* box = static_cast<Sandbox*>(user);
   const auto resolved = inside(*box, path);
   std::error_code ec;
@@ -52,6 +89,10 @@ std::string sandbox_expand(const std::string& path, void*) { return path; }
 
 bool sandbox_read(std::vector<unsigned char>* out, std::string* err, const std::string& path,
                   void* user) {
+  if (auto payload = data_uri_payload(path)) {
+    *out = std::move(*payload);
+    return true;
+  }
   auto* box = static_cast<Sandbox*>(user);
   const auto resolved = inside(*box, path);
   if (!resolved) {

@@ -221,3 +221,79 @@ write('vertex_count_past_end.ply', 'ply\nformat ascii 1.0\nelement vertex 200000
 write('zero_index.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n')
 write('bad_vertex.stl', 'solid broken\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n'
       'vertex 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid broken\n')
+
+# glTF extensions Posable can't read, and ones it reads.
+write('draco_required.gltf', json.dumps(triangle_gltf({
+    'extensionsUsed': ['KHR_draco_mesh_compression'],
+    'extensionsRequired': ['KHR_draco_mesh_compression']})))
+draco = triangle_gltf({'extensionsUsed': ['KHR_draco_mesh_compression']})
+del draco['accessors'][0]['bufferView']  # the positions live only in the Draco stream
+draco['meshes'][0]['primitives'][0]['extensions'] = {
+    'KHR_draco_mesh_compression': {'bufferView': 0, 'attributes': {'POSITION': 0}}}
+write('draco_without_fallback.gltf', json.dumps(draco))
+meshopt = triangle_gltf({'extensionsUsed': ['EXT_meshopt_compression']})
+meshopt['buffers'].append({'byteLength': 36, 'extensions': {'EXT_meshopt_compression':
+                                                             {'fallback': True}}})
+meshopt['bufferViews'][0] = {'buffer': 1, 'byteLength': 36, 'extensions': {
+    'EXT_meshopt_compression': {'buffer': 0, 'byteLength': 20, 'byteStride': 12, 'count': 3,
+                                'mode': 'ATTRIBUTES'}}}
+write('meshopt_fallback_only.gltf', json.dumps(meshopt))
+# Quantized positions (KHR_mesh_quantization): normalized shorts, scaled back by the node.
+qpos = [0, 0, 0, 32767, 0, 0, 0, 32767, 0]
+qblob = struct.pack('<9h', *qpos) + b'\0\0'
+quantized = {
+    'asset': {'version': '2.0'}, 'scene': 0, 'scenes': [{'nodes': [0]}],
+    'extensionsUsed': ['KHR_mesh_quantization'], 'extensionsRequired': ['KHR_mesh_quantization'],
+    'nodes': [{'mesh': 0, 'scale': [2, 2, 2]}],
+    'meshes': [{'primitives': [{'attributes': {'POSITION': 0}}]}],
+    'accessors': [{'bufferView': 0, 'componentType': 5122, 'normalized': True, 'type': 'VEC3',
+                   'count': 3, 'min': [0, 0, 0], 'max': [32767, 32767, 0]}],
+    'bufferViews': [{'buffer': 0, 'byteLength': 18}],
+    'buffers': [{'byteLength': len(qblob), 'uri': 'data:application/octet-stream;base64,' +
+                 base64.b64encode(qblob).decode()}]}
+write('quantized.gltf', json.dumps(quantized))
+
+
+def png(width, height, depth, colour, raw_rows, plte=b'', trns=b''):
+    """A PNG from unfiltered rows (filter byte 0 added here)."""
+    import zlib
+
+    def chunk(kind, data):
+        return (struct.pack('>I', len(data)) + kind + data +
+                struct.pack('>I', zlib.crc32(kind + data) & 0xffffffff))
+    ihdr = struct.pack('>IIBBBBB', width, height, depth, colour, 0, 0, 0)
+    raw = b''.join(b'\0' + r for r in raw_rows)
+    out = b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', ihdr)
+    if plte:
+        out += chunk(b'PLTE', plte)
+    if trns:
+        out += chunk(b'tRNS', trns)
+    return out + chunk(b'IDAT', zlib.compress(raw, 9)) + chunk(b'IEND', b'')
+
+
+def textured_with(png_bytes, extra=None):
+    doc = triangle_gltf({'images': [{'uri': 'data:image/png;base64,' +
+                                     base64.b64encode(png_bytes).decode()}],
+                         'textures': [{'source': 0}],
+                         'materials': [{'pbrMetallicRoughness':
+                                        {'baseColorTexture': {'index': 0}}}]})
+    doc['meshes'][0]['primitives'][0]['material'] = 0
+    for key, value in (extra or {}).items():
+        doc[key] = value
+    return doc
+
+
+# 16-bit RGB, 2 x 1: (0x1234, 0x8000, 0xffff) and (0, 0x00ff, 0x0100).
+png16 = png(2, 1, 16, 2, [struct.pack('>6H', 0x1234, 0x8000, 0xffff, 0, 0x00ff, 0x0100)])
+write('texture_png16.gltf', json.dumps(textured_with(png16)))
+# A palette PNG, 2 x 2, 4 bits per index, the third entry half transparent.
+palette = bytes([255, 0, 0, 0, 255, 0, 0, 0, 255])
+png_palette = png(2, 2, 4, 3, [bytes([0x01]), bytes([0x20])], plte=palette,
+                  trns=bytes([255, 255, 128]))
+write('texture_palette.gltf', json.dumps(textured_with(png_palette)))
+# Basis Universal textures (KTX2), required: the model loads, the texture is left out.
+basisu = textured_with(png16, {'extensionsUsed': ['KHR_texture_basisu'],
+                               'extensionsRequired': ['KHR_texture_basisu']})
+basisu['textures'] = [{'extensions': {'KHR_texture_basisu': {'source': 0}}}]
+basisu['images'][0] = {'uri': 'data:image/ktx2;base64,' + base64.b64encode(b'\xabKTX 20\xbb').decode()}
+write('texture_basisu.gltf', json.dumps(basisu))

@@ -45,7 +45,9 @@ struct ImportLimits {
 /// scene::Mesh per drawn primitive (a mesh used by two nodes appears twice). Materials, textures,
 /// samplers and images are kept; images keep their encoded bytes and are decoded to RGBA8. Image
 /// and buffer URIs must stay inside the model's folder (data: URIs are fine); nothing outside it is
-/// opened.
+/// opened. Extensions: quantized attributes (KHR_mesh_quantization) are read; meshes stored only
+/// with Draco or meshopt compression are refused with a message naming the extension; textures
+/// in formats stb_image can't decode (KTX2/Basis, WebP) are left out with a warning.
 ///
 /// OBJ, PLY, OFF, STL: one mesh, polygons triangulated as fans, with normals, texture coordinates
 /// and colours where the file has them, and one vertex per distinct (file vertex, texture
