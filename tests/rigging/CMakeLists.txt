@@ -4,3 +4,7 @@ posable_add_test(rigging_tests
   LIBS posable::rigging)
 # Its own executable: it replaces the global operator new to make allocations fail on purpose.
 posable_add_test(rigging_oom_tests SOURCES out_of_memory_test.cpp shapes.cpp LIBS posable::rigging)
+# Rig quality on built creatures and the sample models (tips, stability, visibility).
+posable_add_test(rig_quality_tests
+  SOURCES rig_quality_test.cpp creatures.cpp rig_quality.cpp shapes.cpp
+  LIBS posable::rigging posable::scene)

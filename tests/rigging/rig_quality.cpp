@@ -1,0 +1,158 @@
+#include "rig_quality.h"
+
+#include <scene/import.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+
+namespace posable::rigging::test {
+
+std::vector<int> dominant_joints(const Rig& rig, const Creature& model) {
+  std::vector<int> out;
+  for (const Eigen::Vector3d& tip : model.tips) {
+    const int v = nearest_vertex(model.shape, tip);
+    out.push_back(rig.joints[static_cast<std::size_t>(v)][0]);  // largest weight first
+  }
+  return out;
+}
+
+std::vector<char> own_bones(const Rig& rig, const Creature& model) {
+  const std::vector<int> dominant = dominant_joints(rig, model);
+  std::vector<char> own(dominant.size(), 0);
+  for (std::size_t t = 0; t < dominant.size(); ++t) {
+    const int j = dominant[t];
+    own[t] = rig.parent[static_cast<std::size_t>(j)] >= 0 &&
+             std::count(dominant.begin(), dominant.end(), j) == 1;
+  }
+  return own;
+}
+
+int moved_joints(const Rig& a, const Rig& b, double tolerance) {
+  double extent = 0.0;
+  for (const Eigen::Vector3d& p : a.position) {
+    for (const Eigen::Vector3d& q : a.position) extent = std::max(extent, (p - q).norm());
+  }
+  const double tol = tolerance * std::max(extent, 1e-12);
+  int moved = 0;
+  for (const Eigen::Vector3d& q : b.position) {
+    const bool kept = std::any_of(a.position.begin(), a.position.end(),
+                                  [&](const Eigen::Vector3d& p) { return (p - q).norm() <= tol; });
+    moved += kept ? 0 : 1;
+  }
+  return moved;
+}
+
+namespace {
+
+Shape flatten(const scene::Model& model) {
+  Shape s;
+  for (const scene::Mesh& mesh : model.meshes) {
+    const auto offset = static_cast<std::uint32_t>(s.vertex_count());
+    for (const auto& p : mesh.positions) s.positions.insert(s.positions.end(), {p.x, p.y, p.z});
+    for (std::uint32_t i : mesh.indices) s.triangles.push_back(i + offset);
+  }
+  return s;
+}
+
+struct NamedTip {
+  const char* name;
+  Eigen::Vector3d at;  // in the file's coordinates (after its node transforms)
+};
+
+// Limb tips of the sample models, read off each model by hand.
+const std::map<std::string, std::vector<NamedTip>>& known_tips() {
+  static const std::map<std::string, std::vector<NamedTip>> tips = {
+      {"trex.glb",
+       {{"head", {0, 12.8345, 14.4278}},
+        {"tail", {0, 9.0054, -16.6017}},
+        {"left foot", {2.909, 0.091, 2.963}},
+        {"right foot", {-2.909, 0.091, 2.963}},
+        {"left hand", {1.972, 5.726, 6.399}},
+        {"right hand", {-1.972, 5.726, 6.399}}}},
+      {"fox.glb",
+       {{"snout", {0, 53.72, 66.62}},
+        {"tail", {0, 20.145, -88.095}},
+        {"left ear", {12.59, 78.91, 50.62}},
+        {"right ear", {-12.59, 78.91, 50.62}},
+        {"left fore foot", {4.908, -0.06, 17.18}},
+        {"right fore foot", {-4.908, -0.06, 17.18}},
+        {"left hind foot", {4.477, -0.122, -31.96}},
+        {"right hind foot", {-4.477, -0.122, -31.96}}}},
+      {"cesium_man.glb",
+       {{"head", {0, 1.5065, 0.1226}},
+        {"left hand", {0.5691, 0.7771, 0.1721}},
+        {"right hand", {-0.5691, 0.7771, 0.1721}},
+        {"left foot", {0.0914, 0, 0.1463}},
+        {"right foot", {-0.0914, 0, 0.1463}}}},
+      {"rigged_figure.glb",
+       {{"head", {0, 1.45, 0}},
+        {"left hand", {0.5895, 0.7799, 0.1524}},
+        {"right hand", {-0.5895, 0.7799, 0.1524}},
+        {"left foot", {0.1322, 0, 0.1779}},
+        {"right foot", {-0.1322, 0, 0.1779}}}},
+      {"robot_expressive.glb",
+       {{"head", {-0.0765, 4.4409, -0.0983}},
+        {"left hand", {3.3066, 2.4309, 0.4273}},
+        {"right hand", {-3.312, 2.4309, 0.4273}},
+        {"left foot", {0.5, -0.02, 0.07}},
+        {"right foot", {-0.886, -0.02, 0.16}}}},
+      {"stool.glb",
+       {{"foot 1", {0.1465, 0, 0.159}},
+        {"foot 2", {0.1465, 0, -0.136}},
+        {"foot 3", {-0.137, 0, -0.138}},
+        {"foot 4", {-0.137, 0, 0.158}}}},
+      {"table.glb",
+       {{"foot 1", {0.465, 0, 0.25}},
+        {"foot 2", {0.465, 0, -0.25}},
+        {"foot 3", {-0.465, 0, -0.25}},
+        {"foot 4", {-0.465, 0, 0.25}}}},
+      {"kenney_chair.glb",
+       {{"foot 1", {0.287, 0, 0.344}},
+        {"foot 2", {0.287, 0, -0.236}},
+        {"foot 3", {-0.293, 0, -0.236}},
+        {"foot 4", {-0.293, 0, 0.344}},
+        {"top of the back", {0, 1.363, -0.18}}}},
+  };
+  return tips;
+}
+
+}  // namespace
+
+Creature load_model_file(const std::string& path) {
+  const scene::LoadResult loaded = scene::load_model(path);
+  Creature c;
+  c.name = std::filesystem::path(path).filename().string();
+  if (!loaded.ok()) return c;
+  c.shape = flatten(loaded.model);
+  return c;
+}
+
+std::vector<Creature> sample_models() {
+  std::vector<std::string> paths = {std::string(POSABLE_SOURCE_DIR) + "/assets/models/trex.glb"};
+  std::vector<std::string> meshes;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(POSABLE_SOURCE_DIR) +
+                                                           "/tests/data/meshes")) {
+    const std::string ext = e.path().extension().string();
+    if (ext == ".glb" || ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl") {
+      meshes.push_back(e.path().string());
+    }
+  }
+  std::sort(meshes.begin(), meshes.end());
+  paths.insert(paths.end(), meshes.begin(), meshes.end());
+  std::vector<Creature> out;
+  for (const std::string& path : paths) {
+    Creature c = load_model_file(path);
+    const auto it = known_tips().find(c.name);
+    if (it != known_tips().end()) {
+      for (const NamedTip& t : it->second) {
+        c.tips.push_back(t.at);
+        c.tip_names.emplace_back(t.name);
+      }
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+}  // namespace posable::rigging::test
