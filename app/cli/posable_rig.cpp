@@ -32,7 +32,7 @@ enum Exit : int {
   kCannotWrite = 5,
 };
 
-constexpr const char* kUsage = R"(usage: posable-rig IN -n N -o OUT.glb [options]
+constexpr const char* usage_text = R"(usage: posable-rig IN -n N -o OUT.glb [options]
 
 Rigs the model in IN (glTF .gltf/.glb, OBJ, PLY, OFF or STL) with N control handles and writes a
 skinned binary glTF: the original meshes, materials and textures, a joint hierarchy placed where
@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
   bool help = false;
   if (const int code = parse(argc, argv, args, help); code != kOk) return code;
   if (help) {
-    std::cout << kUsage;
+    std::cout << usage_text;
     return kOk;
   }
 

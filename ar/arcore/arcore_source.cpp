@@ -2,6 +2,7 @@
 #include <arcore_c_api.h>
 
 #include <cstdint>
+#include <glm/gtc/type_ptr.hpp>
 #include <string>
 
 namespace posable::ar {
@@ -10,11 +11,7 @@ namespace {
 glm::mat4 pose_matrix(const ArSession* session, const ArPose* pose) {
   float m[16];
   ArPose_getMatrix(session, pose, m);  // column-major
-  glm::mat4 out;
-  for (int c = 0; c < 4; ++c) {
-    out[c] = glm::vec4(m[4 * c], m[4 * c + 1], m[4 * c + 2], m[4 * c + 3]);
-  }
-  return out;
+  return glm::make_mat4(m);
 }
 
 // Owns an ArPose for the length of a scope.

@@ -106,11 +106,11 @@ int rotation_from_image_axis(glm::vec2 image_x_in_view) {
   const float len = glm::length(image_x_in_view);
   if (!(len > 0.0f)) return -1;
   const glm::vec2 d = image_x_in_view / len;
-  constexpr float kNear = 0.99f;
-  if (d.x > kNear) return 0;
-  if (d.y > kNear) return 90;
-  if (d.x < -kNear) return 180;
-  if (d.y < -kNear) return 270;
+  constexpr float nearly_one = 0.99f;
+  if (d.x > nearly_one) return 0;
+  if (d.y > nearly_one) return 90;
+  if (d.x < -nearly_one) return 180;
+  if (d.y < -nearly_one) return 270;
   return -1;
 }
 

@@ -16,7 +16,7 @@
 namespace posable::test {
 
 inline std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
+  auto dir = std::filesystem::temp_directory_path() /
                    ("posable_app_" + std::to_string(getpid()) + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);

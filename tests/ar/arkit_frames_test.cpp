@@ -13,7 +13,7 @@ namespace {
 std::array<float, 16> to_array(const glm::mat4& m) {
   std::array<float, 16> out{};
   for (int c = 0; c < 4; ++c) {
-    for (int r = 0; r < 4; ++r) out[static_cast<std::size_t>(4 * c + r)] = m[c][r];
+    for (int r = 0; r < 4; ++r) out[static_cast<std::size_t>(c) * 4 + static_cast<std::size_t>(r)] = m[c][r];
   }
   return out;
 }
@@ -154,7 +154,7 @@ TEST(ArkitFrames, CapturedImagePlanesBecomeYuvOrRgba) {
   ASSERT_EQ(out.image.width, 4);
   EXPECT_EQ(out.image.data()[0], 0);
   EXPECT_EQ(out.image.data()[4 * 2], 255);
-  EXPECT_EQ(out.image.data()[out.image.stride + 4 * 3 + 1], 255);
+  EXPECT_EQ(out.image.data()[static_cast<std::size_t>(out.image.stride) + 4 * 3 + 1], 255);
 }
 
 TEST(ArkitFrames, EachInterfaceOrientationTurnsTheSensorImageUpright) {

@@ -87,6 +87,7 @@ TEST(Conventions, TumFileRoundTripsThroughTheSessionPoseFile) {
   std::filesystem::create_directories(dir);
   std::mt19937 rng(5);
   std::vector<TimedPose> truth;
+  truth.reserve(20);
   for (int i = 0; i < 20; ++i) truth.push_back({0.05 * i + 10.0, random_pose(rng)});
   const std::string tum = pose_file_text(truth, CameraAxes::OpenCv, WorldAxes::ZUp);
   ASSERT_TRUE(write_file_atomic(dir / "groundtruth.txt", tum));
@@ -136,6 +137,7 @@ TEST(Slerp, InterpolatesAlongTheShorterArc) {
 
 TEST(Slerp, PoseTrackSamplesFrameTimesAndReportsGaps) {
   std::vector<TimedPose> poses;
+  poses.reserve(5);
   for (int i = 0; i < 5; ++i) {
     poses.push_back({0.1 * i, pose_from({static_cast<double>(i), 0, 0}, glm::dquat(1, 0, 0, 0))});
   }

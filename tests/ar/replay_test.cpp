@@ -347,7 +347,7 @@ TEST(Replay, DistortedSessionsAreUndistortedOnReplay) {
   ASSERT_EQ(plain->update(a).status, FrameStatus::NewFrame);
   ASSERT_EQ(undistorted->update(b).status, FrameStatus::NewFrame);
   auto pixel = [](const CameraFrame& f, int x, int y) {
-    return f.image.data() + static_cast<std::ptrdiff_t>(y) * f.image.stride + x * 4;
+    return f.image.data() + static_cast<std::ptrdiff_t>(y) * f.image.stride + static_cast<std::ptrdiff_t>(x) * 4;
   };
   const int cx = static_cast<int>(std::lround(a.intrinsics.cx));
   const int cy = static_cast<int>(std::lround(a.intrinsics.cy));

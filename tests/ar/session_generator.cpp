@@ -19,14 +19,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double pi = 3.14159265358979323846;
 // Texture scale: 2560 texels per metre keeps marker corners on whole texels.
-constexpr double kTexelsPerMetre = 2560.0;
-constexpr int kTexture = 3072;  // texels, so the ground is 1.2 m square
-constexpr double kMarkerSide = 0.05;
-constexpr double kMarkerGap = 0.0125;
-constexpr int kMarkersX = 5;
-constexpr int kMarkersY = 4;
+constexpr double texels_per_metre = 2560.0;
+constexpr int texture_side = 3072;  // texels, so the ground is 1.2 m square
+constexpr double marker_side = 0.05;
+constexpr double marker_gap = 0.0125;
+constexpr int markers_x = 5;
+constexpr int markers_y = 4;
 
 double smoothstep(double x) {
   x = std::clamp(x, 0.0, 1.0);
@@ -41,8 +41,9 @@ struct Shake {
 std::vector<Shake> shakes(unsigned seed, int n, double lo, double hi) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> f(lo, hi);
-  std::uniform_real_distribution<double> p(0.0, 2.0 * kPi);
+  std::uniform_real_distribution<double> p(0.0, 2.0 * pi);
   std::vector<Shake> s;
+  s.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) s.push_back({f(rng), p(rng)});
   return s;
 }
@@ -50,7 +51,7 @@ std::vector<Shake> shakes(unsigned seed, int n, double lo, double hi) {
 double shake(const std::vector<Shake>& s, std::size_t first, double t) {
   double v = 0.0;
   for (std::size_t i = first; i < first + 3; ++i) {
-    v += std::sin(2.0 * kPi * s[i].frequency * t + s[i].phase) / 3.0;
+    v += std::sin(2.0 * pi * s[i].frequency * t + s[i].phase) / 3.0;
   }
   return v;
 }
@@ -81,7 +82,7 @@ glm::dmat4 generated_pose(double t, const GeneratorOptions& o) {
   pose[1] = glm::dvec4(y, 0.0);
   pose[2] = glm::dvec4(-forward, 0.0);
   pose[3] = glm::dvec4(eye, 1.0);
-  const double deg = kPi / 180.0;
+  const double deg = pi / 180.0;
   const glm::dquat jitter =
       glm::angleAxis(0.3 * deg * shake(s, 9, t), glm::dvec3(1, 0, 0)) *
       glm::angleAxis(0.3 * deg * shake(s, 12, t), glm::dvec3(0, 1, 0)) *
@@ -100,18 +101,18 @@ Result<GeneratedSession> generate_session(const fs::path& folder, const fs::path
 
   GeneratedSession g;
   g.folder = folder;
-  g.ground_size = static_cast<float>(kTexture / kTexelsPerMetre);
+  g.ground_size = static_cast<float>(texture_side / texels_per_metre);
   const double size = g.ground_size;
   cv::Mat texture;
-  cv::resize(photo, texture, cv::Size(kTexture, kTexture), 0, 0, cv::INTER_CUBIC);
+  cv::resize(photo, texture, cv::Size(texture_side, texture_side), 0, 0, cv::INTER_CUBIC);
 
   // The board, printed on white paper, centred; board coordinates run x right, y towards +Z.
   g.board.dictionary = cv::aruco::DICT_4X4_50;
   const auto dictionary = cv::aruco::getPredefinedDictionary(g.board.dictionary);
-  const double board_w = kMarkersX * kMarkerSide + (kMarkersX - 1) * kMarkerGap;
-  const double board_h = kMarkersY * kMarkerSide + (kMarkersY - 1) * kMarkerGap;
+  const double board_w = markers_x * marker_side + (markers_x - 1) * marker_gap;
+  const double board_h = markers_y * marker_side + (markers_y - 1) * marker_gap;
   auto texel = [&](double metres) {
-    return static_cast<int>(std::lround((metres + 0.5 * size) * kTexelsPerMetre));
+    return static_cast<int>(std::lround((metres + 0.5 * size) * texels_per_metre));
   };
   if (o.with_board) {
     const double margin = 0.05;  // white paper around the markers, as printed
@@ -120,13 +121,13 @@ Result<GeneratedSession> generate_session(const fs::path& folder, const fs::path
                   cv::Point(texel(0.5 * board_w + margin) - 1, texel(0.5 * board_h + margin) - 1),
                   cv::Scalar(235, 238, 240), cv::FILLED);
   }
-  const int side = static_cast<int>(std::lround(kMarkerSide * kTexelsPerMetre));
-  for (int j = 0; j < kMarkersY; ++j) {
-    for (int i = 0; i < kMarkersX; ++i) {
-      const int id = j * kMarkersX + i;
-      const double x0 = -0.5 * board_w + i * (kMarkerSide + kMarkerGap);
-      const double y0 = -0.5 * board_h + j * (kMarkerSide + kMarkerGap);
-      const auto s = static_cast<float>(kMarkerSide);
+  const int side = static_cast<int>(std::lround(marker_side * texels_per_metre));
+  for (int j = 0; j < markers_y; ++j) {
+    for (int i = 0; i < markers_x; ++i) {
+      const int id = j * markers_x + i;
+      const double x0 = -0.5 * board_w + i * (marker_side + marker_gap);
+      const double y0 = -0.5 * board_h + j * (marker_side + marker_gap);
+      const auto s = static_cast<float>(marker_side);
       const auto fx0 = static_cast<float>(x0);
       const auto fy0 = static_cast<float>(y0);
       g.board.ids.push_back(id);
@@ -164,7 +165,7 @@ Result<GeneratedSession> generate_session(const fs::path& folder, const fs::path
   }
   if (o.mjpeg) writer.set(cv::VIDEOWRITER_PROP_QUALITY, 95);
 
-  const double a = 1.0 / kTexelsPerMetre;
+  const double a = 1.0 / texels_per_metre;
   const double b = 0.5 * a - 0.5 * size;
   cv::Mat big;
   cv::Mat frame;
@@ -229,8 +230,8 @@ void remove_temp_folders() {
 }  // namespace
 
 std::filesystem::path fresh_temp_folder(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() /
-                 ("posable_ar_" + name + "_" + std::to_string(::getpid()));
+  auto p = std::filesystem::temp_directory_path() /
+           ("posable_ar_" + name + "_" + std::to_string(::getpid()));
   if (temp_folders().empty()) std::atexit(remove_temp_folders);
   temp_folders().push_back(p);
   std::error_code ec;

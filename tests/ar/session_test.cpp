@@ -10,7 +10,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_folder(const char* name) {
-  const fs::path p = fs::temp_directory_path() / name;
+  fs::path p = fs::temp_directory_path() / name;
   fs::remove_all(p);
   fs::create_directories(p);
   return p;

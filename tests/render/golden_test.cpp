@@ -12,8 +12,8 @@
 namespace posable::render {
 namespace {
 
-constexpr int kTolerance = 12;  // per channel, of 255
-constexpr double kMaxBadFraction = 0.01;
+constexpr int tolerance = 12;  // per channel, of 255
+constexpr double max_bad_fraction = 0.01;
 
 std::string golden_path(const std::string& name) {
   return std::string(POSABLE_TEST_DATA) + "/render/" + name + ".png";
@@ -44,10 +44,10 @@ TEST(Golden, ScenesMatchTheirImages) {
         << "missing " << golden_path(scene.name) << " (POSABLE_UPDATE_GOLDEN=1 writes it)";
     ASSERT_EQ(golden_width, width);
     ASSERT_EQ(golden_height, height);
-    const testing::ImageDiff diff = testing::compare_images(rgba, golden, kTolerance);
-    EXPECT_LE(diff.bad_fraction, kMaxBadFraction)
+    const testing::ImageDiff diff = testing::compare_images(rgba, golden, tolerance);
+    EXPECT_LE(diff.bad_fraction, max_bad_fraction)
         << "max difference " << diff.max_channel_difference;
-    if (diff.bad_fraction > kMaxBadFraction) {
+    if (diff.bad_fraction > max_bad_fraction) {
       write_png(std::string(::testing::TempDir()) + scene.name + "_actual.png", rgba, width,
                 height);
     }

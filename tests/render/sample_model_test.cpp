@@ -33,6 +33,7 @@ void add_synthetic_skin(scene::Model& model, int count) {
     m.weights.assign(m.positions.size(), glm::vec4(0.0f));
     for (std::size_t v = 0; v < m.positions.size(); ++v) {
       std::vector<std::pair<float, int>> near;
+      near.reserve(static_cast<std::size_t>(count));
       for (int j = 0; j < count; ++j) {
         near.emplace_back(
             glm::length(m.positions[v] -

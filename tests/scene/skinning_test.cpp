@@ -15,7 +15,7 @@ namespace {
 
 using scene::SkinningMethod;
 
-constexpr SkinningMethod kMethods[] = {SkinningMethod::Linear, SkinningMethod::DualQuaternion};
+constexpr SkinningMethod methods[] = {SkinningMethod::Linear, SkinningMethod::DualQuaternion};
 
 float max_distance(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
   float worst = 0.0f;
@@ -27,7 +27,7 @@ TEST(CpuSkinning, IdentityPaletteLeavesTheMeshUnchanged) {
   const scene::Model model = scene::testing::make_tube_model();
   const scene::Mesh& mesh = model.meshes[0];
   const std::vector<glm::mat4> palette(3, glm::mat4(1.0f));
-  for (SkinningMethod method : kMethods) {
+  for (SkinningMethod method : methods) {
     const scene::SkinnedVertices out = scene::skin_mesh(mesh, palette, method);
     EXPECT_LT(max_distance(out.positions, mesh.positions), 1e-6f);
     EXPECT_LT(max_distance(out.normals, mesh.normals), 1e-6f);
@@ -37,7 +37,7 @@ TEST(CpuSkinning, IdentityPaletteLeavesTheMeshUnchanged) {
 TEST(CpuSkinning, RestPosePaletteLeavesTheMeshUnchanged) {
   const scene::Model model = scene::testing::make_tube_model();
   const auto palette = scene::skinning_palette(model.skeleton, scene::rest_pose(model.skeleton));
-  for (SkinningMethod method : kMethods) {
+  for (SkinningMethod method : methods) {
     const scene::SkinnedVertices out = scene::skin_mesh(model.meshes[0], palette, method);
     EXPECT_LT(max_distance(out.positions, model.meshes[0].positions), 1e-6f);
   }
@@ -48,7 +48,7 @@ TEST(CpuSkinning, PureTranslationMovesEveryVertexExactly) {
   const scene::Mesh& mesh = model.meshes[0];
   const glm::vec3 t(0.25f, -1.5f, 3.0f);
   const std::vector<glm::mat4> palette(3, glm::translate(glm::mat4(1.0f), t));
-  for (SkinningMethod method : kMethods) {
+  for (SkinningMethod method : methods) {
     const scene::SkinnedVertices out = scene::skin_mesh(mesh, palette, method);
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
       EXPECT_LT(glm::length(out.positions[v] - (mesh.positions[v] + t)), 1e-5f);
@@ -66,7 +66,7 @@ TEST(CpuSkinning, SingleInfluenceIsTheRigidTransformForBothMethods) {
   glm::mat4 m = glm::mat4_cast(glm::angleAxis(1.1f, glm::normalize(glm::vec3(1, 2, 3))));
   m[3] = glm::vec4(0.3f, -0.2f, 0.9f, 1.0f);
   const std::vector<glm::mat4> palette = {glm::mat4(1.0f), m};
-  for (SkinningMethod method : kMethods) {
+  for (SkinningMethod method : methods) {
     const scene::SkinnedVertices out = scene::skin_mesh(mesh, palette, method);
     for (std::size_t v = 0; v < 2; ++v) {
       EXPECT_LT(glm::length(out.positions[v] - glm::vec3(m * glm::vec4(mesh.positions[v], 1.0f))),
@@ -104,7 +104,7 @@ TEST(CpuSkinning, UnskinnedMeshAndBadJointIndicesAreSafe) {
   mesh.joints = {{7, 0, 0, 0}};
   mesh.weights = {{0.5f, 0.5f, 0.0f, 0.0f}};
   const glm::mat4 t = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 2.0f, 0.0f));
-  for (SkinningMethod method : kMethods) {
+  for (SkinningMethod method : methods) {
     const auto skinned = scene::skin_mesh(mesh, {t}, method);
     ASSERT_EQ(skinned.positions.size(), 1u);
     EXPECT_TRUE(std::isfinite(skinned.positions[0].y));

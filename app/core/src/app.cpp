@@ -421,7 +421,7 @@ std::string App::new_export_path(const char* suffix, const char* extension) {
     name += suffix;
     if (n > 1) name.append("-").append(std::to_string(n));
     name += extension;
-    const std::string path = (dir / name).string();
+    std::string path = (dir / name).string();
     if (!fs::exists(path, ec) && handed_out_.insert(path).second) return path;
   }
 }

@@ -15,6 +15,8 @@ namespace posable::render::detail {
 
 /// A byte offset into the bound buffer, as the pointer argument GL takes for it.
 inline const void* buffer_offset(std::size_t bytes) {
+  // GL's own convention for an offset into a bound buffer: the cast is the API, not a shortcut.
+  // NOLINTNEXTLINE(performance-no-int-to-ptr)
   return reinterpret_cast<const void*>(static_cast<std::uintptr_t>(bytes));
 }
 
