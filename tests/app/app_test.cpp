@@ -60,10 +60,15 @@ TEST(App, RunsOnACameraOfThePlatformsOwnAndStandsTheModelOnItsPlane) {
   EXPECT_TRUE(report.rigged);
   EXPECT_GE(run.source->updates(), 6);
   EXPECT_EQ(report.source_frame, run.source->updates() - 1);
-  // Stood at the centre of the table the camera sees.
+  // Stood on the table where the middle of the view meets it. The orbiting camera (0.55 m out,
+  // 0.33 m up) looks at a point 5 cm above the orbit's axis, so its central ray meets the table
+  // that far past the axis, whatever the frame.
   const glm::vec3 standing = run.app->session().placement().position;
-  EXPECT_NEAR(standing.x, 0.1f, 1e-5f);
-  EXPECT_NEAR(standing.z, -0.05f, 1e-5f);
+  const float out = 0.55f;
+  const float up = 0.6f * out;
+  const float past_axis = out * up / (up - 0.05f) - out;
+  EXPECT_NEAR(standing.y, 0.0f, 1e-5f);
+  EXPECT_NEAR(glm::length(glm::vec2(standing.x, standing.z)), past_axis, 2e-3f);
   // Every handle lands in the view.
   ASSERT_EQ(report.handle_pixels.size(), run.app->session().model().skeleton.joints.size());
   for (const glm::vec2& p : report.handle_pixels) {

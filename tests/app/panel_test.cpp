@@ -120,3 +120,22 @@ TEST(Panel, FoldsAwayToItsFirstRow) {
       run.app->report().ui_windows.front().w - run.app->report().ui_windows.front().y;
   EXPECT_LT(folded, 0.5f * open_height);
 }
+
+TEST(Panel, ANewModelStandsWhereThePanelLeavesTheViewFree) {
+  // In portrait the open sheet covers the lower half: the model is stood in the upper one.
+  AppRun run;
+  ASSERT_TRUE(run.start("free_view", {1170, 2532}));
+  phone(run, {1170, 2532});
+  ASSERT_TRUE(run.settle());
+  run.frame();
+  const app::FrameReport& report = run.app->report();
+  ASSERT_TRUE(report.model_shown);
+  ASSERT_FALSE(report.ui_windows.empty());
+  const float sheet_top = report.ui_windows.front().y;
+  ASSERT_GT(sheet_top, 0.3f * 2532.0f) << "the sheet is not along the bottom";
+  const glm::vec4 r = report.model_rect;
+  EXPECT_GT(r.x, 0.0f);
+  EXPECT_LT(r.z, 1170.0f);
+  EXPECT_GT(r.y, run.input.safe_area.top);
+  EXPECT_LT(r.w, sheet_top) << "the model stands under the panel";
+}

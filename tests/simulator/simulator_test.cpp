@@ -135,11 +135,22 @@ TEST(Simulator, DragsAHandleWhereTheScriptSays) {
     for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(before.rgba[i + c] - after.rgba[i + c]));
     return d > 24;
   };
-  int near_end = 0;
+  // The selected handle is drawn blue, and nothing else in the scene is: it shows at the end point
+  // after the drag, and was nowhere near there before.
+  auto blue = [&](const Image& image, int x, int y) {
+    const std::size_t i = 4 * (static_cast<std::size_t>(y) * size.x + x);
+    return image.rgba[i + 2] > image.rgba[i] + 60;
+  };
+  int blue_after = 0;
+  int blue_before = 0;
   for (int y = int(end.y) - 12; y <= int(end.y) + 12; ++y) {
-    for (int x = int(end.x) - 12; x <= int(end.x) + 12; ++x) near_end += differs(x, y) ? 1 : 0;
+    for (int x = int(end.x) - 12; x <= int(end.x) + 12; ++x) {
+      blue_after += blue(after, x, y) ? 1 : 0;
+      blue_before += blue(before, x, y) ? 1 : 0;
+    }
   }
-  EXPECT_GT(near_end, 50) << "the handle arrived at the end point";
+  EXPECT_GE(blue_after, 5) << "the handle arrived at the end point";
+  EXPECT_EQ(blue_before, 0);
   int far = 0;
   for (int y = 0; y < size.y; ++y) {
     for (int x = 0; x < size.x; ++x) {

@@ -10,8 +10,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "free_view.h"
 #include "ui.h"
 
 namespace posable::app {
@@ -302,14 +304,6 @@ void App::frame(const FrameInput& input) {
   }
   posing::GestureView view;
   view.camera = camera(input);
-  if (!placed_ && session_.has_model() && !frame_.planes.empty() &&
-      frame_.tracking.state == ar::TrackingState::Normal) {
-    // First sight of the ground: stand the model at the centre of the first plane, facing the
-    // camera and sized to the view.
-    session_.set_placement(editor::placement_in_view(
-        session_.model(), glm::vec3(frame_.planes.front().center_to_world[3]), view.camera));
-    placed_ = true;
-  }
   view.model_to_world = session_.model_to_world();
   view.tracking_normal =
       input.camera_override.has_value() || frame_.tracking.state == ar::TrackingState::Normal;
@@ -326,6 +320,24 @@ void App::frame(const FrameInput& input) {
   } else {
     report_.ui_controls.clear();
     report_.ui_windows.clear();
+  }
+
+  if (!placed_ && session_.has_model() && !frame_.planes.empty() &&
+      frame_.tracking.state == ar::TrackingState::Normal) {
+    // First sight of the ground, once the panel is laid out: stand the model where the middle of
+    // the view that the panel leaves free meets a plane (else as near there as the first plane
+    // reaches), facing the camera and sized to the free part of the view.
+    const glm::vec4 free = free_view_rect(glm::vec2(input.view_size), input.safe_area,
+                                          input.show_ui ? report_.ui_windows
+                                                        : std::vector<glm::vec4>{});
+    const glm::vec2 aim(0.5f * (free.x + free.z), 0.5f * (free.y + free.w));
+    const camera::Ray ray = camera::view_ray(view.camera, aim);
+    const std::optional<ar::HitResult> hit = ar::hit_test(frame_.planes, ray);
+    const glm::vec3 ground = hit ? hit->position : nearest_on_plane(frame_.planes.front(), ray);
+    session_.set_placement(editor::placement_in_view(session_.model(), ground, view.camera,
+                                                     glm::vec2(free.z - free.x, free.w - free.y)));
+    placed_ = true;
+    view.model_to_world = session_.model_to_world();
   }
 
   session_.frame(view);

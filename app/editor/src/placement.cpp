@@ -28,7 +28,7 @@ float fit_scale(const scene::Model& model, float size_metres) {
 }
 
 Placement placement_in_view(const scene::Model& model, const glm::vec3& ground,
-                            const camera::Camera& camera, float view_share) {
+                            const camera::Camera& camera, glm::vec2 free_size, float view_share) {
   constexpr float min_metres = 0.03f;
   constexpr float max_metres = 2.0f;
   constexpr float three_quarter = 0.61f;  // 35 degrees
@@ -40,8 +40,15 @@ Placement placement_in_view(const scene::Model& model, const glm::vec3& ground,
     placement.yaw = std::atan2(to_eye.x, to_eye.z) + three_quarter;
   }
   const camera::Intrinsics& k = camera.intrinsics;
+  const glm::vec2 view(camera.display.view_size);
+  if (!(free_size.x > 0.0f && free_size.y > 0.0f)) free_size = view;
   float field = 0.5f;  // metres across at the model's distance, when the intrinsics are unknown
-  if (k.fx > 0.0f && k.fy > 0.0f && k.width > 0 && k.height > 0) {
+  const float depth = camera::project_to_view(camera, ground).z;
+  if (k.fx > 0.0f && k.fy > 0.0f && k.width > 0 && k.height > 0 && view.x > 0.0f &&
+      view.y > 0.0f && depth > 0.0f) {
+    // What the view shows of the image (aspect fill crops it), at the model's depth.
+    field = std::min(free_size.x, free_size.y) / camera::projected_size(camera, 1.0f, depth);
+  } else if (k.fx > 0.0f && k.fy > 0.0f && k.width > 0 && k.height > 0) {
     field = glm::length(to_eye) * std::min(static_cast<float>(k.width) / k.fx,
                                            static_cast<float>(k.height) / k.fy);
   }
