@@ -332,10 +332,13 @@ std::vector<NearestBones> nearest_visible_bones(const Eigen::MatrixX3d& v,
     std::vector<char> blocked(segments.size());
     rays.occluded(segments, blocked);
 
+    // A bone is visible from inside when nothing is in the way to its centre, or (on a model of
+    // overlapping shells) when the way to it stays inside their union.
     const auto visible = [&](const Eigen::Vector3d& p, int j) {
       const Eigen::Vector3d to = bones[j].center - p;
       const double length = to.norm();
-      return length <= 1e-9 || !rays.occluded(p, to / length, 1e-5, length * (1.0 - 1e-6));
+      return length <= 1e-9 || !rays.occluded(p, to / length, 1e-5, length * (1.0 - 1e-6)) ||
+             rays.inside_way(bones[j].center, p, 1e-5);
     };
     for (int i = begin; i < end; ++i) {
       const int local = i - begin;

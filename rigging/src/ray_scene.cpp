@@ -171,6 +171,51 @@ bool RayScene::occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& di
   return was_occluded(ray);
 }
 
+bool RayScene::inside_way(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double margin,
+                          int max_crossings) const {
+  if (impl_->scene == nullptr) return false;
+  const Eigen::Vector3d way = to - from;
+  const double length = way.norm();
+  if (!(length > margin)) return false;
+  const Eigen::Vector3d direction = way / length;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  // Walks a ray, calling `cross(outwards)` at each surface it crosses; false when that says stop
+  // or the walk is too long.
+  int crossings = 0;
+  const auto walk = [&](const Eigen::Vector3d& d, double t_far, const auto& cross) {
+    float from_t = 0.0f;
+    while (crossings++ < max_crossings) {
+      RTCRayHit hit{};
+      hit.ray = make_ray(from, d, from_t, t_far);
+      hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(impl_->scene, &context, &hit);
+      if (hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return true;
+      // Embree's geometric normal is (v1 - v0) x (v2 - v0): outward for counter-clockwise faces.
+      const double facing = hit.hit.Ng_x * d.x() + hit.hit.Ng_y * d.y() + hit.hit.Ng_z * d.z();
+      if (!cross(facing > 0.0)) return false;
+      // On past the hit by a relative hair, so that the face across an edge the ray passes
+      // through does not count the same crossing twice.
+      from_t = std::nextafter(hit.ray.tfar, std::numeric_limits<float>::infinity()) *
+               (1.0f + 1e-6f);
+    }
+    return false;
+  };
+  // Shells around `from`: those left minus those entered on the way out to infinity.
+  int depth = 0;
+  if (!walk(-direction, std::numeric_limits<double>::infinity(), [&](bool outwards) {
+        depth += outwards ? 1 : -1;
+        return true;
+      })) {
+    return false;
+  }
+  if (depth < 1) return false;
+  return walk(direction, length - margin, [&](bool outwards) {
+    depth += outwards ? -1 : 1;
+    return depth > 0;
+  });
+}
+
 void RayScene::first_hits(std::span<const Segment> segments, std::span<double> distance) const {
   assert(segments.size() == distance.size());
   for (std::size_t k = 0; k < segments.size(); ++k) {

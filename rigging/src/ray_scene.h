@@ -43,6 +43,15 @@ class RayScene {
   [[nodiscard]] bool occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                               double t_near, double t_far) const;
 
+  /// Whether the way from `from` to within `margin` of `to` lies inside the solid: `from` is
+  /// inside (more surfaces face away from it than towards it along the ray that continues the
+  /// way past it), and no point on the way is outside all shells. A self-intersecting model
+  /// (an arm pushed into the body, as modelled figures often are) is the union of its shells:
+  /// a surface crossed into another shell is no obstacle. Only for closed shells; a walk of
+  /// more than `max_crossings` counts as outside.
+  [[nodiscard]] bool inside_way(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                                double margin, int max_crossings = 32) const;
+
   /// first_hit() of every segment: distance[k] for segments[k]. Sizes must match.
   void first_hits(std::span<const Segment> segments, std::span<double> distance) const;
 

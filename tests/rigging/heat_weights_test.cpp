@@ -108,6 +108,22 @@ TEST(HeatWeights, PartThatSeesNoBoneFallsBackToTheNearest) {
   EXPECT_EQ(h.stats.unseen_parts, 1);
 }
 
+TEST(HeatWeights, ALimbPushedIntoTheBodySeesTheBodysBoneThroughIt) {
+  // A bar pushed halfway into a ball, as modelled figures push arms into bodies: two closed
+  // shells that overlap. The ball's centre is in sight of every vertex through the inside of
+  // the union, though the ball's surface (or the bar's end inside it) is in the way.
+  test::Shape s = test::uv_sphere({0, 0, 0}, 1.0, 16, 32);
+  s.append(test::split_box({0.5, -0.3, -0.3}, {3.0, 0.3, 0.3}));
+  PrepareResult p = prepare_mesh(s.positions, s.triangles);
+  ASSERT_TRUE(p.ok());
+  ASSERT_EQ(p.mesh.part_count, 2);
+  const Eigen::Vector3d centre = -p.mesh.center / p.mesh.scale;
+  HeatSolver solver(p.mesh);
+  const HeatWeights h = solver.solve({{centre, 0.05}});
+  expect_partition_of_unity(h);
+  EXPECT_EQ(h.stats.unseen_vertices, 0);
+}
+
 TEST(HeatWeights, SolverIsReusableAcrossBoneSets) {
   const test::Shape s = test::capsule({0, 0, 0}, 0.3, 2.0, 8, 24);
   PrepareResult p = prepare_mesh(s.positions, s.triangles);
