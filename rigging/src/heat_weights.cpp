@@ -279,27 +279,64 @@ HeatSolver::~HeatSolver() = default;
 
 namespace {
 
-// Up to 4 bones tied for nearest per vertex; `count` of them are used.
+// The bones a vertex takes its heat from: up to 4 tied for nearest, or the two ends of the bone
+// segment it sees, each with its share of the vertex.
 struct NearestBones {
   std::array<int, 4> bone{};
+  std::array<double, 4> share{};
   int count = 0;
-  bool seen = false;  // false: no bone visible, bone[0] is the nearest one
+  double distance = 0.0;  // to the point it takes its heat from
+  bool seen = false;      // false: nothing visible, bone[0] is the nearest one
 };
 
+// A segment between a joint and its parent, as the sphere mesh interpolates it: the radius goes
+// linearly from one sphere's to the other's.
+struct BoneSegment {
+  int from, to;  // parent, child
+  // The surfaces the segment crosses from `from`, as (parameter, +1 in / -1 out); a segment
+  // between the joints of separate parts runs through the air.
+  std::vector<std::pair<double, int>> crossings;
+  bool walked = false;  // false: too many crossings to follow
+};
+
+// Ways from a vertex to a bone centre that its straight view misses are walked through
+// overlapping shells only where the mesh has several parts (one shell seldom passes through
+// itself, and each walk costs rays); bone segments are tried for the nearest few.
+constexpr int kSegmentsTried = 4;
+
+// The point of the segment between the centres of a and b nearest to p, as its parameter in
+// [0, 1] (0 at a).
+double closest_parameter(const Eigen::Vector3d& p, const Sphere& a, const Sphere& b) {
+  const Eigen::Vector3d ab = b.center - a.center;
+  const double length2 = ab.squaredNorm();
+  if (!(length2 > 0.0)) return 0.0;
+  return std::clamp((p - a.center).dot(ab) / length2, 0.0, 1.0);
+}
+
 // The nearest bone each vertex sees from inside the mesh (the bone whose surface is closest among
-// the `max_tests` nearest); ties share the vertex.
+// the `max_tests` nearest); ties share the vertex. A vertex that sees no bone centre looks for the
+// nearest bone segment it sees (Baran and Popović test visibility to segments): a lower leg whose
+// sphere centres hide behind a knee still sees the bone between them. It then takes its heat from
+// the point it sees and is shared by the segment's two joints in proportion to where that point
+// lies.
 std::vector<NearestBones> nearest_visible_bones(const Eigen::MatrixX3d& v,
                                                 const std::vector<Sphere>& bones,
+                                                const std::vector<int>& centre_shells,
+                                                const std::vector<BoneSegment>& segments_of_bones,
                                                 const RayScene& rays, int max_tests,
-                                                int threads) {
+                                                bool walk_centres, int threads) {
   constexpr int kGrain = 1024;
   const auto n = static_cast<int>(v.rows());
   const auto b = static_cast<int>(bones.size());
+  const auto bs = static_cast<int>(segments_of_bones.size());
   const int tests = std::min(b, std::max(max_tests, 1));
+  const int segment_tests = std::min(bs, kSegmentsTried);
   std::vector<NearestBones> out(static_cast<std::size_t>(n));
   parallel_chunks(n, kGrain, threads, [&](int, int begin, int end) {
     std::vector<double> gap(static_cast<std::size_t>(b));
     std::vector<int> order(static_cast<std::size_t>(b));
+    std::vector<double> segment_gap(static_cast<std::size_t>(bs));
+    std::vector<int> segment_order(static_cast<std::size_t>(bs));
     const auto gaps_to = [&](const Eigen::Vector3d& p) {
       int closest = 0;
       for (int j = 0; j < b; ++j) {
@@ -332,21 +369,22 @@ std::vector<NearestBones> nearest_visible_bones(const Eigen::MatrixX3d& v,
     std::vector<char> blocked(segments.size());
     rays.occluded(segments, blocked);
 
-    // A bone is visible from inside when nothing is in the way to its centre, or (on a model of
-    // overlapping shells) when the way to it stays inside their union.
-    const auto visible = [&](const Eigen::Vector3d& p, int j) {
+    // A bone centre is visible from inside when nothing is in the way, or (on a model of
+    // overlapping shells, for the nearest few) when the way to it stays inside their union.
+    const auto visible_centre = [&](const Eigen::Vector3d& p, int j, bool walk) {
       const Eigen::Vector3d to = bones[j].center - p;
       const double length = to.norm();
-      return length <= 1e-9 || !rays.occluded(p, to / length, 1e-5, length * (1.0 - 1e-6)) ||
-             rays.inside_way(bones[j].center, p, 1e-5);
+      if (length <= 1e-9) return true;
+      return !rays.occluded(p, to / length, 1e-5, length * (1.0 - 1e-6)) ||
+             (walk && rays.inside_way(bones[j].center, centre_shells[j], p, 1e-5));
     };
     for (int i = begin; i < end; ++i) {
       const int local = i - begin;
       NearestBones& near = out[i];
+      const Eigen::Vector3d p = v.row(i);
       if (alone[local] && (segment_of[local] < 0 || !blocked[segment_of[local]])) {
         near.bone[near.count++] = closest_of[local];
       } else {
-        const Eigen::Vector3d p = v.row(i);
         gaps_to(p);
         std::iota(order.begin(), order.end(), 0);
         std::partial_sort(order.begin(), order.begin() + tests, order.end(), [&](int x, int y) {
@@ -356,13 +394,64 @@ std::vector<NearestBones> nearest_visible_bones(const Eigen::MatrixX3d& v,
         for (int k = 0; k < tests; ++k) {
           const int j = order[k];
           if (near.count > 0 && gap[j] > found_gap + 1e-9) break;
-          if (!visible(p, j)) continue;
+          if (!visible_centre(p, j, walk_centres)) continue;
           if (near.count == 0) found_gap = gap[j];
           if (near.count < 4) near.bone[near.count++] = j;
         }
       }
       near.seen = near.count > 0;
-      if (!near.seen) near.bone[near.count++] = closest_of[local];
+      if (near.seen) {
+        for (int k = 0; k < near.count; ++k) near.share[k] = 1.0 / near.count;
+        near.distance = (bones[near.bone[0]].center - p).norm();
+        continue;
+      }
+      // No centre in sight: the nearest visible point of a segment, segments nearest first (by
+      // the gap to the surface the sphere mesh interpolates between their spheres).
+      for (int k = 0; k < bs; ++k) {
+        const Sphere& a = bones[segments_of_bones[k].from];
+        const Sphere& c = bones[segments_of_bones[k].to];
+        const double t = closest_parameter(p, a, c);
+        segment_gap[k] = (p - (a.center + t * (c.center - a.center))).norm() -
+                         (a.radius + t * (c.radius - a.radius));
+      }
+      std::iota(segment_order.begin(), segment_order.end(), 0);
+      std::partial_sort(segment_order.begin(), segment_order.begin() + segment_tests,
+                        segment_order.end(), [&](int x, int y) {
+                          return segment_gap[x] < segment_gap[y] ||
+                                 (segment_gap[x] == segment_gap[y] && x < y);
+                        });
+      for (int k = 0; k < segment_tests && !near.seen; ++k) {
+        const BoneSegment& seg = segments_of_bones[segment_order[k]];
+        if (!seg.walked || centre_shells[seg.from] < 0) continue;
+        const Sphere& a = bones[seg.from];
+        const Sphere& c = bones[seg.to];
+        // The nearest point first, then the middle (the ends are the centres, already out of
+        // sight).
+        const double nearest_t = closest_parameter(p, a, c);
+        for (const double t : {nearest_t, 0.5}) {
+          if (t <= 0.0 || t >= 1.0) continue;
+          // Only a point inside (the shells around the parent's centre, and those the segment
+          // enters less those it leaves on the way there), on a way that stays inside.
+          int shells = centre_shells[seg.from];
+          for (const auto& [at, step] : seg.crossings) {
+            if (at < t) shells += step;
+          }
+          const Eigen::Vector3d q = a.center + t * (c.center - a.center);
+          if (!rays.inside_way(q, shells, p, 1e-5)) continue;
+          near.bone = {seg.from, seg.to, 0, 0};
+          near.share = {1.0 - t, t, 0.0, 0.0};
+          near.count = 2;
+          near.distance = (q - p).norm();
+          near.seen = true;
+          break;
+        }
+      }
+      if (!near.seen) {
+        near.bone[0] = closest_of[local];
+        near.share[0] = 1.0;
+        near.count = 1;
+        near.distance = (bones[near.bone[0]].center - p).norm();
+      }
     }
   });
   return out;
@@ -375,6 +464,11 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const Progress& progress) const {
+  return solve(bones, {}, progress);
+}
+
+HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vector<int>& parent,
+                              const Progress& progress) const {
   Impl& s = *impl_;
   const std::lock_guard lock(s.mutex);
   HeatWeights out;
@@ -389,16 +483,30 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const Progress& 
     out.error = s.rays->error();
     return out;
   }
+  if (!parent.empty() && parent.size() != bones.size()) {
+    out.error = "one parent per bone is needed";
+    return out;
+  }
 
   auto start = std::chrono::steady_clock::now();
-  const std::vector<NearestBones> nearest =
-      nearest_visible_bones(v, bones, *s.rays, s.options.max_visibility_tests, s.threads);
+  // Where each bone lies among the shells, and where its segment crosses them, once for all
+  // vertices.
+  std::vector<int> centre_shells(static_cast<std::size_t>(b));
+  for (int j = 0; j < b; ++j) centre_shells[j] = s.rays->shells_around(bones[j].center);
+  std::vector<BoneSegment> segments;
+  for (int j = 0; j < static_cast<int>(parent.size()); ++j) {
+    if (parent[j] < 0 || parent[j] >= b || parent[j] == j) continue;
+    BoneSegment seg{parent[j], j, {}, false};
+    seg.walked = s.rays->crossings(bones[parent[j]].center, bones[j].center, seg.crossings);
+    segments.push_back(std::move(seg));
+  }
+  const std::vector<NearestBones> nearest = nearest_visible_bones(
+      v, bones, centre_shells, segments, *s.rays, s.options.max_visibility_tests,
+      s.mesh.part_count > 1, s.threads);
   Eigen::VectorXd heat(n);
   for (int i = 0; i < n; ++i) {
     if (!nearest[i].seen) ++out.stats.unseen_vertices;
-    const double d =
-        std::max((bones[nearest[i].bone[0]].center - v.row(i).transpose()).norm(),
-                 s.options.min_distance);
+    const double d = std::max(nearest[i].distance, s.options.min_distance);
     heat(i) = 1.0 / (d * d);
   }
   if (out.stats.unseen_vertices > 0) {
@@ -455,7 +563,9 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const Progress& 
     for (int i = 0; i < n; ++i) {
       for (int k = 0; k < nearest[i].count; ++k) {
         const int j = nearest[i].bone[k] - block.first;
-        if (j >= 0 && j < block.width) x(permutation.indices()(i), j) = mh(i) / nearest[i].count;
+        if (j >= 0 && j < block.width) {
+          x(permutation.indices()(i), j) = mh(i) * nearest[i].share[k];
+        }
       }
     }
     solve_block(factor, x);

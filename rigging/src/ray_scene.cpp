@@ -171,49 +171,75 @@ bool RayScene::occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& di
   return was_occluded(ray);
 }
 
-bool RayScene::inside_way(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double margin,
-                          int max_crossings) const {
+namespace {
+
+// Walks the ray from `origin` along unit `direction` up to `t_far`, calling cross(t, outwards)
+// at each surface it crosses until that returns false. False when it stopped so or crossed more
+// than `max_crossings`; true when it got through.
+template <typename Cross>
+bool walk(RTCScene scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+          double t_far, int max_crossings, const Cross& cross) {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  float from = 0.0f;
+  for (int k = 0; k <= max_crossings; ++k) {
+    RTCRayHit hit{};
+    hit.ray = make_ray(origin, direction, from, t_far);
+    hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene, &context, &hit);
+    if (hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return true;
+    if (k == max_crossings) return false;
+    // Embree's geometric normal is (v1 - v0) x (v2 - v0): outward for counter-clockwise faces.
+    const double facing = hit.hit.Ng_x * direction.x() + hit.hit.Ng_y * direction.y() +
+                          hit.hit.Ng_z * direction.z();
+    if (!cross(static_cast<double>(hit.ray.tfar), facing > 0.0)) return false;
+    // On past the hit by a relative hair, so that the face across an edge the ray passes
+    // through does not count the same crossing twice.
+    from = std::nextafter(hit.ray.tfar, std::numeric_limits<float>::infinity()) * (1.0f + 1e-6f);
+  }
+  return false;
+}
+
+}  // namespace
+
+int RayScene::shells_around(const Eigen::Vector3d& p, int max_crossings) const {
+  if (impl_->scene == nullptr) return -1;
+  // Off the axes and diagonals, where the faces of modelled shapes line up.
+  const Eigen::Vector3d direction = Eigen::Vector3d(0.5377, 0.6121, 0.5797).normalized();
+  int shells = 0;
+  const bool through = walk(impl_->scene, p, direction, std::numeric_limits<double>::infinity(),
+                            max_crossings, [&](double, bool outwards) {
+                              shells += outwards ? 1 : -1;
+                              return true;
+                            });
+  return through ? shells : -1;
+}
+
+bool RayScene::inside_way(const Eigen::Vector3d& from, int shells, const Eigen::Vector3d& to,
+                          double margin, int max_crossings) const {
+  if (impl_->scene == nullptr || shells < 1) return false;
+  const Eigen::Vector3d way = to - from;
+  const double length = way.norm();
+  if (!(length > margin)) return length <= margin;
+  return walk(impl_->scene, from, way / length, length - margin, max_crossings,
+              [&](double, bool outwards) {
+                shells += outwards ? -1 : 1;
+                return shells > 0;
+              });
+}
+
+bool RayScene::crossings(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                         std::vector<std::pair<double, int>>& out, int max_crossings) const {
+  out.clear();
   if (impl_->scene == nullptr) return false;
   const Eigen::Vector3d way = to - from;
   const double length = way.norm();
-  if (!(length > margin)) return false;
-  const Eigen::Vector3d direction = way / length;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  // Walks a ray, calling `cross(outwards)` at each surface it crosses; false when that says stop
-  // or the walk is too long.
-  int crossings = 0;
-  const auto walk = [&](const Eigen::Vector3d& d, double t_far, const auto& cross) {
-    float from_t = 0.0f;
-    while (crossings++ < max_crossings) {
-      RTCRayHit hit{};
-      hit.ray = make_ray(from, d, from_t, t_far);
-      hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-      rtcIntersect1(impl_->scene, &context, &hit);
-      if (hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return true;
-      // Embree's geometric normal is (v1 - v0) x (v2 - v0): outward for counter-clockwise faces.
-      const double facing = hit.hit.Ng_x * d.x() + hit.hit.Ng_y * d.y() + hit.hit.Ng_z * d.z();
-      if (!cross(facing > 0.0)) return false;
-      // On past the hit by a relative hair, so that the face across an edge the ray passes
-      // through does not count the same crossing twice.
-      from_t = std::nextafter(hit.ray.tfar, std::numeric_limits<float>::infinity()) *
-               (1.0f + 1e-6f);
-    }
-    return false;
-  };
-  // Shells around `from`: those left minus those entered on the way out to infinity.
-  int depth = 0;
-  if (!walk(-direction, std::numeric_limits<double>::infinity(), [&](bool outwards) {
-        depth += outwards ? 1 : -1;
-        return true;
-      })) {
-    return false;
-  }
-  if (depth < 1) return false;
-  return walk(direction, length - margin, [&](bool outwards) {
-    depth += outwards ? -1 : 1;
-    return depth > 0;
-  });
+  if (!(length > 0.0)) return true;
+  return walk(impl_->scene, from, way / length, length, max_crossings,
+              [&](double t, bool outwards) {
+                out.emplace_back(t / length, outwards ? -1 : 1);
+                return true;
+              });
 }
 
 void RayScene::first_hits(std::span<const Segment> segments, std::span<double> distance) const {

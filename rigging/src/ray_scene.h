@@ -4,6 +4,8 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -43,14 +45,23 @@ class RayScene {
   [[nodiscard]] bool occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                               double t_near, double t_far) const;
 
-  /// Whether the way from `from` to within `margin` of `to` lies inside the solid: `from` is
-  /// inside (more surfaces face away from it than towards it along the ray that continues the
-  /// way past it), and no point on the way is outside all shells. A self-intersecting model
-  /// (an arm pushed into the body, as modelled figures often are) is the union of its shells:
-  /// a surface crossed into another shell is no obstacle. Only for closed shells; a walk of
-  /// more than `max_crossings` counts as outside.
-  [[nodiscard]] bool inside_way(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+  // Inside and outside, for closed shells that may overlap (a self-intersecting model, such as
+  // an arm pushed into the body as modelled figures often are, is the union of its shells).
+  // Walks longer than `max_crossings` surfaces give up.
+
+  /// How many shells hold `p`: the surfaces a fixed ray from p leaves through, less those it
+  /// enters through. -1 when the ray crosses too many.
+  [[nodiscard]] int shells_around(const Eigen::Vector3d& p, int max_crossings = 32) const;
+
+  /// Whether the way from `from`, which `shells` shells hold, to within `margin` of `to` stays
+  /// inside at least one of them: a surface crossed into another shell is no obstacle.
+  [[nodiscard]] bool inside_way(const Eigen::Vector3d& from, int shells, const Eigen::Vector3d& to,
                                 double margin, int max_crossings = 32) const;
+
+  /// The surfaces crossed from `from` to `to`, in order, as (parameter in (0, 1), +1 going in or
+  /// -1 coming out). False when there are more than `max_crossings`.
+  bool crossings(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                 std::vector<std::pair<double, int>>& out, int max_crossings = 32) const;
 
   /// first_hit() of every segment: distance[k] for segments[k]. Sizes must match.
   void first_hits(std::span<const Segment> segments, std::span<double> distance) const;

@@ -162,7 +162,7 @@ RigResult Rigger::rig_unguarded(int handles, const Progress& progress) const {
   report.rig_seconds = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
-  HeatWeights heat = state_->heat->solve(skeleton.joints, progress);
+  HeatWeights heat = state_->heat->solve(skeleton.joints, skeleton.parent, progress);
   report.skin_seconds = seconds_since(start);
   report.nearest_seconds = heat.times.nearest;
   report.factor_seconds = heat.times.factor;

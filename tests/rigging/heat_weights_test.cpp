@@ -124,6 +124,39 @@ TEST(HeatWeights, ALimbPushedIntoTheBodySeesTheBodysBoneThroughIt) {
   EXPECT_EQ(h.stats.unseen_vertices, 0);
 }
 
+TEST(HeatWeights, AVertexThatSeesNoJointSeesTheBoneBetweenThem) {
+  // A limb with a joint at each end and two hollows inside, one on the way from a vertex at the
+  // middle of the side to each joint: the vertex sees neither joint but sees the bone between
+  // them, and is shared by the two (Baran and Popović test visibility to bone segments).
+  test::Shape s = test::capsule({0, 0, 0}, 0.5, 4.0, 8, 24);
+  for (const Eigen::Vector3d& at : {Eigen::Vector3d(0.25, 1.5, 0), Eigen::Vector3d(0.25, 3.5, 0)}) {
+    test::Shape hollow = test::uv_sphere(at, 0.12, 8, 16);
+    for (std::size_t t = 0; t + 2 < hollow.triangles.size(); t += 3) {
+      std::swap(hollow.triangles[t + 1], hollow.triangles[t + 2]);  // facing into the hollow
+    }
+    s.append(hollow);
+  }
+  PrepareResult p = prepare_mesh(s.positions, s.triangles);
+  ASSERT_TRUE(p.ok());
+  const auto normalized = [&](const Eigen::Vector3d& x) {
+    return ((x - p.mesh.center) / p.mesh.scale).eval();
+  };
+  const std::vector<Sphere> bones = {{normalized({0, 0.5, 0}), 0.02},
+                                     {normalized({0, 4.5, 0}), 0.02}};
+  Eigen::Index side = 0;
+  (p.mesh.positions.rowwise() - normalized({0.5, 2.5, 0}).transpose())
+      .rowwise()
+      .squaredNorm()
+      .minCoeff(&side);
+  HeatSolver solver(p.mesh);
+  const HeatWeights points = solver.solve(bones);
+  const HeatWeights segments = solver.solve(bones, {-1, 0});
+  expect_partition_of_unity(segments);
+  EXPECT_LT(segments.stats.unseen_vertices, points.stats.unseen_vertices);
+  EXPECT_NEAR(segments.weights(side, 0), 0.5, 0.1);
+  EXPECT_NEAR(segments.weights(side, 1), 0.5, 0.1);
+}
+
 TEST(HeatWeights, SolverIsReusableAcrossBoneSets) {
   const test::Shape s = test::capsule({0, 0, 0}, 0.3, 2.0, 8, 24);
   PrepareResult p = prepare_mesh(s.positions, s.triangles);

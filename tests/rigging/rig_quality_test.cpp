@@ -81,5 +81,45 @@ TEST(RigQuality, GrowingTheCountByOneSplitsOneHandle) {
   }
 }
 
+TEST(RigQuality, ClosedCreaturesSeeABoneFromInside) {
+  // The bar is 1% of the vertices falling back to their nearest bone at 20 handles and
+  // up; the insect's thin bent legs still miss it at 20.
+  for (const Creature& c : all_creatures()) {
+    const auto rigger = rigger_of(c);
+    ASSERT_TRUE(rigger);
+    const int welded = rigger->preparation().welded_vertices;
+    if (rigger->preparation().parts > 1) continue;  // furniture: separate parts
+    for (int n : {20, 40}) {
+      const Rig rig = rig_of(*rigger, n);
+      const double share = static_cast<double>(rig.report.weights.unseen_vertices) / welded;
+      const double bar = c.name == "insect" && n == 20 ? 0.025 : 0.01;
+      EXPECT_LE(share, bar) << c.name << " at " << n << " handles";
+    }
+  }
+}
+
+TEST(RigQuality, VerticesThatSeeOnlyABoneSegmentRigTheSameOnAnyThreadCount) {
+  // The insect at 10 handles: its legs' vertices see no joint, many see a bone between two, and
+  // a robot of separate overlapping parts walks its rays through them.
+  std::vector<Creature> models = {insect()};
+  for (Creature& c : sample_models()) {
+    if (c.name == "robot_expressive.glb") models.push_back(std::move(c));
+  }
+  ASSERT_EQ(models.size(), 2u);
+  for (const Creature& c : models) {
+    std::vector<Rig> rigs;
+    for (int threads : {1, 2}) {
+      RiggerOptions options;
+      options.threads = threads;
+      auto made = Rigger::create({c.shape.positions, c.shape.triangles}, {}, options);
+      ASSERT_TRUE(made.ok()) << made.error;
+      rigs.push_back(rig_of(*made.rigger, 10));
+    }
+    EXPECT_GT(rigs[0].report.weights.unseen_vertices, 0) << c.name;
+    EXPECT_EQ(rigs[0].joints, rigs[1].joints) << c.name;
+    EXPECT_EQ(rigs[0].weights, rigs[1].weights) << c.name;  // bit for bit
+  }
+}
+
 }  // namespace
 }  // namespace posable::rigging::test

@@ -74,6 +74,13 @@ class HeatSolver {
   /// thread only.
   HeatWeights solve(const std::vector<Sphere>& bones, const Progress& progress = {}) const;
 
+  /// The same for bones joined into a forest (`parent[j]` is j's parent, -1 for roots; one per
+  /// bone). A vertex that sees no bone centre from inside takes its heat from the nearest point
+  /// it sees on a segment between a joint and its parent (Baran and Popović test visibility to
+  /// bone segments), shared by the two joints in proportion to where that point lies.
+  HeatWeights solve(const std::vector<Sphere>& bones, const std::vector<int>& parent,
+                    const Progress& progress = {}) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
