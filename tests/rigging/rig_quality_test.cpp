@@ -42,7 +42,6 @@ const std::map<std::string, int>& short_of_all() {
   static const std::map<std::string, int> bars = {
       {"horned quadruped", 6},      // both horns share the head's bone
       {"robot_expressive.glb", 4},  // the head shares the body's root
-      {"stool.glb", 3},             // two feet share a bone
   };
   return bars;
 }
