@@ -463,10 +463,12 @@ std::string build(const Model& model, const ExportOptions& options,
     std::vector<float> ibm(16 * joint_count, 0.0f);
     json joint_list = json::array();
     for (std::size_t j = 0; j < joint_count; ++j) {
-      // The inverse of the joint node's rest frame: its bone turn at its rest position.
-      glm::mat4 bind = glm::mat4_cast(bones[j]);
-      bind[3] = glm::vec4(skeleton.joints[j].rest_position, 1.0f);
-      const glm::mat4 inverse_bind = glm::inverse(bind);
+      // The inverse of the joint node's rest frame (its bone turn at its rest position), formed as
+      // the inverse of a rigid motion so that its last row is exactly (0, 0, 0, 1), as glTF
+      // requires: a general inverse misses by an ulp where multiply-adds are fused (arm64).
+      const glm::mat3 unturn = glm::transpose(glm::mat3_cast(bones[j]));
+      glm::mat4 inverse_bind(unturn);
+      inverse_bind[3] = glm::vec4(-(unturn * skeleton.joints[j].rest_position), 1.0f);
       std::memcpy(ibm.data() + 16 * j, &inverse_bind[0][0], 16 * sizeof(float));
       joint_list.push_back(first_joint + j);
     }
