@@ -12,6 +12,18 @@ endif()
 # GLM types are exchanged between modules: one set of GLM options for all of them.
 add_compile_definitions(GLM_FORCE_XYZW_ONLY)
 
+# The same floating-point results on every architecture, so that a model rigs the same on a phone
+# as on the desktop. Sphere-mesh collapses are ordered by cost, and meshes with symmetric patches
+# have collapses whose costs tie up to rounding: a multiply-add fused on one architecture and not
+# on another reorders them and gives another rig. So no contraction of a*b+c into one instruction
+# (GCC contracts by default where the target has FMA, as arm64 has, clang within an expression),
+# and Eigen's NEON code, which fuses multiply-adds explicitly where __ARM_FEATURE_FMA is defined,
+# is told the feature is absent. x86-64 builds without -march have no FMA and are unaffected.
+add_compile_options(-ffp-contract=off)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|arm)")
+  add_compile_options(-U__ARM_FEATURE_FMA)
+endif()
+
 option(POSABLE_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(POSABLE_TESTS "Build the tests" ON)
 option(POSABLE_BENCHMARKS "Build the benchmarks (with the tests)" ON)
@@ -59,6 +71,20 @@ find_package(glm REQUIRED)
 find_package(FastFloat REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+
+# METIS (a C library: the fill-reducing ordering of the heat solve) has no CMake package. Debian's
+# libmetis-dev cannot be installed for two architectures at once, so a cross build links the target
+# architecture's runtime libmetis.so.5 and includes the host's metis.h (the same file in every
+# architecture's package). The phones compile it with their other libraries.
+if(ANDROID OR IOS)
+  add_library(METIS::METIS ALIAS metis)
+else()
+  find_path(POSABLE_METIS_INCLUDE_DIR metis.h REQUIRED)
+  find_library(POSABLE_METIS_LIBRARY NAMES metis libmetis.so.5 REQUIRED)
+  add_library(METIS::METIS UNKNOWN IMPORTED)
+  set_target_properties(METIS::METIS PROPERTIES IMPORTED_LOCATION ${POSABLE_METIS_LIBRARY}
+    INTERFACE_INCLUDE_DIRECTORIES ${POSABLE_METIS_INCLUDE_DIR})
+endif()
 
 if(POSABLE_LIBCXX AND NOT (ANDROID OR IOS))  # the phones build it with their other libraries
   # TinyGLTF's implementation is its header compiled once with TINYGLTF_IMPLEMENTATION, as

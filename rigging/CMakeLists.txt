@@ -5,4 +5,4 @@ add_library(posable_rigging ${rigging_sources})
 add_library(posable::rigging ALIAS posable_rigging)
 target_include_directories(posable_rigging PUBLIC include PRIVATE src)
 target_link_libraries(posable_rigging PUBLIC Eigen3::Eigen PRIVATE posable_warnings embree
-  metis Threads::Threads)
+  METIS::METIS Threads::Threads)
