@@ -2,5 +2,9 @@
 # sample model through the editor's model_rig.
 posable_add_test(cli_tests SOURCES posable_rig_test.cpp sample_rigs_test.cpp
   LIBS posable::editor posable::scene posable::rigging nlohmann_json::nlohmann_json)
-target_compile_definitions(cli_tests PRIVATE POSABLE_RIG="$<TARGET_FILE:posable-rig>")
+# A cross build runs posable-rig through the same emulator as the tests (qemu for arm64).
+list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " rig_emulator)
+target_compile_definitions(cli_tests PRIVATE POSABLE_RIG="$<TARGET_FILE:posable-rig>"
+  POSABLE_RIG_EMULATOR="${rig_emulator}")
 add_dependencies(cli_tests posable-rig)
+

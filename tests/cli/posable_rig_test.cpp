@@ -37,8 +37,11 @@ CliRun command(const std::string& line) {
   return run;
 }
 
-// Runs posable-rig with arguments (already quoted where needed).
-CliRun rig(const std::string& arguments) { return command("'" POSABLE_RIG "' " + arguments); }
+// Runs posable-rig with arguments (already quoted where needed), through the build's emulator in
+// a cross build.
+CliRun rig(const std::string& arguments) {
+  return command(POSABLE_RIG_EMULATOR " '" POSABLE_RIG "' " + arguments);
+}
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
