@@ -8,3 +8,8 @@ target_compile_definitions(cli_tests PRIVATE POSABLE_RIG="$<TARGET_FILE:posable-
   POSABLE_RIG_EMULATOR="${rig_emulator}")
 add_dependencies(cli_tests posable-rig)
 
+# rig_compare: whether two posable-rig outputs hold the same rig within tolerances (CI compares
+# the arm64 rigs of the sample models with the native ones).
+add_executable(rig_compare rig_compare.cpp)
+target_link_libraries(rig_compare PRIVATE posable::scene TinyGLTF::TinyGLTF
+  nlohmann_json::nlohmann_json posable_warnings)
