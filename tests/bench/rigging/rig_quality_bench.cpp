@@ -2,19 +2,24 @@
 // vertices see no bone from inside and fall back to their nearest one, how much weight mass the
 // influence limit drops, and how many handles move when the count grows by one.
 //
-//   rig_quality_bench [--tips] [--weights] [--stability] [--find-tips] [MESH...]
+//   rig_quality_bench [--tips] [--weights] [--stability] [--influences] [--find-tips] [MESH...]
 //
 // Models: the creatures the rigging tests build, the bundled T-rex and tests/data/meshes (with
 // their named tips), and every mesh file given (real scans: read where they lie; their tips are
 // found from the shape, as the vertices farthest along the surface from the middle, and listed).
 
+#include <rigging/heat_weights.h>
+#include <rigging/prepare.h>
 #include <rigging/rig.h>
+#include <rigging/skeleton.h>
+#include <rigging/sphere_mesh.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -131,10 +136,62 @@ void stability_table(const std::vector<Creature>& models) {
   }
 }
 
+// What the influence limit costs as it grows: the weight mass dropped when each welded vertex
+// keeps its k largest weights of the solve (mean / worst vertex), for k = 4 (the skin today) and
+// k = 8 (glTF's JOINTS_1/WEIGHTS_1).
+void influences_table(const std::vector<Creature>& models) {
+  using namespace posable::rigging;
+  const std::vector<int> counts = {10, 20, 40, 100};
+  std::printf(
+      "\nWeight mass dropped by keeping the k largest weights per vertex, mean / worst in"
+      " %%, k = 4 ; k = 8\n");
+  std::printf("| model | welded |");
+  for (int n : counts) std::printf(" N = %d |", n);
+  std::printf("\n|---|---|");
+  for (std::size_t k = 0; k < counts.size(); ++k) std::printf("---|");
+  std::printf("\n");
+  for (const Creature& c : models) {
+    const PrepareResult prepared = prepare_mesh(c.shape.positions, c.shape.triangles);
+    if (!prepared.ok()) continue;
+    const CollapseHistory history = build_collapse_history(prepared.mesh);
+    const HeatSolver solver(prepared.mesh);
+    const auto n = static_cast<int>(prepared.mesh.positions.rows());
+    std::printf("| %s | %d |", c.name.c_str(), n);
+    for (int count : counts) {
+      const Skeleton skeleton = build_skeleton(sphere_mesh_at(history, count));
+      const HeatWeights h = solver.solve(skeleton.joints, skeleton.parent);
+      if (!h.ok()) {
+        std::printf(" failed |");
+        continue;
+      }
+      const auto bones = static_cast<int>(h.weights.cols());
+      for (int keep : {4, 8}) {
+        double sum = 0.0, worst = 0.0;
+        std::vector<float> row(static_cast<std::size_t>(bones));
+        for (int i = 0; i < n; ++i) {
+          for (int j = 0; j < bones; ++j) row[j] = h.weights(i, j);
+          const int k = std::min(keep, bones);
+          std::nth_element(row.begin(), row.begin() + k - 1, row.end(), std::greater<>{});
+          double kept = 0.0, total = 0.0;
+          for (int j = 0; j < bones; ++j) total += row[j];
+          for (int j = 0; j < k; ++j) kept += row[j];
+          const double dropped = total > 0.0 ? 1.0 - kept / total : 0.0;
+          sum += dropped;
+          worst = std::max(worst, dropped);
+        }
+        std::printf("%s%.2f / %.1f", keep == 4 ? " " : " ; ", 100.0 * sum / n, 100.0 * worst);
+      }
+      std::printf(" |");
+    }
+    std::printf("\n");
+    std::fflush(stdout);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool tips = false, weights = false, stability = false, find = false;
+  bool tips = false, weights = false, stability = false, find = false, influences = false;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--tips"))
@@ -145,16 +202,18 @@ int main(int argc, char** argv) {
       stability = true;
     else if (!std::strcmp(argv[i], "--find-tips"))
       find = true;
+    else if (!std::strcmp(argv[i], "--influences"))
+      influences = true;
     else if (argv[i][0] != '-')
       files.emplace_back(argv[i]);
     else {
       std::fprintf(stderr,
                    "usage: rig_quality_bench [--tips] [--weights] [--stability]"
-                   " [--find-tips] [MESH...]\n");
+                   " [--influences] [--find-tips] [MESH...]\n");
       return 2;
     }
   }
-  if (!tips && !weights && !stability && !find) tips = weights = stability = true;
+  if (!tips && !weights && !stability && !find && !influences) tips = weights = stability = true;
   std::vector<Creature> models = posable::rigging::test::all_creatures();
   for (Creature& c : posable::rigging::test::sample_models()) models.push_back(std::move(c));
   for (const std::string& f : files) {
@@ -181,5 +240,6 @@ int main(int argc, char** argv) {
   if (tips) tips_table(models);
   if (weights) weights_table(models);
   if (stability) stability_table(models);
+  if (influences) influences_table(models);
   return 0;
 }
