@@ -122,8 +122,10 @@ TEST(AtomicFile, ConcurrentWritersEachLandWhole) {
   Scratch dir("atomic_threads");
   const fs::path target = dir.path() / "shared.bin";
   std::vector<std::string> contents;
+  contents.reserve(8);
   for (int t = 0; t < 8; ++t) contents.push_back(std::string(20'000 + 1000 * t, char('a' + t)));
   std::vector<std::thread> threads;
+  threads.reserve(8);
   std::vector<int> failures(8, 0);
   for (int t = 0; t < 8; ++t) {
     threads.emplace_back([&, t] {

@@ -30,7 +30,7 @@ const std::string trex = std::string(POSABLE_ASSETS) + "/models/trex.glb";
 
 fs::path temp_dir(const std::string& name) {
   // One folder per test process: the same tests may run in other checkouts at once.
-  const fs::path dir =
+  fs::path dir =
       fs::temp_directory_path() / ("posable_session_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -412,7 +412,8 @@ TEST(EditingSession, BadFilesGiveErrorsAndLeaveTheSessionIntact) {
   const std::uint64_t version = session.model_version();
 
   const fs::path garbage = dir / "garbage.glb";
-  std::ofstream(garbage, std::ios::binary) << "glTF\x02\x00\x00\x00 truncated";
+  constexpr char truncated[] = "glTF\x02\x00\x00\x00 truncated";
+  std::ofstream(garbage, std::ios::binary).write(truncated, sizeof truncated - 1);
   for (const std::string& bad :
        {(dir / "missing.glb").string(), garbage.string(), std::string(POSABLE_TEST_DATA)}) {
     const std::string error = session.load_model(bad, 20);

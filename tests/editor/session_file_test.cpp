@@ -36,7 +36,7 @@ editor::SessionState sample_state() {
 
 fs::path temp_dir(const std::string& name) {
   // One folder per test process: the same tests may run in other checkouts at once.
-  const fs::path dir =
+  fs::path dir =
       fs::temp_directory_path() / ("posable_editor_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);

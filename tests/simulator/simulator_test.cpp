@@ -25,7 +25,7 @@ const glm::ivec2 size{640, 360};
 
 fs::path temp_dir(const std::string& name) {
   // One folder per test process: the same tests may run in other checkouts at once.
-  const fs::path dir =
+  fs::path dir =
       fs::temp_directory_path() / ("posable_simulator_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -57,7 +57,7 @@ Image read_png(const fs::path& path) {
   int channels = 0;
   unsigned char* data = stbi_load(path.string().c_str(), &image.width, &image.height, &channels, 4);
   if (data != nullptr) {
-    image.rgba.assign(data, data + 4 * image.width * image.height);
+    image.rgba.assign(data, data + static_cast<std::ptrdiff_t>(4) * image.width * image.height);
     stbi_image_free(data);
   }
   return image;

@@ -119,7 +119,9 @@ std::string parse_script(const std::string& text, const std::string& name,
     ScriptLine parsed;
     parsed.line = number;
     auto fail = [&](const std::string& why) {
-      return name + ":" + std::to_string(number) + ": " + why;
+      std::string message = name;
+      message.append(":").append(std::to_string(number)).append(": ").append(why);
+      return message;
     };
     if (!(words >> parsed.frame)) {
       std::string rest;

@@ -12,7 +12,7 @@ std::string Gl::load(void* (*get_proc)(const char*)) {
   {                                                                       \
     void* address = get_proc("gl" #fn);                                   \
     if (address == nullptr) return "GL entry point gl" #fn " is missing"; \
-    std::memcpy(&fn, &address, sizeof(fn));                               \
+    std::memcpy(&(fn), &address, sizeof(fn));                             \
   }
   POSABLE_GL_FUNCTIONS(POSABLE_GL_LOAD)
 #undef POSABLE_GL_LOAD

@@ -554,7 +554,7 @@ void ArFrame_transformCoordinates2d(const ArSession* session, const ArFrame* /*f
                                     int32_t number_of_vertices, const float* vertices_2d,
                                     ArCoordinates2dType output_coordinates,
                                     float* out_vertices_2d) {
-  for (int32_t i = 0; i < number_of_vertices; ++i) {
+  for (std::ptrdiff_t i = 0; i < number_of_vertices; ++i) {
     const glm::vec2 in(vertices_2d[2 * i], vertices_2d[2 * i + 1]);
     glm::vec2 out = in;
     if (input_coordinates != output_coordinates) {
