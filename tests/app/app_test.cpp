@@ -159,7 +159,8 @@ TEST(App, FramesGoOnWhileTheDiskIsStuck) {
   EXPECT_TRUE(fs::exists(run.dir / "held.png"));
   editor::SessionState saved;
   ASSERT_EQ(editor::load_session_file(run.app->state_file(), saved), "");
-  EXPECT_FLOAT_EQ(saved.placement.yaw, 0.5f);
+  ASSERT_TRUE(saved.placement.has_value());
+  EXPECT_FLOAT_EQ(saved.placement->yaw, 0.5f);
 }
 
 TEST(App, ReplacesItsCameraAndRefusesAHostWithoutFolders) {

@@ -339,6 +339,27 @@ TEST(EditingSession, SavesAndRestoresTheSession) {
   EXPECT_EQ(restored.poser().mode(), posing::DragMode::Rotate);
 }
 
+TEST(EditingSession, ASessionSavedBeforeTheModelStoodOnTheGroundIsStoodAnew) {
+  const fs::path dir = temp_dir("unplaced");
+  const std::string path = (dir / "session.json").string();
+  {
+    editor::EditingSession session;
+    load_rigged(session, 12);
+    ASSERT_FALSE(session.state().placement.has_value());
+    ASSERT_EQ(session.save(path), "");
+  }
+  EXPECT_EQ(read_text(path).find("\"placement\""), std::string::npos);
+  editor::EditingSession restored;
+  ASSERT_EQ(restored.restore(path), "");
+  ASSERT_TRUE(restored.wait_for_rig(60.0));
+  EXPECT_FALSE(restored.placement_restored()) << "the default placement would be kept for good";
+  EXPECT_FALSE(restored.state().placement.has_value());
+  editor::Placement placement;
+  placement.position = {0.2f, 0.0f, 0.1f};
+  restored.set_placement(placement);
+  EXPECT_EQ(restored.state().placement, placement);
+}
+
 TEST(EditingSession, RestoresACommittedSession) {
   const fs::path dir = temp_dir("committed");
   const std::string path = (dir / "session.json").string();

@@ -18,9 +18,10 @@ editor::SessionState sample_state() {
   s.model_path = "/models/trex.glb";
   s.handles = 17;
   s.rotate_mode = true;
-  s.placement.position = {0.1f, -0.0234567f, 1.0f / 3.0f};
-  s.placement.yaw = 0.7f;
-  s.placement.scale = 0.0123f;
+  s.placement = posable::editor::Placement{};
+  s.placement->position = {0.1f, -0.0234567f, 1.0f / 3.0f};
+  s.placement->yaw = 0.7f;
+  s.placement->scale = 0.0123f;
   for (int i = 0; i < 5; ++i) {
     scene::JointTransform t;
     t.rotation = glm::normalize(glm::quat(1.0f, 0.1f * i, -0.37f, 1.0f / 7.0f));
@@ -51,6 +52,22 @@ TEST(SessionFile, RoundTripsBitForBit) {
   std::string error;
   ASSERT_TRUE(editor::session_from_json(editor::session_to_json(s), back, error)) << error;
   EXPECT_EQ(back, s);
+}
+
+TEST(SessionFile, APlacementIsWrittenOnlyOnceTheModelStands) {
+  editor::SessionState s = sample_state();
+  s.placement.reset();
+  const std::string text = editor::session_to_json(s);
+  EXPECT_EQ(text.find("\"placement\""), std::string::npos);
+  editor::SessionState back;
+  std::string error;
+  ASSERT_TRUE(editor::session_from_json(text, back, error)) << error;
+  EXPECT_EQ(back, s);
+  // A placement that is there must be whole.
+  ASSERT_FALSE(editor::session_from_json(
+      R"({"format":"posable-session","version":1,"model":"m.glb","handles":3,"placement":{"yaw":1}})",
+      back, error));
+  EXPECT_NE(error.find("placement"), std::string::npos) << error;
 }
 
 TEST(SessionFile, SavesAtomicallyAndLoads) {

@@ -187,6 +187,10 @@ TEST(Kill, SavesAreWholeAndResumeRestoresTheLastGesture) {
   fs::remove_all(plan.exports);
   fs::create_directories(plan.exports);
 
+  json first = json::parse(states.front());
+  first.erase("placement");
+  const std::string unplaced = first.dump();
+
   // Kill a complete run at random moments, in one folder that keeps what each run left.
   int rounds = 10;
   if (const char* r = std::getenv("POSABLE_KILL_ROUNDS")) rounds = std::max(1, std::atoi(r));
@@ -217,6 +221,9 @@ TEST(Kill, SavesAreWholeAndResumeRestoresTheLastGesture) {
       for (std::size_t s = 0; s < states.size(); ++s) {
         if (now == states[s]) k = static_cast<int>(s);
       }
+      // Saved once the model was open and rigged but before it first stood on the ground: the
+      // state before any gesture, without a placement, and --resume stands it as the first run did.
+      if (now == unplaced) k = 0;
       ASSERT_GE(k, 0) << "session.json is no state of the complete run:\n" << now;
       ++states_seen;
     }

@@ -188,7 +188,8 @@ std::string EditingSession::install_model(Loaded loaded) {
   placement_.scale = fit_scale(*base_, default_size_metres);
   handles_ = std::max(1, loaded.handles);
   ++opened_;
-  placement_restored_ = loaded.saved.has_value();
+  placed_ = false;
+  placement_restored_ = loaded.saved && loaded.saved->placement;
   if (loaded.saved) {
     const SessionState& s = *loaded.saved;
     handles_ = std::max(1, s.handles);
@@ -198,7 +199,10 @@ std::string EditingSession::install_model(Loaded loaded) {
       committed_written_to_ = loaded.model_file;
       committed_written_ = base_;
     }
-    placement_ = s.placement;
+    if (s.placement) {
+      placement_ = *s.placement;
+      placed_ = true;
+    }
     poser_.set_mode(s.rotate_mode ? posing::DragMode::Rotate : posing::DragMode::Translate);
     if (!s.pose.local.empty()) restored_pose_ = s.pose;
     view_ = s.view;
@@ -377,6 +381,7 @@ void EditingSession::cancel_rig() {
 
 void EditingSession::set_placement(const Placement& placement) {
   placement_ = placement;
+  placed_ = true;
   autosave();
 }
 
@@ -389,6 +394,7 @@ bool EditingSession::place_at(const ar::CameraFrame& frame, const camera::Displa
   const std::optional<ar::HitResult> hit = ar::hit_test(frame, display, view_pixel);
   if (!hit) return false;
   placement_.position = hit->position;
+  placed_ = true;
   autosave();
   return true;
 }
@@ -492,7 +498,7 @@ SessionState EditingSession::state() const {
   if (committed_) s.committed_model = committed_file;
   s.handles = handles_;
   s.rotate_mode = poser_.mode() == posing::DragMode::Rotate;
-  s.placement = placement_;
+  if (placed_) s.placement = placement_;
   if (restored_pose_) {
     s.pose = *restored_pose_;
   } else if (rigged()) {

@@ -45,9 +45,11 @@ std::string session_to_json(const SessionState& state) {
   if (!state.committed_model.empty()) j["committed_model"] = state.committed_model;
   j["handles"] = state.handles;
   j["mode"] = state.rotate_mode ? "rotate" : "translate";
-  j["placement"] = {{"position", vec(&state.placement.position.x, 3)},
-                    {"yaw", state.placement.yaw},
-                    {"scale", state.placement.scale}};
+  if (state.placement) {
+    j["placement"] = {{"position", vec(&state.placement->position.x, 3)},
+                      {"yaw", state.placement->yaw},
+                      {"scale", state.placement->scale}};
+  }
   json pose = json::array();
   for (const scene::JointTransform& t : state.pose.local) {
     const float r[4] = {t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z};
@@ -107,16 +109,18 @@ bool session_from_json(const std::string& text, SessionState& state, std::string
   }
   s.rotate_mode = mode == "rotate";
 
-  const json& placement = j.value("placement", json::object());
-  if (!placement.is_object() || !read_floats(placement.value("position", json()),
-                                             &s.placement.position.x, 3) ||
-      !placement.contains("yaw") || !read_floats(json::array({placement["yaw"]}),
-                                                 &s.placement.yaw, 1) ||
-      !placement.contains("scale") ||
-      !read_floats(json::array({placement["scale"]}), &s.placement.scale, 1) ||
-      !(s.placement.scale > 0.0f)) {
-    error = "has no valid \"placement\" (position [x, y, z], yaw, a positive scale)";
-    return false;
+  if (j.contains("placement")) {
+    const json& placement = j["placement"];
+    Placement p;
+    if (!placement.is_object() ||
+        !read_floats(placement.value("position", json()), &p.position.x, 3) ||
+        !placement.contains("yaw") || !read_floats(json::array({placement["yaw"]}), &p.yaw, 1) ||
+        !placement.contains("scale") ||
+        !read_floats(json::array({placement["scale"]}), &p.scale, 1) || !(p.scale > 0.0f)) {
+      error = "has no valid \"placement\" (position [x, y, z], yaw, a positive scale)";
+      return false;
+    }
+    s.placement = p;
   }
 
   const json& pose = j.value("pose", json::array());

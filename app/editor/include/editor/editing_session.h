@@ -86,7 +86,9 @@ class EditingSession {
   [[nodiscard]] const std::string& model_path() const { return model_path_; }
   /// Bumped whenever a model file or a saved session has been opened (not by re-rigs or commits).
   [[nodiscard]] std::uint64_t opened() const { return opened_; }
-  /// The current model's placement came from a saved session (else it is the default one).
+  /// The current model's placement came from a saved session (else it is the default one, until
+  /// set_placement or place_at stands the model on the ground; a session saved before that holds
+  /// no placement, and reopening it leaves the model to be stood anew).
   [[nodiscard]] bool placement_restored() const { return placement_restored_; }
 
   /// Takes finished work from the rig worker and the I/O thread, and starts queued work. Cheap;
@@ -195,6 +197,7 @@ class EditingSession {
   std::uint64_t model_version_ = 0;
   std::uint64_t opened_ = 0;
   bool placement_restored_ = false;
+  bool placed_ = false;  // stood on the ground since opened (or restored so), and saved so
   int handles_ = 24;
 
   posing::PoseEditor poser_;

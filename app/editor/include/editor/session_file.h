@@ -10,11 +10,13 @@
 //     "committed_model": "committed.glb",  optional: the baked model after Commit, relative to the
 //                                          session file's folder
 //     "handles": 24, "mode": "translate" | "rotate",
-//     "placement": { "position": [x, y, z], "yaw": r, "scale": s },
+//     "placement": { "position": [x, y, z], "yaw": r, "scale": s },   optional: absent until the
+//                                          model has first been stood on the ground
 //     "pose": [ { "rotation": [w, x, y, z], "translation": [x, y, z] }, ... ],
 //     "view": { "replay_session": "DIR", "replay_seconds": t, "free_camera": false,
 //               "camera_to_world": [16 numbers, column-major] } }
 
+#include <optional>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -38,7 +40,7 @@ struct SessionState {
   std::string committed_model;  // relative to the session file's folder; empty when none
   int handles = 0;
   bool rotate_mode = false;
-  Placement placement;
+  std::optional<Placement> placement;  // empty: not yet stood on the ground
   scene::Pose pose;  // empty: the rest pose
   ViewState view;
   bool operator==(const SessionState&) const = default;
