@@ -27,6 +27,7 @@ endif()
 option(POSABLE_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(POSABLE_TESTS "Build the tests" ON)
 option(POSABLE_BENCHMARKS "Build the benchmarks (with the tests)" ON)
+option(POSABLE_FUZZ "Build a libFuzzer executable per reader (clang; the fuzz preset)" OFF)
 # Everything else (rigging, scene, render, ar without OpenCV, posing, editor, posable-rig) builds
 # for the phones too, with libstdc++ or libc++ and for arm64.
 option(POSABLE_DESKTOP

@@ -1,0 +1,5 @@
+// The OBJ reader, through load_model as the app and posable-rig call it.
+
+#include "fuzz_target.h"
+
+POSABLE_FUZZ_TARGET(obj) { return posable::fuzz::load_as(data, size, ".obj"); }

@@ -1,0 +1,5 @@
+// The STL reader, through load_model as the app and posable-rig call it.
+
+#include "fuzz_target.h"
+
+POSABLE_FUZZ_TARGET(stl) { return posable::fuzz::load_as(data, size, ".stl"); }
