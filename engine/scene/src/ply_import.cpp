@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -40,6 +41,17 @@ int type_size(Type t) {
 }
 
 bool is_float(Type t) { return t == Type::Float32 || t == Type::Float64; }
+
+// A vertex index as read, for a message: whole numbers as integers, anything else (a fraction, a
+// float index past every integer type, NaN) as written by %g, never converted out of range.
+std::string index_text(double v) {
+  if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e15) {
+    return std::to_string(static_cast<long long>(v));
+  }
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
 
 // The largest value of an unsigned type, which integer colours are divided by.
 double type_max(Type t) {
@@ -458,8 +470,8 @@ class PlyReader {
           if (!restart &&
               (v < 0.0 || v >= static_cast<double>(vertex_count_) || v != std::floor(v))) {
             return "PLY: " + std::string(strips ? "strip " : "face ") + std::to_string(item) +
-                   " has vertex index " + std::to_string(static_cast<long long>(v)) +
-                   " out of range (" + std::to_string(vertex_count_) + " vertices)";
+                   " has vertex index " + index_text(v) + " out of range (" +
+                   std::to_string(vertex_count_) + " vertices)";
           }
           corners.push_back(restart ? restart_ : static_cast<std::uint32_t>(v));
         }
