@@ -3,6 +3,8 @@
 #include <base/atomic_file.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <opencv2/aruco/dictionary.hpp>
 #include <opencv2/core.hpp>
 #include <system_error>
@@ -19,16 +21,61 @@ std::string memory_name(const fs::path& file) {
   return ext.empty() ? std::string(".yml") : ext;
 }
 
+// A FileStorage text from disk, opened from memory after two checks OpenCV 4.6's parser lacks: a
+// NUL byte sends it into an endless loop, and a matrix's own rows and cols size its allocation
+// before its data is counted. Boards and calibrations are small text files.
+constexpr std::uintmax_t kMaxStorageBytes = 1u << 20;
+
+Status open_storage(const fs::path& file, const char* what, cv::FileStorage& storage) {
+  const std::string name = file.string();
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return Status::failure(name + ": " + what + " not found");
+  const std::uintmax_t size = fs::file_size(file, ec);
+  if (ec || size > kMaxStorageBytes) {
+    return Status::failure(name + ": larger than a " + what + " can be (1 MiB)");
+  }
+  std::ifstream in(file, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in && !in.eof()) return Status::failure(name + ": cannot be read");
+  if (text.find('\0') != std::string::npos) {
+    return Status::failure(name + ": holds a NUL byte (not a text " + what + ")");
+  }
+  // FileStorage picks the format from the text's first line in memory mode.
+  storage.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+  if (!storage.isOpened()) return Status::failure(name + ": not an OpenCV FileStorage file");
+  return {};
+}
+
+// Reads an `!!opencv-matrix` node of at most `max_elements` numbers into `m` (left empty when the
+// node is absent); the declared size must match the data before OpenCV allocates it.
+Status read_matrix(const cv::FileNode& node, int max_elements, const std::string& at, cv::Mat& m) {
+  if (node.empty()) return {};
+  const cv::FileNode rows = node["rows"];
+  const cv::FileNode cols = node["cols"];
+  const cv::FileNode data = node["data"];
+  if (!node.isMap() || !rows.isInt() || !cols.isInt() || !data.isSeq()) {
+    return Status::failure(at + " is not a matrix (rows, cols, data)");
+  }
+  const long long r = static_cast<int>(rows);
+  const long long c = static_cast<int>(cols);
+  if (r <= 0 || c <= 0 || r * c > max_elements || static_cast<long long>(data.size()) != r * c) {
+    return Status::failure(at + " must be a matrix of at most " + std::to_string(max_elements) +
+                           " numbers whose data has rows x cols of them");
+  }
+  node >> m;
+  return {};
+}
+
 }  // namespace
 
 Result<MarkerBoard> read_marker_board(const fs::path& file, int dictionary) {
   using R = Result<MarkerBoard>;
   const std::string name = file.string();
   try {
-    std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) return R::failure(name + ": board file not found");
-    cv::FileStorage fs_in(name, cv::FileStorage::READ);
-    if (!fs_in.isOpened()) return R::failure(name + ": not an OpenCV FileStorage file");
+    cv::FileStorage fs_in;
+    if (Status opened = open_storage(file, "board file", fs_in); !opened.ok()) {
+      return R::failure(opened.message());
+    }
     const cv::FileNode markers = fs_in["aruco_bc_markers"];
     if (markers.empty() || !markers.isSeq()) {
       return R::failure(name + ": no \"aruco_bc_markers\" list (not an ArUco board layout)");
@@ -144,16 +191,23 @@ Result<Calibration> read_calibration(const fs::path& file) {
   using R = Result<Calibration>;
   const std::string name = file.string();
   try {
-    std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) return R::failure(name + ": calibration file not found");
-    cv::FileStorage in(name, cv::FileStorage::READ);
-    if (!in.isOpened()) return R::failure(name + ": not an OpenCV FileStorage file");
+    cv::FileStorage in;
+    if (Status opened = open_storage(file, "calibration file", in); !opened.ok()) {
+      return R::failure(opened.message());
+    }
     cv::Mat k;
     cv::Mat d;
     int width = 0;
     int height = 0;
-    in["camera_matrix"] >> k;
-    in["distortion_coefficients"] >> d;
+    if (Status read = read_matrix(in["camera_matrix"], 9, name + ": \"camera_matrix\"", k);
+        !read.ok()) {
+      return R::failure(read.message());
+    }
+    if (Status read = read_matrix(in["distortion_coefficients"], 14,
+                                  name + ": \"distortion_coefficients\"", d);
+        !read.ok()) {
+      return R::failure(read.message());
+    }
     in["image_width"] >> width;
     in["image_height"] >> height;
     if (k.empty() || k.rows != 3 || k.cols != 3) {
