@@ -121,6 +121,14 @@ float model_size(const scene::Model& model) {
   return glm::length(hi - lo);
 }
 
+// What one poll may take on the frame thread. The sanitizers slow every instruction several
+// times over (and their builds run at -O1), so they get a budget to match.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr double kPollBudgetMs = 25.0;
+#else
+constexpr double kPollBudgetMs = 5.0;
+#endif
+
 }  // namespace
 
 TEST(EditingSession, RigsOnTheWorkerWithProgressWhileTheFrameLoopRuns) {
@@ -150,7 +158,7 @@ TEST(EditingSession, RigsOnTheWorkerWithProgressWhileTheFrameLoopRuns) {
   }
   EXPECT_TRUE(saw_work);
   (void)last_progress;
-  EXPECT_LT(worst_poll_ms, 5.0) << "the frame thread must never wait for the rig";
+  EXPECT_LT(worst_poll_ms, kPollBudgetMs) << "the frame thread must never wait for the rig";
   ASSERT_TRUE(session.rigged());
   const editor::RigStatus status = session.rig_status();
   EXPECT_EQ(status.phase, editor::RigPhase::Ready);
