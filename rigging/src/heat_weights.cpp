@@ -302,7 +302,7 @@ struct BoneSegment {
 // Ways from a vertex to a bone centre that its straight view misses are walked through
 // overlapping shells only where the mesh has several parts (one shell seldom passes through
 // itself, and each walk costs rays); bone segments are tried for the nearest few.
-constexpr int kSegmentsTried = 4;
+constexpr int segments_tried = 4;
 
 // The point of the segment between the centres of a and b nearest to p, as its parameter in
 // [0, 1] (0 at a).
@@ -325,14 +325,14 @@ std::vector<NearestBones> nearest_visible_bones(const Eigen::MatrixX3d& v,
                                                 const std::vector<BoneSegment>& segments_of_bones,
                                                 const RayScene& rays, int max_tests,
                                                 bool walk_centres, int threads) {
-  constexpr int kGrain = 1024;
+  constexpr int grain = 1024;
   const auto n = static_cast<int>(v.rows());
   const auto b = static_cast<int>(bones.size());
   const auto bs = static_cast<int>(segments_of_bones.size());
   const int tests = std::min(b, std::max(max_tests, 1));
-  const int segment_tests = std::min(bs, kSegmentsTried);
+  const int segment_tests = std::min(bs, segments_tried);
   std::vector<NearestBones> out(static_cast<std::size_t>(n));
-  parallel_chunks(n, kGrain, threads, [&](int, int begin, int end) {
+  parallel_chunks(n, grain, threads, [&](int, int begin, int end) {
     std::vector<double> gap(static_cast<std::size_t>(b));
     std::vector<int> order(static_cast<std::size_t>(b));
     std::vector<double> segment_gap(static_cast<std::size_t>(bs));
@@ -611,9 +611,9 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
 
   // Clamp the small negative values cotangent weights allow on obtuse triangles, then make every
   // row a partition of unity again.
-  constexpr int kGrain = 2048;
-  std::vector<double> sum_error(static_cast<std::size_t>(chunk_count(n, kGrain)), 0.0);
-  parallel_chunks(n, kGrain, s.threads, [&](int chunk, int begin, int end) {
+  constexpr int grain = 2048;
+  std::vector<double> sum_error(static_cast<std::size_t>(chunk_count(n, grain)), 0.0);
+  parallel_chunks(n, grain, s.threads, [&](int chunk, int begin, int end) {
     for (int i = begin; i < end; ++i) {
       double sum = 0.0;
       double clamped = 0.0;

@@ -257,12 +257,12 @@ void RayScene::occluded(std::span<const Segment> segments, std::span<char> block
     return;
   }
   // Embree traces a batch of rays as a stream.
-  constexpr std::size_t kBatch = 256;
-  RTCRay rays[kBatch];
+  constexpr std::size_t batch = 256;
+  RTCRay rays[batch];
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  for (std::size_t first = 0; first < segments.size(); first += kBatch) {
-    const std::size_t count = std::min(kBatch, segments.size() - first);
+  for (std::size_t first = 0; first < segments.size(); first += batch) {
+    const std::size_t count = std::min(batch, segments.size() - first);
     for (std::size_t k = 0; k < count; ++k) {
       const Segment& s = segments[first + k];
       rays[k] = make_ray(s.origin, s.direction, s.t_near, s.t_far);

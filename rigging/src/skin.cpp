@@ -6,7 +6,7 @@
 namespace posable::rigging {
 
 // Heat reaches every vertex a little; weights below this do not count as influences.
-constexpr float kSignificant = 1e-3f;
+constexpr float significant_weight = 1e-3f;
 
 Skin4 top_four_skin(const WeightMatrix& weights, const std::vector<int>& welded_of,
                     WeightStats& stats) {
@@ -26,7 +26,7 @@ Skin4 top_four_skin(const WeightMatrix& weights, const std::vector<int>& welded_
       const float x = weights(i, j);
       total += x;
       if (x <= 0.0f) continue;
-      if (x >= kSignificant) ++significant;
+      if (x >= significant_weight) ++significant;
       if (x <= w[3]) continue;
       int k = 3;
       while (k > 0 && x > w[k - 1]) {

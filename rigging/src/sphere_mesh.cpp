@@ -54,22 +54,23 @@ struct LaterFirst {
 // sphere touching the surface here would sit.
 std::vector<double> local_half_widths(const PreparedMesh& mesh, const Eigen::MatrixX3d& normals,
                                       const RayScene& rays, int threads) {
-  constexpr int kConeRays = 6;
-  constexpr double kConeAngle = 0.6;  // radians from the inward normal
-  constexpr int kRays = kConeRays + 1;
-  constexpr int kGrain = 512;  // vertices per chunk
+  constexpr int cone_rays = 6;
+  constexpr double cone_angle = 0.6;  // radians from the inward normal
+  constexpr int rays_per_vertex = cone_rays + 1;
+  constexpr int grain = 512;  // vertices per chunk
   const double inf = std::numeric_limits<double>::infinity();
   const auto count = static_cast<int>(mesh.positions.rows());
   std::vector<double> widths(static_cast<std::size_t>(count), inf);
   // The cone's directions in the frame of the normal, the same for every vertex.
-  std::array<Eigen::Vector3d, kConeRays> cone;
-  for (int k = 0; k < kConeRays; ++k) {
-    const double phi = 2.0 * 3.14159265358979323846 * k / kConeRays;
+  std::array<Eigen::Vector3d, cone_rays> cone;
+  for (int k = 0; k < cone_rays; ++k) {
+    const double phi = 2.0 * 3.14159265358979323846 * k / cone_rays;
     cone[k] = {std::cos(phi), std::sin(phi), 0.0};
   }
-  parallel_chunks(count, kGrain, threads, [&](int, int begin, int end) {
+  parallel_chunks(count, grain, threads, [&](int, int begin, int end) {
     std::vector<RayScene::Segment> segments;
-    segments.reserve(static_cast<std::size_t>(kRays * (end - begin)));
+    segments.reserve(static_cast<std::size_t>(rays_per_vertex) *
+                     static_cast<std::size_t>(end - begin));
     for (int v = begin; v < end; ++v) {
       const Eigen::Vector3d n = normals.row(v);
       if (!(n.squaredNorm() > 0.0)) continue;
@@ -78,7 +79,7 @@ std::vector<double> local_half_widths(const PreparedMesh& mesh, const Eigen::Mat
       const Eigen::Vector3d w = n.cross(u);
       segments.push_back({p, -n, 1e-6, inf});
       for (const Eigen::Vector3d& c : cone) {
-        const Eigen::Vector3d d = (-std::cos(kConeAngle) * n + std::sin(kConeAngle) *
+        const Eigen::Vector3d d = (-std::cos(cone_angle) * n + std::sin(cone_angle) *
                                    (c.x() * u + c.y() * w)).normalized();
         segments.push_back({p, d, 1e-6, inf});
       }
@@ -89,8 +90,8 @@ std::vector<double> local_half_widths(const PreparedMesh& mesh, const Eigen::Mat
     for (int v = begin; v < end; ++v) {
       if (!(normals.row(v).squaredNorm() > 0.0)) continue;
       double best = 0.5 * t[k++];
-      for (int c = 0; c < kConeRays; ++c) {
-        best = std::min(best, t[k++] / (2.0 * std::cos(kConeAngle)));
+      for (int c = 0; c < cone_rays; ++c) {
+        best = std::min(best, t[k++] / (2.0 * std::cos(cone_angle)));
       }
       widths[v] = best;
     }
@@ -100,7 +101,7 @@ std::vector<double> local_half_widths(const PreparedMesh& mesh, const Eigen::Mat
 
 // Where a width ray leaves an open surface, the sheet is taken to be this thick (relative to the
 // bounding-box diagonal), or as thick as its part where the part is smaller.
-constexpr double kOpenHalfWidth = 0.02;
+constexpr double open_half_width = 0.02;
 
 // Half the bounding-box diagonal of each vertex's part.
 std::vector<double> part_half_diagonals(const PreparedMesh& mesh) {
@@ -123,11 +124,11 @@ std::vector<double> part_half_diagonals(const PreparedMesh& mesh) {
 // Groups of parts still apart after the vertex bridges join where the gap between them is small
 // next to the smaller group (a hand floating beside an arm, a wheel under a body), nearest gaps
 // first; groups far apart for their size (two separate objects) stay apart. Gaps are measured on
-// at most kSamples vertices per group.
+// at most max_samples vertices per group.
 void join_near_groups(const PreparedMesh& mesh, std::vector<std::array<int, 2>>& pairs,
                       std::vector<std::array<int, 2>>& bridges) {
-  constexpr double kRelativeGap = 0.5;
-  constexpr std::size_t kSamples = 1500;
+  constexpr double relative_gap = 0.5;
+  constexpr std::size_t max_samples = 1500;
   const auto n = static_cast<int>(mesh.positions.rows());
   UnionFind groups(n);
   for (const auto& [a, b] : pairs) groups.unite(a, b);
@@ -151,7 +152,7 @@ void join_near_groups(const PreparedMesh& mesh, std::vector<std::array<int, 2>>&
   std::vector<Group> info;
   for (const std::vector<int>& m : members) {
     Group g;
-    const std::size_t stride = std::max<std::size_t>(1, m.size() / kSamples);
+    const std::size_t stride = std::max<std::size_t>(1, m.size() / max_samples);
     for (std::size_t i = 0; i < m.size(); i += stride) g.samples.push_back(m[i]);
     g.lo = g.hi = mesh.positions.row(m[0]).transpose();
     for (int v : m) {
@@ -169,7 +170,7 @@ void join_near_groups(const PreparedMesh& mesh, std::vector<std::array<int, 2>>&
   std::vector<Gap> gaps;
   for (std::size_t i = 0; i < info.size(); ++i) {
     for (std::size_t j = i + 1; j < info.size(); ++j) {
-      const double limit = kRelativeGap * std::min(info[i].size, info[j].size);
+      const double limit = relative_gap * std::min(info[i].size, info[j].size);
       const Eigen::Vector3d box_gap =
           (info[i].lo - info[j].hi).cwiseMax(info[j].lo - info[i].hi).cwiseMax(0.0);
       if (box_gap.norm() > limit) continue;
@@ -246,11 +247,11 @@ class Collapser {
   // parallel, and the heap is built in linear time. The order collapses come out in is the same
   // as pushing them one by one, since no two live entries compare equal.
   void push_all(const std::vector<std::array<int, 2>>& pairs, int threads) {
-    constexpr int kGrain = 4096;
+    constexpr int grain = 4096;
     const auto count = static_cast<int>(pairs.size());
     std::vector<Candidate> all(pairs.size());
     std::vector<char> valid(pairs.size(), 0);
-    parallel_chunks(count, kGrain, threads, [&](int, int begin, int end) {
+    parallel_chunks(count, grain, threads, [&](int, int begin, int end) {
       for (int k = begin; k < end; ++k) valid[k] = evaluate(pairs[k][0], pairs[k][1], all[k]);
     });
     queue_.reserve(3 * pairs.size());
@@ -387,7 +388,7 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const RayScene&
     node.quadric += SphereQuadric::pull(medial, options.regularization * areas(v));
     node.sphere = {p, 0.0};
     node.area = areas(v);
-    node.width_area = areas(v) * (closed ? widths[v] : std::min(part_size[v], kOpenHalfWidth));
+    node.width_area = areas(v) * (closed ? widths[v] : std::min(part_size[v], open_half_width));
     history.initial[v] = node.sphere;
   }
   const auto widths_done = std::chrono::steady_clock::now();

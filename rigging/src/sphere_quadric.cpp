@@ -34,16 +34,16 @@ double SphereQuadric::evaluate(const Sphere& s) const {
 }
 
 Sphere optimal_sphere(const SphereQuadric& q, double max_radius) {
-  const Eigen::Matrix4d& A = q.A;
+  const Eigen::Matrix4d& a = q.A;
   const Eigen::Vector4d& b = q.b;
-  const Eigen::Vector4d s = A.llt().solve(b);
+  const Eigen::Vector4d s = a.llt().solve(b);
   if (s.allFinite() && s.w() >= 0.0 && s.w() <= max_radius) {
     return {s.head<3>(), s.w()};
   }
   // Radius at its bound: minimize over the centre alone.
   const double r = s.allFinite() ? std::clamp(s.w(), 0.0, max_radius) : 0.0;
-  const Eigen::Vector3d rhs = b.head<3>() - A.block<3, 1>(0, 3) * r;
-  return {A.topLeftCorner<3, 3>().llt().solve(rhs), r};
+  const Eigen::Vector3d rhs = b.head<3>() - a.block<3, 1>(0, 3) * r;
+  return {a.topLeftCorner<3, 3>().llt().solve(rhs), r};
 }
 
 }  // namespace posable::rigging

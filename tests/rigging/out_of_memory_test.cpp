@@ -22,7 +22,7 @@
 
 namespace {
 
-constexpr std::size_t large = 16 * 1024;
+constexpr std::size_t large = std::size_t{16} * 1024;
 std::atomic<long> large_left{-1};  // large allocations before the one that fails; -1: none
 
 }  // namespace

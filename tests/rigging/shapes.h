@@ -15,7 +15,8 @@ struct Shape {
 
   [[nodiscard]] int vertex_count() const { return static_cast<int>(positions.size() / 3); }
   [[nodiscard]] Eigen::Vector3d vertex(int i) const {
-    return {positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]};
+    const auto at = 3 * static_cast<std::size_t>(i);
+    return {positions[at], positions[at + 1], positions[at + 2]};
   }
   void append(const Shape& other);
 };

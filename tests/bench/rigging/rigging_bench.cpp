@@ -80,8 +80,8 @@ FlatMesh subdivide(const FlatMesh& in, int k) {
     const auto key = std::make_tuple(p, q, step);
     auto it = edge_points.find(key);
     if (it != edge_points.end()) return it->second;
-    const float* a = &in.positions[3 * p];
-    const float* b = &in.positions[3 * q];
+    const float* a = &in.positions[3 * std::size_t{p}];
+    const float* b = &in.positions[3 * std::size_t{q}];
     const std::uint32_t id = add(a, b, a, static_cast<double>(step) / k, 0.0);
     edge_points.emplace(key, id);
     return id;
@@ -99,7 +99,8 @@ FlatMesh subdivide(const FlatMesh& in, int k) {
         else if (j == 0) id = on_edge(a, b, i);
         else if (i == 0) id = on_edge(a, c, j);
         else if (i + j == k) id = on_edge(b, c, j);
-        else id = add(&in.positions[3 * a], &in.positions[3 * b], &in.positions[3 * c],
+        else id = add(&in.positions[3 * std::size_t{a}], &in.positions[3 * std::size_t{b}],
+                      &in.positions[3 * std::size_t{c}],
                       static_cast<double>(i) / k, static_cast<double>(j) / k);
         at(i, j) = id;
       }
@@ -300,6 +301,7 @@ Run run(const std::vector<std::string>& argv) {
   posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
   std::vector<char*> args;
+  args.reserve(argv.size() + 1);
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   const auto start = Clock::now();
@@ -355,14 +357,14 @@ EndToEnd posable_rig(const std::string& path, int handles, int threads, int repe
   std::map<std::string, std::vector<double>> phases;
   EndToEnd e;
   for (int r = 0; r < repeats; ++r) {
-    const Run run_ = run({POSABLE_RIG, path, "-n", std::to_string(handles), "-j",
+    const Run result = run({POSABLE_RIG, path, "-n", std::to_string(handles), "-j",
                           std::to_string(threads), "-o", out, "--report", report, "-q"});
-    if (run_.status != 0) {
-      std::fprintf(stderr, "posable-rig failed on %s:\n%s\n", path.c_str(), run_.output.c_str());
+    if (result.status != 0) {
+      std::fprintf(stderr, "posable-rig failed on %s:\n%s\n", path.c_str(), result.output.c_str());
       std::exit(1);
     }
-    seconds.push_back(run_.seconds);
-    peak.push_back(run_.peak_mb);
+    seconds.push_back(result.seconds);
+    peak.push_back(result.peak_mb);
     const nlohmann::json j = nlohmann::json::parse(slurp(report));
     for (const auto& [key, value] : j["phases"].items()) phases[key].push_back(value.get<double>());
     e.vertices = j["counts"]["vertices"].get<int>();
@@ -377,8 +379,9 @@ EndToEnd posable_rig(const std::string& path, int handles, int threads, int repe
 double blender_weights(const std::string& mesh, const std::string& report, int repeats) {
   std::vector<double> seconds;
   for (int r = 0; r < repeats; ++r) {
+    const std::string script = std::string(POSABLE_BENCH_DIR) + "/blender_weights.py";
     const Run b = run({"blender", "-b", "--factory-startup", "-noaudio", "--python-exit-code", "1",
-                       "-P", POSABLE_BENCH_DIR "/blender_weights.py", "--", mesh, report});
+                       "-P", script, "--", mesh, report});
     const std::size_t at = b.output.find("blender_weights_seconds ");
     if (b.status != 0 || at == std::string::npos) {
       std::fprintf(stderr, "blender failed on %s:\n%s\n", mesh.c_str(), b.output.c_str());
@@ -430,7 +433,7 @@ void end_to_end_table(const std::vector<std::string>& scans, int repeats) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape): a tool may end on one
   bool models = false, scaling = false, slider = false;
   int repeats = 5;
   std::vector<std::string> scans;
