@@ -3,6 +3,7 @@
 #include <base/atomic_file.h>
 
 #include <cmath>
+#include <exception>
 #include <fstream>
 #include <iterator>
 #include <opencv2/aruco/dictionary.hpp>
@@ -116,6 +117,10 @@ Result<MarkerBoard> read_marker_board(const fs::path& file, int dictionary) {
     return board;
   } catch (const cv::Exception& e) {
     return R::failure(name + ": cannot be parsed (" + e.msg + ")");
+  } catch (const std::exception& e) {
+    // FileStorage's parser also lets standard exceptions through (std::length_error on a
+    // garbled string).
+    return R::failure(name + ": cannot be parsed (" + e.what() + ")");
   }
 }
 
@@ -244,6 +249,10 @@ Result<Calibration> read_calibration(const fs::path& file) {
     return c;
   } catch (const cv::Exception& e) {
     return R::failure(name + ": cannot be parsed (" + e.msg + ")");
+  } catch (const std::exception& e) {
+    // FileStorage's parser also lets standard exceptions through (std::length_error on a
+    // garbled string).
+    return R::failure(name + ": cannot be parsed (" + e.what() + ")");
   }
 }
 
