@@ -1,12 +1,14 @@
 #include <ar/arkit_frames.h>
 
+#include <cmath>
+
 namespace posable::ar {
 namespace {
 
 glm::mat4 column_major(const std::array<float, 16>& m) {
   glm::mat4 out;
   for (int c = 0; c < 4; ++c) {
-    const auto i = static_cast<std::size_t>(4 * c);
+    const auto i = 4 * static_cast<std::size_t>(c);
     out[c] = glm::vec4(m[i], m[i + 1], m[i + 2], m[i + 3]);
   }
   return out;
@@ -29,8 +31,8 @@ DeviceFrame to_device_frame(const ArkitFrameData& data) {
                     data.intrinsics[4],
                     data.intrinsics[6],
                     data.intrinsics[7],
-                    static_cast<int>(data.image_width + 0.5f),
-                    static_cast<int>(data.image_height + 0.5f)};
+                    static_cast<int>(std::lround(data.image_width)),
+                    static_cast<int>(std::lround(data.image_height))};
   switch (data.tracking_state) {
     case ArkitTrackingState::Normal:
       out.state = TrackingState::Normal;

@@ -68,7 +68,7 @@ std::vector<double> numbers(const json& object, const char* key, std::size_t cou
 
 // Relative paths inside the session folder only: a session must not reach outside itself.
 std::string relative_path(const json& object, const char* key, const std::string& where) {
-  const std::string p = text_or(object, key, "", where);
+  std::string p = text_or(object, key, "", where);
   const fs::path path(p);
   if (p.empty()) fail(where + ": \"" + key + "\" is empty");
   if (path.is_absolute()) fail(where + ": \"" + key + "\" must be relative to the session folder");

@@ -17,8 +17,8 @@ namespace {
 
 namespace fa = fake_arcore;
 
-constexpr std::int64_t kStartNs = 5'000'000'000;
-constexpr std::int64_t kFrameNs = 33'333'333;
+constexpr std::int64_t start_ns = 5'000'000'000;
+constexpr std::int64_t frame_ns = 33'333'333;
 
 // A camera above the origin looking straight down (-Y), the image's up along world -Z.
 glm::mat4 looking_down(float height, float x = 0.0f) {
@@ -58,7 +58,7 @@ fa::Device device(int count) {
   d.texture = {600.0f, 600.0f, 319.5f, 239.5f, 640, 480};
   for (int i = 0; i < count; ++i) {
     fa::Frame f;
-    f.timestamp_ns = kStartNs + i * kFrameNs;
+    f.timestamp_ns = start_ns + i * frame_ns;
     f.camera_to_world = looking_down(1.5f, 0.01f * static_cast<float>(i));
     f.planes = {table(11, 0.0f, {2.0f, 1.0f})};
     f.rgba = gradient(d.image.width, d.image.height, i);
@@ -84,7 +84,7 @@ struct Running {
   // The next NewFrame, skipping the camera's start-up updates.
   Update next(CameraFrame& frame) {
     for (int i = 0; i < 4; ++i) {
-      const Update u = source->update(frame);
+      Update u = source->update(frame);
       if (u.status != FrameStatus::Waiting) return u;
     }
     return {FrameStatus::Waiting, {}};

@@ -583,6 +583,7 @@ TEST(Import, ConcurrentLoadsGiveTheSameModels) {
       POSABLE_TEST_DATA "/meshes/spot.obj",  POSABLE_TEST_DATA "/bad/control_cube_ascii.ply",
       POSABLE_TEST_DATA "/meshes/fox.glb",   POSABLE_TEST_DATA "/bad/control_cube.off"};
   std::vector<LoadResult> serial;
+  serial.reserve(files.size());
   for (const std::string& f : files) serial.push_back(load_model(f));
   std::vector<LoadResult> parallel(files.size());
   std::vector<std::thread> threads;

@@ -25,14 +25,14 @@ std::string memory_name(const fs::path& file) {
 // A FileStorage text from disk, opened from memory after two checks OpenCV 4.6's parser lacks: a
 // NUL byte sends it into an endless loop, and a matrix's own rows and cols size its allocation
 // before its data is counted. Boards and calibrations are small text files.
-constexpr std::uintmax_t kMaxStorageBytes = 1u << 20;
+constexpr std::uintmax_t max_storage_bytes = 1u << 20;
 
 Status open_storage(const fs::path& file, const char* what, cv::FileStorage& storage) {
   const std::string name = file.string();
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) return Status::failure(name + ": " + what + " not found");
   const std::uintmax_t size = fs::file_size(file, ec);
-  if (ec || size > kMaxStorageBytes) {
+  if (ec || size > max_storage_bytes) {
     return Status::failure(name + ": larger than a " + what + " can be (1 MiB)");
   }
   std::ifstream in(file, std::ios::binary);

@@ -21,15 +21,15 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kNormalMaxError = 3.0;         // px RMS for Normal tracking
-constexpr double kMaxSpeed = 4.0;               // m/s beyond which motion counts as excessive
-constexpr double kMaxAngularSpeed = 4.0 * kPi;  // rad/s
-constexpr double kRelocalizeSeconds = 1.0;
-constexpr int kFullResolutionWidth = 960;  // wider frames are searched at half size
+constexpr double pi = 3.14159265358979323846;
+constexpr double normal_max_error = 3.0;         // px RMS for Normal tracking
+constexpr double max_speed = 4.0;               // m/s beyond which motion counts as excessive
+constexpr double max_angular_speed = 4.0 * pi;  // rad/s
+constexpr double relocalize_seconds = 1.0;
+constexpr int full_resolution_width = 960;  // wider frames are searched at half size
 
 double smoothing_alpha(double cutoff_hz, double dt) {
-  const double tau = 1.0 / (2.0 * kPi * cutoff_hz);
+  const double tau = 1.0 / (2.0 * pi * cutoff_hz);
   return 1.0 / (1.0 + tau / dt);
 }
 
@@ -51,23 +51,23 @@ class PoseSmoother {
       return raw;
     }
     if (glm::dot(q, q_) < 0.0) q = -q;
-    const double a_d = smoothing_alpha(kDerivativeCutoff, dt);
+    const double a_d = smoothing_alpha(derivative_cutoff, dt);
     speed_ += a_d * (glm::length(p - p_) / dt - speed_);
     const double angle = 2.0 * std::acos(std::min(1.0, std::abs(glm::dot(q, q_))));
     angular_speed_ += a_d * (angle / dt - angular_speed_);
 
-    const double a_p = smoothing_alpha(kMinCutoff + kBetaTranslation * speed_, dt);
-    const double a_q = smoothing_alpha(kMinCutoff + kBetaRotation * angular_speed_, dt);
+    const double a_p = smoothing_alpha(min_cutoff + beta_translation * speed_, dt);
+    const double a_q = smoothing_alpha(min_cutoff + beta_rotation * angular_speed_, dt);
     p_ = glm::mix(p_, p, a_p);
     q_ = glm::normalize(glm::slerp(q_, q, a_q));
     return pose_from(p_, q_);
   }
 
  private:
-  static constexpr double kMinCutoff = 3.0;         // Hz at rest
-  static constexpr double kDerivativeCutoff = 3.0;  // Hz for the speed estimate
-  static constexpr double kBetaTranslation = 80.0;  // Hz per m/s
-  static constexpr double kBetaRotation = 40.0;     // Hz per rad/s
+  static constexpr double min_cutoff = 3.0;         // Hz at rest
+  static constexpr double derivative_cutoff = 3.0;  // Hz for the speed estimate
+  static constexpr double beta_translation = 80.0;  // Hz per m/s
+  static constexpr double beta_rotation = 40.0;     // Hz per rad/s
   bool have_ = false;
   glm::dvec3 p_{0.0};
   glm::dquat q_{1, 0, 0, 0};
@@ -131,8 +131,10 @@ struct MarkerSource::Impl {
     }
     dictionary = cv::aruco::getPredefinedDictionary(options.board.dictionary);
     std::vector<std::vector<cv::Point3f>> object_points;
+    object_points.reserve(options.board.corners.size());
     for (const auto& marker : options.board.corners) {
       std::vector<cv::Point3f> pts;
+      pts.reserve(marker.size());
       for (const glm::vec3& p : marker) pts.emplace_back(p.x, p.y, p.z);
       object_points.push_back(pts);
     }
@@ -178,7 +180,7 @@ struct MarkerSource::Impl {
     std::vector<int> ids;
     std::vector<std::vector<cv::Point2f>> corners;
     std::vector<std::vector<cv::Point2f>> rejected;
-    if (gray.cols > kFullResolutionWidth) {
+    if (gray.cols > full_resolution_width) {
       // Large frames: find the markers at half size, where they are still tens of pixels wide,
       // then place their corners to sub-pixel accuracy in the full image.
       cv::pyrDown(gray, half);
@@ -291,11 +293,11 @@ struct MarkerSource::Impl {
       if (ever_tracked && dt > 0.0 && time - last_seen < 0.2) {
         const double speed = glm::length(translation_of(raw) - translation_of(last_raw)) / dt;
         const double turn = rotation_angle(raw, last_raw) / dt;
-        jump = speed > kMaxSpeed || turn > kMaxAngularSpeed;
+        jump = speed > max_speed || turn > max_angular_speed;
       }
       if (jump) {
         reason = TrackingReason::ExcessiveMotion;
-      } else if (marker_count < 2 || reprojection_error > kNormalMaxError) {
+      } else if (marker_count < 2 || reprojection_error > normal_max_error) {
         reason = TrackingReason::InsufficientFeatures;
       }
       if (jump || time - last_seen > 0.2) smoother.reset();
@@ -310,7 +312,7 @@ struct MarkerSource::Impl {
     } else if (!ever_tracked) {
       frame.camera_to_world = glm::mat4(1.0f);
       frame.tracking = {TrackingState::Limited, TrackingReason::Initializing};
-    } else if (time - last_seen <= kRelocalizeSeconds) {
+    } else if (time - last_seen <= relocalize_seconds) {
       frame.camera_to_world = glm::mat4(last_output);
       frame.tracking = {TrackingState::Limited, TrackingReason::Relocalizing};
     } else {

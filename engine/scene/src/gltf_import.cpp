@@ -84,7 +84,7 @@ void read_gltf(const std::string& path, const Bytes& bytes, bool binary,
   out.error = convert_gltf(gltf, stash, limits, out);
   out.warnings.insert(out.warnings.end(), stash.warnings.begin(), stash.warnings.end());
   if (!gltf.scenes.empty() || !gltf.nodes.empty()) {
-    if (gltf.asset.version.rfind("2", 0) != 0) {
+    if (gltf.asset.version.rfind('2', 0) != 0) {
       out.warnings.push_back("asset.version is '" + gltf.asset.version + "', read as 2.0");
     }
   }

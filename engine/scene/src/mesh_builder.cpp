@@ -11,6 +11,7 @@ constexpr std::uint32_t none = UINT32_MAX;
 // Bitwise, so that a NaN texture coordinate still matches itself.
 template <class V>
 bool same(const V& a, const V& b) {
+  // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison): bits, not values, on purpose
   return std::memcmp(&a, &b, sizeof(V)) == 0;
 }
 

@@ -327,7 +327,8 @@ class PlyReader {
       return "PLY: a '" + p.name + "' list has an invalid length";
     }
     const std::uint64_t item = body.ascii() ? 2 : static_cast<std::uint64_t>(type_size(p.type));
-    if (c > static_cast<double>(body.left() / item + 1)) return truncated;
+    const std::uint64_t most = body.left() / item + 1;  // items the rest of the file can hold
+    if (c > static_cast<double>(most)) return truncated;
     n = static_cast<std::uint64_t>(c);
     return {};
   }
@@ -473,11 +474,11 @@ class PlyReader {
                    " has vertex index " + index_text(v) + " out of range (" +
                    std::to_string(vertex_count_) + " vertices)";
           }
-          corners.push_back(restart ? restart_ : static_cast<std::uint32_t>(v));
+          corners.push_back(restart ? strip_restart : static_cast<std::uint32_t>(v));
         }
       }
       if (strips) {
-        corners.push_back(restart_);
+        corners.push_back(strip_restart);
         continue;
       }
       const std::size_t count = corners.size() - first_corner;
@@ -535,7 +536,7 @@ class PlyReader {
     return {};
   }
 
-  // Strips are in strip_corners_, each ended by restart_. Triangle j of a strip is
+  // Strips are in strip_corners_, each ended by strip_restart. Triangle j of a strip is
   // (s[j], s[j+1], s[j+2]), its first two corners swapped for odd j so that every triangle
   // faces the same way; triangles with a repeated corner only join strips and are dropped.
   std::string build_strips() {
@@ -543,7 +544,7 @@ class PlyReader {
     std::uint32_t window[2] = {};
     std::size_t in_strip = 0;
     for (const std::uint32_t v : strip_corners_) {
-      if (v == restart_) {
+      if (v == strip_restart) {
         in_strip = 0;
         continue;
       }
@@ -565,7 +566,7 @@ class PlyReader {
   LoadResult& out_;
   MeshBuilder builder_{limits_};
   std::uint64_t vertex_count_ = 0;
-  static constexpr std::uint32_t restart_ = UINT32_MAX;
+  static constexpr std::uint32_t strip_restart = UINT32_MAX;
   std::vector<std::uint32_t> face_corners_;
   std::vector<std::uint32_t> strip_corners_;
   std::vector<std::size_t> face_ends_;
