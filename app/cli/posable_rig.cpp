@@ -198,7 +198,8 @@ int main(int argc, char** argv) {
 
   if (!args.render.empty()) {
 #ifdef POSABLE_HAVE_RENDER
-    if (const std::string error = posable::render::render_rig_preview(model, args.render, 1024, 768);
+    if (const std::string error =
+            posable::render::render_rig_preview(model, args.render, 1024, 768);
         !error.empty()) {
       std::cerr << "posable-rig: " << error << "\n";
       return kCannotWrite;
@@ -210,9 +211,11 @@ int main(int argc, char** argv) {
   }
 
   if (!args.report.empty()) {
-    const std::string text = posable::cli::rig_report(args.input, model, created.rigger->rigger().preparation(),
-                                                      report, times, loaded.warnings)
-                                 .dump(2) + "\n";
+    const std::string text =
+        posable::cli::rig_report(args.input, model, created.rigger->rigger().preparation(), report,
+                                 times, loaded.warnings)
+            .dump(2) +
+        "\n";
     if (const std::string error = posable::cli::write_file_atomically(args.report, text);
         !error.empty()) {
       std::cerr << "posable-rig: " << error << "\n";

@@ -42,8 +42,8 @@ nlohmann::json rig_report(const std::string& input, const scene::Model& model,
         {"skinning", times.skinning},
         {"post_processing", times.post_processing},
         {"total", times.total > 0.0 ? times.total
-                                    : times.preprocessing + times.rig_generation +
-                                          times.skinning + times.post_processing}}},
+                                    : times.preprocessing + times.rig_generation + times.skinning +
+                                          times.post_processing}}},
       {"phases",
        {{"load", times.load},
         {"prepare", p.prepare_seconds},

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <rigging/rig.h>
 #include <scene/model.h>
+#include <nlohmann/json.hpp>
 
 namespace posable::cli {
 

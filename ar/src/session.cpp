@@ -1,8 +1,8 @@
 #include <ar/session.h>
 
+#include <fast_float/fast_float.h>
 #include <cmath>
 #include <cstdio>
-#include <fast_float/fast_float.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>

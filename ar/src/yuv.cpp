@@ -97,7 +97,8 @@ void yuv_to_rgba(const YuvImage& image, std::uint8_t* rgba, int rgba_stride) {
     const std::uint8_t* y = image.y.data + static_cast<std::ptrdiff_t>(row) * image.y.row_stride;
     std::uint8_t* out = rgba + static_cast<std::ptrdiff_t>(row) * rgba_stride;
     for (int x = 0; x < image.width; ++x) {
-      const std::int32_t l = k.ys * (y[static_cast<std::ptrdiff_t>(x) * image.y.pixel_stride] - k.y0);
+      const std::int32_t l =
+          k.ys * (y[static_cast<std::ptrdiff_t>(x) * image.y.pixel_stride] - k.y0);
       const auto c = static_cast<std::size_t>(x / 2);
       out[4 * x + 0] = clamp_byte(l + red[c]);
       out[4 * x + 1] = clamp_byte(l + green[c]);

@@ -27,8 +27,8 @@ void on_glfw_error(int code, const char* text) {
 constexpr float twist_arm = 60.0f;
 
 struct Mouse {
-  bool one = false;    // one finger down
-  bool two = false;    // two fingers down
+  bool one = false;  // one finger down
+  bool two = false;  // two fingers down
   glm::vec2 anchor{0.0f};
 };
 
@@ -85,8 +85,7 @@ int run_desktop(const simulator::Config& config) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  GLFWwindow* window =
-      glfwCreateWindow(config.size.x, config.size.y, "Posable", nullptr, nullptr);
+  GLFWwindow* window = glfwCreateWindow(config.size.x, config.size.y, "Posable", nullptr, nullptr);
   if (window == nullptr) {
     std::fprintf(stderr, "posable: cannot open a window with an OpenGL 3.3 core context\n");
     glfwTerminate();
@@ -157,7 +156,8 @@ int run_desktop(const simulator::Config& config) {
       }
 
       // The keyboard moves the device in free-camera mode.
-      app::FrameInput input = config.phone ? simulator::phone_input({fb_w, fb_h}) : app::FrameInput{};
+      app::FrameInput input =
+          config.phone ? simulator::phone_input({fb_w, fb_h}) : app::FrameInput{};
       input.view_size = {fb_w, fb_h};
       input.time = now;
       if (!config.phone) input.pixels_per_mm = pixels_per_mm(window);

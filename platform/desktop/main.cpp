@@ -2,8 +2,8 @@
 #include <cstdio>
 #include <string>
 
-#include <simulator/desktop.h>
 #include <simulator/config.h>
+#include <simulator/desktop.h>
 
 #include "glfw_loop.h"
 

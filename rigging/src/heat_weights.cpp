@@ -64,7 +64,7 @@ void solve_block(const Eigen::SparseMatrix<double>& factor, RowBlock<Width>& x) 
   const double* value = factor.valuePtr();
   for (Eigen::Index j = 0; j < n; ++j) {  // L y = b, column by column
     const int first = outer[j];
-    x.row(j) /= value[first];              // the diagonal comes first in each column
+    x.row(j) /= value[first];  // the diagonal comes first in each column
     for (int p = first + 1; p < outer[j + 1]; ++p) x.row(inner[p]) -= value[p] * x.row(j);
   }
   for (Eigen::Index j = n - 1; j >= 0; --j) {  // Lᵀ x = y
@@ -358,7 +358,8 @@ std::vector<NearestBones> nearest_visible_bones(const Eigen::MatrixX3d& v,
       const int local = i - begin;
       closest_of[local] = closest;
       const double limit = gap[closest] + 1e-9;
-      alone[local] = std::count_if(gap.begin(), gap.end(), [&](double g) { return g <= limit; }) == 1;
+      alone[local] =
+          std::count_if(gap.begin(), gap.end(), [&](double g) { return g <= limit; }) == 1;
       const Eigen::Vector3d to = bones[closest].center - p;
       const double length = to.norm();
       if (alone[local] && length > 1e-9) {
@@ -500,9 +501,9 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
     seg.walked = s.rays->crossings(bones[parent[j]].center, bones[j].center, seg.crossings);
     segments.push_back(std::move(seg));
   }
-  const std::vector<NearestBones> nearest = nearest_visible_bones(
-      v, bones, centre_shells, segments, *s.rays, s.options.max_visibility_tests,
-      s.mesh.part_count > 1, s.threads);
+  const std::vector<NearestBones> nearest =
+      nearest_visible_bones(v, bones, centre_shells, segments, *s.rays,
+                            s.options.max_visibility_tests, s.mesh.part_count > 1, s.threads);
   Eigen::VectorXd heat(n);
   for (int i = 0; i < n; ++i) {
     if (!nearest[i].seen) ++out.stats.unseen_vertices;

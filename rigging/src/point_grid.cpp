@@ -41,9 +41,9 @@ int PointGrid::nearest(const Eigen::Vector3d& p) const {
   const auto reach_axis = [](std::int64_t c, std::int64_t lo, std::int64_t hi) {
     return std::max(std::abs(c - lo), std::abs(hi - c));
   };
-  const std::int64_t span = std::max({reach_axis(k.x, min_.x, max_.x),
-                                      reach_axis(k.y, min_.y, max_.y),
-                                      reach_axis(k.z, min_.z, max_.z)});
+  const std::int64_t span =
+      std::max({reach_axis(k.x, min_.x, max_.x), reach_axis(k.y, min_.y, max_.y),
+                reach_axis(k.z, min_.z, max_.z)});
   int best = -1;
   double best_d2 = std::numeric_limits<double>::infinity();
   for (std::int64_t ring = 0; ring <= span; ++ring) {

@@ -113,12 +113,12 @@ RayScene::RayScene(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& tr
   }
   s.scene = rtcNewScene(device);
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-      static_cast<std::size_t>(positions.rows())));
-  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-      static_cast<std::size_t>(triangles.rows())));
+  auto* vertices = static_cast<float*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                              3 * sizeof(float), static_cast<std::size_t>(positions.rows())));
+  auto* indices = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                              3 * sizeof(unsigned), static_cast<std::size_t>(triangles.rows())));
   if (s.scene == nullptr || geometry == nullptr || vertices == nullptr || indices == nullptr) {
     if (geometry != nullptr) rtcReleaseGeometry(geometry);
     s.error = s.device->take_error();
@@ -190,8 +190,8 @@ bool walk(RTCScene scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& 
     if (hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return true;
     if (k == max_crossings) return false;
     // Embree's geometric normal is (v1 - v0) x (v2 - v0): outward for counter-clockwise faces.
-    const double facing = hit.hit.Ng_x * direction.x() + hit.hit.Ng_y * direction.y() +
-                          hit.hit.Ng_z * direction.z();
+    const double facing =
+        hit.hit.Ng_x * direction.x() + hit.hit.Ng_y * direction.y() + hit.hit.Ng_z * direction.z();
     if (!cross(static_cast<double>(hit.ray.tfar), facing > 0.0)) return false;
     // On past the hit by a relative hair, so that the face across an edge the ray passes
     // through does not count the same crossing twice.

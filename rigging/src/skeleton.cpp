@@ -1,11 +1,11 @@
 #include <rigging/skeleton.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <queue>
 #include <tuple>
-#include <cmath>
 
 #include "union_find.h"
 
@@ -28,9 +28,8 @@ Skeleton build_skeleton(const SphereMesh& mesh) {
   for (int s = 0; s < n; ++s) {
     if (!members[s].empty()) group_roots.push_back(s);
   }
-  std::stable_sort(group_roots.begin(), group_roots.end(), [&](int a, int b) {
-    return members[a].size() > members[b].size();
-  });
+  std::stable_sort(group_roots.begin(), group_roots.end(),
+                   [&](int a, int b) { return members[a].size() > members[b].size(); });
 
   Skeleton skeleton;
   skeleton.joint_of.assign(static_cast<std::size_t>(n), -1);

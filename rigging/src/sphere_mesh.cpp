@@ -79,8 +79,9 @@ std::vector<double> local_half_widths(const PreparedMesh& mesh, const Eigen::Mat
       const Eigen::Vector3d w = n.cross(u);
       segments.push_back({p, -n, 1e-6, inf});
       for (const Eigen::Vector3d& c : cone) {
-        const Eigen::Vector3d d = (-std::cos(cone_angle) * n + std::sin(cone_angle) *
-                                   (c.x() * u + c.y() * w)).normalized();
+        const Eigen::Vector3d d =
+            (-std::cos(cone_angle) * n + std::sin(cone_angle) * (c.x() * u + c.y() * w))
+                .normalized();
         segments.push_back({p, d, 1e-6, inf});
       }
     }
@@ -105,8 +106,9 @@ constexpr double open_half_width = 0.02;
 
 // Half the bounding-box diagonal of each vertex's part.
 std::vector<double> part_half_diagonals(const PreparedMesh& mesh) {
-  std::vector<Eigen::Vector3d> lo(static_cast<std::size_t>(mesh.part_count),
-                                  Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()));
+  std::vector<Eigen::Vector3d> lo(
+      static_cast<std::size_t>(mesh.part_count),
+      Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()));
   std::vector<Eigen::Vector3d> hi(lo.size(), -lo[0]);
   for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v) {
     const int p = mesh.part_of[v];
@@ -226,8 +228,9 @@ std::vector<std::array<int, 2>> candidate_pairs(const PreparedMesh& mesh, double
         best_d2 = d2;
       }
     });
-    if (best >= 0) extra.push_back({std::min<int>(static_cast<int>(v), best),
-                                    std::max<int>(static_cast<int>(v), best)});
+    if (best >= 0)
+      extra.push_back(
+          {std::min<int>(static_cast<int>(v), best), std::max<int>(static_cast<int>(v), best)});
   }
   pairs.insert(pairs.end(), extra.begin(), extra.end());
   join_near_groups(mesh, pairs, extra);

@@ -19,8 +19,7 @@ SphereQuadric SphereQuadric::plane(const Eigen::Vector3d& point, const Eigen::Ve
 }
 
 SphereQuadric SphereQuadric::pull(const Sphere& target, double weight) {
-  const Eigen::Vector4d t(target.center.x(), target.center.y(), target.center.z(),
-                          target.radius);
+  const Eigen::Vector4d t(target.center.x(), target.center.y(), target.center.z(), target.radius);
   SphereQuadric q;
   q.A = weight * Eigen::Matrix4d::Identity();
   q.b = weight * t;

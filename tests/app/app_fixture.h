@@ -17,7 +17,7 @@ namespace posable::test {
 
 inline std::filesystem::path fresh_dir(const std::string& name) {
   auto dir = std::filesystem::temp_directory_path() /
-                   ("posable_app_" + std::to_string(getpid()) + "_" + name);
+             ("posable_app_" + std::to_string(getpid()) + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -24,8 +24,8 @@ TEST(FreeView, KeepsTheLargestSideOfAPanel) {
 }
 
 TEST(FreeView, CutsForEveryWindowAndGivesUpOnlyWhenCovered) {
-  const glm::vec4 r = free_view_rect({1000.0f, 1000.0f}, {},
-                                     {{0.0f, 0.0f, 300.0f, 1000.0f}, {300.0f, 800.0f, 1000.0f, 1000.0f}});
+  const glm::vec4 r = free_view_rect(
+      {1000.0f, 1000.0f}, {}, {{0.0f, 0.0f, 300.0f, 1000.0f}, {300.0f, 800.0f, 1000.0f, 1000.0f}});
   EXPECT_EQ(r, glm::vec4(300.0f, 0.0f, 1000.0f, 800.0f));
   EXPECT_EQ(free_view_rect({500.0f, 500.0f}, {}, {{0.0f, 0.0f, 500.0f, 500.0f}}),
             glm::vec4(0.0f, 0.0f, 500.0f, 500.0f));

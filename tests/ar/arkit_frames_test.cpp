@@ -13,7 +13,8 @@ namespace {
 std::array<float, 16> to_array(const glm::mat4& m) {
   std::array<float, 16> out{};
   for (int c = 0; c < 4; ++c) {
-    for (int r = 0; r < 4; ++r) out[static_cast<std::size_t>(c) * 4 + static_cast<std::size_t>(r)] = m[c][r];
+    for (int r = 0; r < 4; ++r)
+      out[static_cast<std::size_t>(c) * 4 + static_cast<std::size_t>(r)] = m[c][r];
   }
   return out;
 }

@@ -17,9 +17,9 @@ namespace {
 
 namespace fa = fake_arcore;
 
-constexpr int kFrames = 45;
+constexpr int frame_count = 45;
 // ARCore's clock counts from boot; 0 means "no camera image yet".
-constexpr double kArcoreClock = 100.0;
+constexpr double arcore_clock = 100.0;
 
 std::vector<CameraFrame> replayed() {
   ReplayOptions options;
@@ -29,7 +29,7 @@ std::vector<CameraFrame> replayed() {
   std::vector<CameraFrame> frames;
   if (!source) return frames;
   CameraFrame f;
-  while (static_cast<int>(frames.size()) < kFrames &&
+  while (static_cast<int>(frames.size()) < frame_count &&
          source.value()->update(f).status == FrameStatus::NewFrame) {
     frames.push_back(f);
   }
@@ -54,7 +54,7 @@ fa::Device arcore_recording(const std::vector<CameraFrame>& frames) {
   d.row_padding = 32;
   for (const CameraFrame& c : frames) {
     fa::Frame f;
-    f.timestamp_ns = std::llround((c.timestamp + kArcoreClock) * 1e9);
+    f.timestamp_ns = std::llround((c.timestamp + arcore_clock) * 1e9);
     f.camera_to_world = c.camera_to_world;
     switch (c.tracking.state) {
       case TrackingState::Normal:
@@ -241,7 +241,7 @@ void expect_same(const CameraFrame& want, const CameraFrame& got, bool same_tint
 
 TEST(BridgeReplay, TheArcoreBridgeGivesTheReplayedFrames) {
   const std::vector<CameraFrame> want = replayed();
-  ASSERT_EQ(static_cast<int>(want.size()), kFrames);
+  ASSERT_EQ(static_cast<int>(want.size()), frame_count);
   fa::install(arcore_recording(want));
   auto session = ArcoreSession::create(nullptr, nullptr);
   ASSERT_TRUE(session.ok()) << session.message();
@@ -251,11 +251,11 @@ TEST(BridgeReplay, TheArcoreBridgeGivesTheReplayedFrames) {
   auto source = ArcoreSource::create(session.value()->handle(), ImageDelivery::Rgba);
   CameraFrame got;
   std::size_t n = 0;
-  for (int i = 0; i < 2 * kFrames && n < want.size(); ++i) {
+  for (int i = 0; i < 2 * frame_count && n < want.size(); ++i) {
     const Update u = source->update(got);
     if (u.status == FrameStatus::Waiting) continue;
     ASSERT_EQ(u.status, FrameStatus::NewFrame) << u.message;
-    expect_same(want[n], got, true, kArcoreClock);
+    expect_same(want[n], got, true, arcore_clock);
     // Plane ids are the bridge's own but name the same planes throughout.
     for (std::size_t p = 0; p < got.planes.size(); ++p) {
       EXPECT_EQ(got.planes[p].id, static_cast<int>(p));
@@ -267,7 +267,7 @@ TEST(BridgeReplay, TheArcoreBridgeGivesTheReplayedFrames) {
 
 TEST(BridgeReplay, TheArkitBridgeGivesTheReplayedFrames) {
   const std::vector<CameraFrame> want = replayed();
-  ASSERT_EQ(static_cast<int>(want.size()), kFrames);
+  ASSERT_EQ(static_cast<int>(want.size()), frame_count);
   const ArkitRecording rec = arkit_recording(want);
   ArkitFrames frames(ImageDelivery::Rgba);
   CameraFrame got;

@@ -244,10 +244,12 @@ TEST(Replay, TumDatasetAsPublishedReplays) {
   fs::create_directories(dir / "depth");
   cv::VideoCapture video((g.folder / "video.avi").string());
   const double t0 = 1305031102.175304;
-  std::string rgb = "# color images\n# file: 'rgbd_dataset_freiburg1_xyz.bag'\n"
-                    "# timestamp filename\n";
-  std::string depth = "# depth maps\n# file: 'rgbd_dataset_freiburg1_xyz.bag'\n"
-                      "# timestamp filename\n";
+  std::string rgb =
+      "# color images\n# file: 'rgbd_dataset_freiburg1_xyz.bag'\n"
+      "# timestamp filename\n";
+  std::string depth =
+      "# depth maps\n# file: 'rgbd_dataset_freiburg1_xyz.bag'\n"
+      "# timestamp filename\n";
   std::vector<double> stamps;
   for (int i = 0; i < 8; ++i) {
     cv::Mat bgr;
@@ -269,8 +271,9 @@ TEST(Replay, TumDatasetAsPublishedReplays) {
                                 "# accelerometer data\n# timestamp ax ay az\n"
                                 "1305031102.1758 0.0 -9.8 0.0\n"));
   // Ground truth at 100 Hz, 4 decimals, in TUM's axes (OpenCV camera, +Z-up world).
-  std::string truth = "# ground truth trajectory\n# file: 'rgbd_dataset_freiburg1_xyz.bag'\n"
-                      "# timestamp tx ty tz qx qy qz qw\n";
+  std::string truth =
+      "# ground truth trajectory\n# file: 'rgbd_dataset_freiburg1_xyz.bag'\n"
+      "# timestamp tx ty tz qx qy qz qw\n";
   std::vector<TimedPose> poses;
   for (int i = 0; i < 40; ++i) {
     char stamp[32];
@@ -310,8 +313,8 @@ TEST(Replay, FrameTimeNamesStayInsideTheSession) {
   ASSERT_TRUE(video.read(bgr));
   ASSERT_TRUE(cv::imwrite((root / "outside.png").string(), bgr));
   ASSERT_TRUE(cv::imwrite((dir / "rgb" / "0.png").string(), bgr));
-  ASSERT_TRUE(write_file_atomic(dir / "poses.txt", pose_file_text({g.poses[0], g.poses[1]},
-                                                                   CameraAxes::Gl, WorldAxes::YUp)));
+  ASSERT_TRUE(write_file_atomic(
+      dir / "poses.txt", pose_file_text({g.poses[0], g.poses[1]}, CameraAxes::Gl, WorldAxes::YUp)));
   SessionDescription d;
   d.intrinsics = g.calibration.intrinsics;
   d.images = "rgb";
@@ -347,7 +350,8 @@ TEST(Replay, DistortedSessionsAreUndistortedOnReplay) {
   ASSERT_EQ(plain->update(a).status, FrameStatus::NewFrame);
   ASSERT_EQ(undistorted->update(b).status, FrameStatus::NewFrame);
   auto pixel = [](const CameraFrame& f, int x, int y) {
-    return f.image.data() + static_cast<std::ptrdiff_t>(y) * f.image.stride + static_cast<std::ptrdiff_t>(x) * 4;
+    return f.image.data() + static_cast<std::ptrdiff_t>(y) * f.image.stride +
+           static_cast<std::ptrdiff_t>(x) * 4;
   };
   const int cx = static_cast<int>(std::lround(a.intrinsics.cx));
   const int cy = static_cast<int>(std::lround(a.intrinsics.cy));

@@ -129,7 +129,8 @@ TEST(AtomicFile, ConcurrentWritersEachLandWhole) {
   std::vector<int> failures(8, 0);
   for (int t = 0; t < 8; ++t) {
     threads.emplace_back([&, t] {
-      for (int i = 0; i < 25; ++i) failures[t] += write_file_atomic(target, contents[t]).ok() ? 0 : 1;
+      for (int i = 0; i < 25; ++i)
+        failures[t] += write_file_atomic(target, contents[t]).ok() ? 0 : 1;
     });
   }
   for (std::thread& t : threads) t.join();

@@ -67,7 +67,8 @@ TEST(PosableRig, EverySampleRigsToAValidGlbWithAReport) {
     const std::string stem = std::filesystem::path(model).stem().string();
     const std::string out = dir.file(stem + ".glb");
     const std::string report = dir.file(stem + ".json");
-    const CliRun r = rig(quoted(model) + " -n 10 -q -o " + quoted(out) + " --report " + quoted(report));
+    const CliRun r =
+        rig(quoted(model) + " -n 10 -q -o " + quoted(out) + " --report " + quoted(report));
     ASSERT_EQ(r.code, 0) << model << "\n" << r.output;
     outputs.push_back(out);
 
@@ -92,8 +93,8 @@ TEST(PosableRig, EverySampleRigsToAValidGlbWithAReport) {
     GTEST_SKIP() << "three is not installed (run .ci/setup or npm ci in tests/tools)";
   }
   for (const std::string& out : outputs) {
-    const CliRun three = command("node '" POSABLE_SOURCE_DIR "/tests/tools/pose_with_three.mjs' " +
-                                 quoted(out));
+    const CliRun three =
+        command("node '" POSABLE_SOURCE_DIR "/tests/tools/pose_with_three.mjs' " + quoted(out));
     EXPECT_EQ(three.code, 0) << three.output;
   }
 }
@@ -109,13 +110,23 @@ TEST(PosableRig, BrokenFilesGetAnErrorNamingTheFile) {
     if (ext == ".md" || ext == ".py" || ext == ".bin" || ext == ".png" || ext == ".jpg") continue;
     const CliRun r = rig(quoted(path) + " -n 4 -q -o " + quoted(dir.file(name + ".glb")));
     // Legal but awkward meshes rig; everything else is refused with code 3 and the file's name.
-    static const std::set<std::string> odd_but_legal = {
-        "islands.obj",           "non_manifold.obj",        "texcoord_out_of_range.obj",
-        "undecodable_image.gltf", "uri_percent_encoded.gltf", "tristrips.ply",
-        "big_endian_doubles.ply", "corner_texcoords.ply",    "negative_indices.obj",
-        "binary_says_solid.stl", "ascii_two_solids.stl",    "colour_cube.off",
-        "spot_mutated_weld_overflow.stl", "quantized.gltf",   "texture_png16.gltf",
-        "texture_palette.gltf",    "texture_basisu.gltf"};
+    static const std::set<std::string> odd_but_legal = {"islands.obj",
+                                                        "non_manifold.obj",
+                                                        "texcoord_out_of_range.obj",
+                                                        "undecodable_image.gltf",
+                                                        "uri_percent_encoded.gltf",
+                                                        "tristrips.ply",
+                                                        "big_endian_doubles.ply",
+                                                        "corner_texcoords.ply",
+                                                        "negative_indices.obj",
+                                                        "binary_says_solid.stl",
+                                                        "ascii_two_solids.stl",
+                                                        "colour_cube.off",
+                                                        "spot_mutated_weld_overflow.stl",
+                                                        "quantized.gltf",
+                                                        "texture_png16.gltf",
+                                                        "texture_palette.gltf",
+                                                        "texture_basisu.gltf"};
     const bool legal = name.starts_with("control_") || odd_but_legal.count(name) > 0;
     if (legal) continue;
     ++broken;
@@ -128,19 +139,19 @@ TEST(PosableRig, BrokenFilesGetAnErrorNamingTheFile) {
 
 TEST(PosableRig, AwkwardButLegalMeshesRig) {
   ScratchDir dir("cli_legal");
-  for (const char* name : {"islands.obj", "non_manifold.obj", "tristrips.ply",
-                           "big_endian_doubles.ply", "negative_indices.obj",
-                           "binary_says_solid.stl", "ascii_two_solids.stl", "colour_cube.off",
-                           "spot_mutated_weld_overflow.stl"}) {
+  for (const char* name :
+       {"islands.obj", "non_manifold.obj", "tristrips.ply", "big_endian_doubles.ply",
+        "negative_indices.obj", "binary_says_solid.stl", "ascii_two_solids.stl", "colour_cube.off",
+        "spot_mutated_weld_overflow.stl"}) {
     const CliRun r = rig(quoted(std::string(POSABLE_TEST_DATA "/bad/") + name) + " -n 4 -q -o " +
-                      quoted(dir.file("out.glb")));
+                         quoted(dir.file("out.glb")));
     EXPECT_EQ(r.code, 0) << name << "\n" << r.output;
   }
 }
 
 TEST(PosableRig, UnwritableOutputIsAnErrorAndLeavesNothingBehind) {
-  const CliRun r = rig(quoted(POSABLE_ASSETS "/models/trex.glb") +
-                    " -n 5 -q -o /nonexistent-folder/out.glb");
+  const CliRun r =
+      rig(quoted(POSABLE_ASSETS "/models/trex.glb") + " -n 5 -q -o /nonexistent-folder/out.glb");
   EXPECT_EQ(r.code, 5) << r.output;
   EXPECT_NE(r.output.find("/nonexistent-folder/out.glb"), std::string::npos) << r.output;
 }
@@ -148,7 +159,7 @@ TEST(PosableRig, UnwritableOutputIsAnErrorAndLeavesNothingBehind) {
 TEST(PosableRig, ClampedHandleCountIsReported) {
   ScratchDir dir("cli_clamp");
   const CliRun r = rig(quoted(POSABLE_TEST_DATA "/bad/control_tetra.stl") + " -n 50 -o " +
-                    quoted(dir.file("t.glb")));
+                       quoted(dir.file("t.glb")));
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("asked for 50 handles"), std::string::npos) << r.output;
 }

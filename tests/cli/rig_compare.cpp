@@ -32,6 +32,7 @@ using nlohmann::json;
 // One vertex's skin: joint -> weight.
 using Influences = std::map<int, double>;
 
+// NOLINTNEXTLINE(bugprone-exception-escape): its implicit moves are json's, which may throw
 struct Rig {
   posable::scene::Model model;   // for the bounds (Posable's import bakes the skin away)
   std::vector<Influences> skin;  // every primitive's vertices, in file order
@@ -135,7 +136,7 @@ int usage() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape): a tool may end on one
   double position_tolerance = 1e-6;
   double weight_tolerance = 1e-5;
   std::string files[2];

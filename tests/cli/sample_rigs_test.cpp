@@ -66,10 +66,10 @@ TEST_P(SampleRig, SkinOnTheModelsOwnVerticesIsValid) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Samples, SampleRig,
-                         ::testing::ValuesIn(scene::testing::sample_models()),
+INSTANTIATE_TEST_SUITE_P(Samples, SampleRig, ::testing::ValuesIn(scene::testing::sample_models()),
                          [](const auto& param_info) {
-                           std::string name = std::filesystem::path(param_info.param).stem().string();
+                           std::string name =
+                               std::filesystem::path(param_info.param).stem().string();
                            for (char& c : name) {
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            }

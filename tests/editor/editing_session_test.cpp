@@ -1,18 +1,18 @@
 // The editing session on the bundled T-rex: rigging on the worker with progress and cancel, posing
 // by touch, changing the handle count without losing the pose, commit, export, save and restore,
 // autosave, and bad input.
+#include <unistd.h>
 #include <chrono>
 #include <cmath>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <future>
 
 #include <gtest/gtest.h>
+#include <tiny_gltf.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
-#include <tiny_gltf.h>
 
 #include <editor/editing_session.h>
 #include <editor/pose_transfer.h>
@@ -124,9 +124,9 @@ float model_size(const scene::Model& model) {
 // What one poll may take on the frame thread. The sanitizers slow every instruction several
 // times over (and their builds run at -O1), so they get a budget to match.
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr double kPollBudgetMs = 25.0;
+constexpr double poll_budget_ms = 25.0;
 #else
-constexpr double kPollBudgetMs = 5.0;
+constexpr double poll_budget_ms = 5.0;
 #endif
 
 }  // namespace
@@ -158,7 +158,7 @@ TEST(EditingSession, RigsOnTheWorkerWithProgressWhileTheFrameLoopRuns) {
   }
   EXPECT_TRUE(saw_work);
   (void)last_progress;
-  EXPECT_LT(worst_poll_ms, kPollBudgetMs) << "the frame thread must never wait for the rig";
+  EXPECT_LT(worst_poll_ms, poll_budget_ms) << "the frame thread must never wait for the rig";
   ASSERT_TRUE(session.rigged());
   const editor::RigStatus status = session.rig_status();
   EXPECT_EQ(status.phase, editor::RigPhase::Ready);
@@ -214,8 +214,8 @@ TEST(EditingSession, ChangingTheHandleCountKeepsThePose) {
   const int joint = static_cast<int>(model.skeleton.joints.size()) - 1;
   ASSERT_EQ(session.poser().set_pose(bent_pose(model, joint)), "");
   const std::vector<glm::vec3> before = editor::posed_positions(model, session.pose());
-  const std::vector<glm::vec3> rest = editor::posed_positions(
-      model, scene::rest_pose(model.skeleton));
+  const std::vector<glm::vec3> rest =
+      editor::posed_positions(model, scene::rest_pose(model.skeleton));
   double moved = 0.0;
   for (std::size_t i = 0; i < rest.size(); ++i) moved += glm::length(before[i] - rest[i]);
 
@@ -457,8 +457,9 @@ TEST(EditingSession, BadFilesGiveErrorsAndLeaveTheSessionIntact) {
   ASSERT_EQ(editor::save_session_file(other, wrong_model.string()), "");
   const std::string error = session.restore(wrong_model.string());
   EXPECT_NE(error.find("nowhere.glb"), std::string::npos) << error;
-  EXPECT_NE(session.export_glb((dir / "no" / "such" / "\0dir").string(),
-                               editor::ExportKind::Skinned), "x");
+  EXPECT_NE(
+      session.export_glb((dir / "no" / "such" / "\0dir").string(), editor::ExportKind::Skinned),
+      "x");
 
   EXPECT_EQ(session.state(), before);
   EXPECT_EQ(session.model_version(), version);

@@ -44,7 +44,7 @@ std::filesystem::path scratch_folder() {
 
 std::filesystem::path write_input(const std::string& name, const std::uint8_t* data,
                                   std::size_t size) {
-  const std::filesystem::path path = scratch_folder() / name;
+  std::filesystem::path path = scratch_folder() / name;
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;

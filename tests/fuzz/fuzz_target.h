@@ -40,9 +40,9 @@ int load_as(const std::uint8_t* data, std::size_t size, const char* ext);
 #define POSABLE_FUZZ_TARGET(name) \
   extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 #else
-#define POSABLE_FUZZ_TARGET(name)                                                      \
-  static int fuzz_##name(const std::uint8_t* data, std::size_t size);                  \
-  [[maybe_unused]] static const bool registered_##name =                               \
-      posable::fuzz::register_target(#name, &fuzz_##name);                             \
+#define POSABLE_FUZZ_TARGET(name)                                     \
+  static int fuzz_##name(const std::uint8_t* data, std::size_t size); \
+  [[maybe_unused]] static const bool registered_##name =              \
+      posable::fuzz::register_target(#name, &fuzz_##name);            \
   static int fuzz_##name(const std::uint8_t* data, std::size_t size)
 #endif

@@ -23,7 +23,7 @@ using namespace posable;
 namespace {
 
 fs::path fresh_folder(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("posable_mobile_" + name);
+  fs::path dir = fs::temp_directory_path() / ("posable_mobile_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -200,6 +200,7 @@ TEST(Exports, TheNewestExportIsSharedWithItsType) {
 TEST(Inbox, TakesWhatEveryThreadPostedInOrder) {
   mobile::Inbox<int> inbox;
   std::vector<std::thread> threads;
+  threads.reserve(4);
   for (int t = 0; t < 4; ++t) {
     threads.emplace_back([&inbox, t] {
       for (int i = 0; i < 100; ++i) inbox.post(t * 1000 + i);

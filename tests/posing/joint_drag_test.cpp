@@ -1,7 +1,7 @@
 #include <posing/joint_drag.h>
 
-#include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/quaternion.hpp>
 
 #include "posing_fixtures.h"
 

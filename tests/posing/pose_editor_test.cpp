@@ -3,8 +3,8 @@
 #include <bit>
 #include <cstdint>
 
-#include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/quaternion.hpp>
 
 #include "posing_fixtures.h"
 

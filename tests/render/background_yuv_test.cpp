@@ -108,7 +108,8 @@ TEST_P(BackgroundYuv, DrawsWhatTheCpuConversionGives) {
     for (int x = 1; x < p.w - 1; ++x) {
       for (int k = 0; k < 3; ++k) {
         const int got = out[(static_cast<std::size_t>(r) * p.w + x) * 4 + k];
-        const int want = reference.data()[static_cast<std::size_t>(r) * reference.stride + x * 4 + k];
+        const int want =
+            reference.data()[static_cast<std::size_t>(r) * reference.stride + x * 4 + k];
         worst = std::max(worst, std::abs(got - want));
       }
     }

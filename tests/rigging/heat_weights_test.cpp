@@ -27,9 +27,9 @@ TEST(HeatWeights, PartitionOfUnityOnShapes) {
   test::Shape parts = test::split_box({0, 0, 0}, {1, 1, 1});
   parts.append(test::split_box({1, 0, 0}, {2, 1, 1}));
   parts.append(test::uv_sphere({6, 0.5, 0.5}, 0.5, 10, 20));
-  for (const test::Shape& s : {test::uv_sphere({0, 0, 0}, 1, 16, 32),
-                               test::capsule({0, 0, 0}, 0.3, 2.0, 8, 24),
-                               test::bent_tube(0.2, 1.0, 10, 16), parts}) {
+  for (const test::Shape& s :
+       {test::uv_sphere({0, 0, 0}, 1, 16, 32), test::capsule({0, 0, 0}, 0.3, 2.0, 8, 24),
+        test::bent_tube(0.2, 1.0, 10, 16), parts}) {
     PrepareResult p = prepare_mesh(s.positions, s.triangles);
     ASSERT_TRUE(p.ok());
     HeatSolver solver(p.mesh);
@@ -53,8 +53,8 @@ TEST(HeatWeights, VertexNextToABoneIsDominatedByIt) {
     Eigen::Index best = 0;
     double gap = 1e300;
     for (Eigen::Index i = 0; i < p.mesh.positions.rows(); ++i) {
-      const double g = std::abs(
-          (p.mesh.positions.row(i).transpose() - bones[j].center).norm() - bones[j].radius);
+      const double g = std::abs((p.mesh.positions.row(i).transpose() - bones[j].center).norm() -
+                                bones[j].radius);
       if (g < gap) {
         gap = g;
         best = i;
@@ -74,7 +74,9 @@ TEST(HeatWeights, HalvesOfABentLimbFollowTheirOwnBone) {
   ASSERT_TRUE(p.ok());
   const PreparedMesh& m = p.mesh;
   // One bone in the middle of each leg, in normalized coordinates.
-  const auto normalized = [&](const Eigen::Vector3d& x) { return ((x - m.center) / m.scale).eval(); };
+  const auto normalized = [&](const Eigen::Vector3d& x) {
+    return ((x - m.center) / m.scale).eval();
+  };
   const std::vector<Sphere> bones = {{normalized({0.5 * leg, 0, 0}), 0.15 / m.scale},
                                      {normalized({leg, 0.5 * leg, 0}), 0.15 / m.scale}};
   HeatSolver solver(m);

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "shapes.h"
 
@@ -79,9 +79,10 @@ TEST(Prepare, MapsUnreferencedVerticesToTheirNearestWeldedVertex) {
 // the kept vertices fill only a few cells of the search grid.
 TEST(Prepare, MapsVerticesFarFromTheKeptTrianglesToo) {
   test::Shape s;
-  s.positions = {0, 0, 0, 0.001f, 0, 0, 0, 0.001f, 0,   // kept, tiny
-                 1, 0, 0, 1,      0, 0, 0.0005f, 3, 0,  // degenerate: a repeated corner
-                 -3e38f, 1e30f, 0};                     // in no triangle, absurdly far
+  s.positions = {
+      0,      0,     0, 0.001f, 0, 0, 0,       0.001f, 0,  // kept, tiny
+      1,      0,     0, 1,      0, 0, 0.0005f, 3,      0,  // degenerate: a repeated corner
+      -3e38f, 1e30f, 0};                                   // in no triangle, absurdly far
   s.triangles = {0, 1, 2, 3, 4, 5};
   const PrepareResult r = prepare_mesh(s.positions, s.triangles);
   ASSERT_TRUE(r.ok()) << r.error;
@@ -115,7 +116,8 @@ TEST(Prepare, RejectsBadInputWithAMessage) {
 
   std::vector<std::uint32_t> bad = box.triangles;
   bad[5] = 1000;
-  EXPECT_NE(prepare_mesh(box.positions, bad).error.find("refers to vertex 1000"), std::string::npos);
+  EXPECT_NE(prepare_mesh(box.positions, bad).error.find("refers to vertex 1000"),
+            std::string::npos);
   EXPECT_FALSE(prepare_mesh({}, {}).ok());
   EXPECT_FALSE(prepare_mesh(box.positions, {}).ok());
 
@@ -127,9 +129,9 @@ TEST(Prepare, RejectsBadInputWithAMessage) {
 }
 
 TEST(Prepare, ShapesAreClosedAndOutwardFacing) {
-  for (const test::Shape& s : {test::uv_sphere({0, 0, 0}, 1, 8, 12),
-                               test::capsule({0, 0, 0}, 0.3, 2.0, 4, 12),
-                               test::bent_tube(0.2, 1.0, 6, 12)}) {
+  for (const test::Shape& s :
+       {test::uv_sphere({0, 0, 0}, 1, 8, 12), test::capsule({0, 0, 0}, 0.3, 2.0, 4, 12),
+        test::bent_tube(0.2, 1.0, 6, 12)}) {
     const PrepareResult r = prepare_mesh(s.positions, s.triangles);
     ASSERT_TRUE(r.ok());
     EXPECT_EQ(r.mesh.report.boundary_edges, 0);

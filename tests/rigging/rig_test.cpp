@@ -56,8 +56,8 @@ TEST(Rig, FailsCleanlyOnBadInputAndCancels) {
   EXPECT_FALSE(bad.error.empty());
 
   const test::Shape s = test::uv_sphere({0, 0, 0}, 1, 40, 80);
-  const RiggerResult cancelled = Rigger::create({s.positions, s.triangles},
-                                                [](double f) { return f < 0.3; });
+  const RiggerResult cancelled =
+      Rigger::create({s.positions, s.triangles}, [](double f) { return f < 0.3; });
   EXPECT_TRUE(cancelled.cancelled);
   EXPECT_FALSE(cancelled.ok());
 

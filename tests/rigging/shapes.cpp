@@ -63,8 +63,7 @@ Shape uv_sphere(const Eigen::Vector3d& centre, double radius, int rings, int seg
   return revolve(profile, centre, segments);
 }
 
-Shape capsule(const Eigen::Vector3d& base, double radius, double length, int rings,
-              int segments) {
+Shape capsule(const Eigen::Vector3d& base, double radius, double length, int rings, int segments) {
   std::vector<Eigen::Vector2d> profile;
   for (int r = 0; r <= rings; ++r) {  // bottom cap
     const double t = 0.5 * std::numbers::pi * r / rings;

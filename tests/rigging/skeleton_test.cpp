@@ -43,8 +43,8 @@ TEST(Skeleton, IsAForestWithOneRootPerGroup) {
 
 TEST(Skeleton, RootIsTheCentralLargeSphere) {
   SphereMesh m;
-  m.spheres = {{{-2, 0, 0}, 0.2}, {{-1, 0, 0}, 0.4}, {{0, 0, 0}, 1.0}, {{1, 0, 0}, 0.4},
-               {{2, 0, 0}, 0.2}};
+  m.spheres = {
+      {{-2, 0, 0}, 0.2}, {{-1, 0, 0}, 0.4}, {{0, 0, 0}, 1.0}, {{1, 0, 0}, 0.4}, {{2, 0, 0}, 0.2}};
   m.edges = {{0, 1}, {1, 2}, {2, 3}, {3, 4}};
   const Skeleton s = build_skeleton(m);
   EXPECT_EQ(s.sphere_of[0], 2);

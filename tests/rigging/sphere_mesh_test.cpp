@@ -85,8 +85,7 @@ TEST(SphereMesh, EveryLevelHasItsCountAndValidSpheres) {
   }
   // Counts outside the range are clamped.
   EXPECT_EQ(sphere_mesh_at(history, 0).spheres.size(), 1u);
-  EXPECT_EQ(static_cast<int>(sphere_mesh_at(history, 1 << 30).spheres.size()),
-            history.max_count());
+  EXPECT_EQ(static_cast<int>(sphere_mesh_at(history, 1 << 30).spheres.size()), history.max_count());
 }
 
 TEST(SphereMesh, TouchingPartsJoinAndDistantPartsStayApart) {

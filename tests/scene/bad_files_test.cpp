@@ -5,9 +5,9 @@
 #include <scene/import.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <cstdlib>
 #include <random>
 
 #include <gtest/gtest.h>

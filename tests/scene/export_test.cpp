@@ -7,9 +7,9 @@
 #include <cmath>
 #include <cstring>
 
-#include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
+#include <glm/gtc/quaternion.hpp>
 
 #include "gltf_joints.h"
 #include "test_files.h"

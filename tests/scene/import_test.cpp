@@ -450,9 +450,9 @@ TEST(Import, GltfExtensionsNamedWhenUnreadable) {
   ASSERT_TRUE(basisu.ok()) << basisu.error;
   EXPECT_TRUE(basisu.model.images.empty());
   bool named = false;
-  for (const std::string& w : basisu.warnings) named |= w.find("KHR_texture_basisu") == 0 ||
-                                                        w.find("KHR_texture_basisu (KTX2") !=
-                                                            std::string::npos;
+  for (const std::string& w : basisu.warnings)
+    named |= w.find("KHR_texture_basisu") == 0 ||
+             w.find("KHR_texture_basisu (KTX2") != std::string::npos;
   EXPECT_TRUE(named);
 }
 
@@ -496,7 +496,8 @@ TEST(Import, LimitsRefuseLargeModelsWithAMessage) {
   ASSERT_TRUE(truck.ok()) << truck.error;
   EXPECT_TRUE(truck.model.images.empty());
   bool said = false;
-  for (const std::string& w : truck.warnings) said |= w.find("1 pixels in all") != std::string::npos;
+  for (const std::string& w : truck.warnings)
+    said |= w.find("1 pixels in all") != std::string::npos;
   EXPECT_TRUE(said);
   small = {};
   small.max_file_bytes = 100;

@@ -38,7 +38,7 @@ const char* const size_arg = "640x360";
 const glm::vec2 view(640.0f, 360.0f);
 
 fs::path fresh(const std::string& name) {
-  const fs::path dir =
+  fs::path dir =
       fs::temp_directory_path() / ("posable_kill_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -62,6 +62,7 @@ pid_t start(const fs::path& out, const fs::path& script, int frames, bool resume
   const pid_t pid = ::fork();
   if (pid == 0) {
     std::vector<char*> argv;
+    argv.reserve(args.size() + 1);
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
     if (std::FILE* f = std::freopen(log.c_str(), "a", stdout)) (void)f;

@@ -1,16 +1,16 @@
 // End to end: the simulator, run headless over the bundled model and session, follows a gesture
 // script. The dragged handle ends under the script's last touch and the frames change where the
 // model moved and nowhere far from it.
-#include <cstdlib>
 #include <unistd.h>
+#include <cstdlib>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <stb_image.h>
+#include <nlohmann/json.hpp>
 
 #include <glm/glm.hpp>
 
@@ -35,8 +35,8 @@ fs::path temp_dir(const std::string& name) {
 int run(const fs::path& dir, const std::string& script, int frames, const std::string& extra = "") {
   std::ofstream(dir / "script.txt") << script;
   const std::string command = std::string(POSABLE_SIMULATOR) + " --headless --size " +
-                              std::to_string(size.x) + "x" + std::to_string(size.y) +
-                              " --frames " + std::to_string(frames) + " --script " +
+                              std::to_string(size.x) + "x" + std::to_string(size.y) + " --frames " +
+                              std::to_string(frames) + " --script " +
                               (dir / "script.txt").string() + " --out " + (dir / "out").string() +
                               " " + extra + " > " + (dir / "log.txt").string() + " 2>&1";
   return std::system(command.c_str());
@@ -104,8 +104,8 @@ TEST(Simulator, DragsAHandleWhereTheScriptSays) {
   ASSERT_GE(chosen, 0);
   const glm::vec2 start(handles[chosen][0].get<float>(), handles[chosen][1].get<float>());
   const glm::vec2 delta = glm::vec2(size.x / 2, size.y / 2) - start;
-  const glm::vec2 step = glm::length(delta) > 1.0f ? 50.0f * glm::normalize(delta)
-                                                   : glm::vec2(50.0f, 0.0f);
+  const glm::vec2 step =
+      glm::length(delta) > 1.0f ? 50.0f * glm::normalize(delta) : glm::vec2(50.0f, 0.0f);
   const glm::vec2 end = start + step;
 
   std::ostringstream script;
@@ -206,8 +206,8 @@ TEST(Simulator, BadArgumentsAndFilesFailWithAMessage) {
 
 TEST(Simulator, ParsesItsCommandLine) {
   posable::simulator::Config config;
-  const char* args[] = {"posable", "model.obj", "--handles", "12", "--size", "800x600",
-                        "--headless", "--frames", "3", "--out", "/tmp/x"};
+  const char* args[] = {"posable",    "model.obj", "--handles", "12",    "--size", "800x600",
+                        "--headless", "--frames",  "3",         "--out", "/tmp/x"};
   ASSERT_EQ(posable::simulator::parse_command_line(11, args, config), "");
   EXPECT_EQ(config.model, "model.obj");
   EXPECT_EQ(config.handles, 12);

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <optional>
 #include <glm/gtc/matrix_transform.hpp>
+#include <optional>
 
 #include "free_view.h"
 #include "ui.h"
@@ -327,9 +327,9 @@ void App::frame(const FrameInput& input) {
     // First sight of the ground, once the panel is laid out: stand the model where the middle of
     // the view that the panel leaves free meets a plane (else as near there as the first plane
     // reaches), facing the camera and sized to the free part of the view.
-    const glm::vec4 free = free_view_rect(glm::vec2(input.view_size), input.safe_area,
-                                          input.show_ui ? report_.ui_windows
-                                                        : std::vector<glm::vec4>{});
+    const glm::vec4 free =
+        free_view_rect(glm::vec2(input.view_size), input.safe_area,
+                       input.show_ui ? report_.ui_windows : std::vector<glm::vec4>{});
     const glm::vec2 aim(0.5f * (free.x + free.z), 0.5f * (free.y + free.w));
     const camera::Ray ray = camera::view_ray(view.camera, aim);
     const std::optional<ar::HitResult> hit = ar::hit_test(frame_.planes, ray);

@@ -18,11 +18,10 @@ glm::vec4 free_view_rect(glm::vec2 view, const SafeArea& safe,
   for (const glm::vec4& w : windows) {
     const bool overlaps = w.x < free.z && w.z > free.x && w.y < free.w && w.w > free.y;
     if (!overlaps) continue;
-    const std::array<glm::vec4, 4> sides = {
-        glm::vec4(free.x, free.y, w.x, free.w),   // left of it
-        glm::vec4(w.z, free.y, free.z, free.w),   // right of it
-        glm::vec4(free.x, free.y, free.z, w.y),   // above it
-        glm::vec4(free.x, w.w, free.z, free.w)};  // below it
+    const std::array<glm::vec4, 4> sides = {glm::vec4(free.x, free.y, w.x, free.w),   // left of it
+                                            glm::vec4(w.z, free.y, free.z, free.w),   // right of it
+                                            glm::vec4(free.x, free.y, free.z, w.y),   // above it
+                                            glm::vec4(free.x, w.w, free.z, free.w)};  // below it
     glm::vec4 best(0.0f);
     for (const glm::vec4& s : sides) {
       if (area(s) > area(best)) best = s;

@@ -65,6 +65,9 @@ void Ui::build_fonts(render::Renderer& renderer) {
   io.Fonts->GetTexDataAsRGBA32(&pixels_rgba, &width, &height);
   std::string error;
   atlas_texture_ = renderer.create_ui_texture(pixels_rgba, width, height, error);
+  // Dear ImGui names textures by a pointer-sized id; the GL name is carried in it, as its GL
+  // backends do.
+  // NOLINTNEXTLINE(performance-no-int-to-ptr)
   io.Fonts->SetTexID(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(atlas_texture_)));
   io.Fonts->ClearTexData();
   if (atlas_texture_ == 0) font_problem_ = error;

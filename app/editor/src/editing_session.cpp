@@ -152,8 +152,8 @@ void EditingSession::open_model(const std::string& path, int handles) {
     return [this, loaded, serial] {
       if (loading_ != serial) return;  // superseded
       loading_ = 0;
-      if (std::string error = loaded->error.empty() ? install_model(std::move(*loaded))
-                                                     : loaded->error;
+      if (std::string error =
+              loaded->error.empty() ? install_model(std::move(*loaded)) : loaded->error;
           !error.empty()) {
         status_.phase = rigged() ? RigPhase::Ready : RigPhase::Failed;
         status_.message = error;
@@ -519,27 +519,29 @@ void EditingSession::post_save(const std::string& path,
     committed_path = committed_path_for(path);
     if (committed_written_to_ != committed_path || committed_written_ != base_) committed = base_;
   }
-  io_.post_coalesced(save_key, [this, path, snapshot, committed, committed_path,
-                                done = std::move(done)]() -> IoWorker::Completion {
-    std::string error;
-    if (const std::string thrown = guarded([&] {
-          if (committed) error = scene::save_glb(*committed, committed_path).message();
-          if (error.empty()) error = save_session_file(snapshot, path);
-        });
-        !thrown.empty()) {
-      error = path + ": " + thrown;
-    }
-    return [this, error, committed, committed_path, done] {
-      if (error.empty()) {
-        if (committed) {
-          committed_written_to_ = committed_path;
-          committed_written_ = committed;
-        }
-        ++autosave_count_;
-      }
-      if (done) done(error);
-    };
-  });
+  io_.post_coalesced(save_key,
+                     [this, path, snapshot, committed, committed_path,
+                      done = std::move(done)]() -> IoWorker::Completion {
+                       std::string error;
+                       if (const std::string thrown = guarded([&] {
+                             if (committed)
+                               error = scene::save_glb(*committed, committed_path).message();
+                             if (error.empty()) error = save_session_file(snapshot, path);
+                           });
+                           !thrown.empty()) {
+                         error = path + ": " + thrown;
+                       }
+                       return [this, error, committed, committed_path, done] {
+                         if (error.empty()) {
+                           if (committed) {
+                             committed_written_to_ = committed_path;
+                             committed_written_ = committed;
+                           }
+                           ++autosave_count_;
+                         }
+                         if (done) done(error);
+                       };
+                     });
 }
 
 std::string EditingSession::save(const std::string& path) {
@@ -575,8 +577,8 @@ void EditingSession::open_saved(const std::string& path) {
     return [this, loaded, serial] {
       if (loading_ != serial) return;
       loading_ = 0;
-      if (std::string error = loaded->error.empty() ? install_model(std::move(*loaded))
-                                                     : loaded->error;
+      if (std::string error =
+              loaded->error.empty() ? install_model(std::move(*loaded)) : loaded->error;
           !error.empty()) {
         status_.phase = rigged() ? RigPhase::Ready : RigPhase::Failed;
         status_.message = error;

@@ -10,7 +10,8 @@ FlatMesh flatten(const scene::Model& model) {
   flat.triangles.reserve(3 * model.triangle_count());
   for (const scene::Mesh& mesh : model.meshes) {
     const auto offset = static_cast<std::uint32_t>(flat.positions.size() / 3);
-    for (const glm::vec3& p : mesh.positions) flat.positions.insert(flat.positions.end(), {p.x, p.y, p.z});
+    for (const glm::vec3& p : mesh.positions)
+      flat.positions.insert(flat.positions.end(), {p.x, p.y, p.z});
     for (std::uint32_t i : mesh.indices) flat.triangles.push_back(i + offset);
   }
   return flat;
@@ -23,9 +24,9 @@ void apply_rig(const rigging::Rig& rig, scene::Model& model) {
     scene::Joint joint;
     joint.name = (rig.parent[j] < 0 ? "root_" : "joint_") + std::to_string(j);
     joint.parent = rig.parent[j];
-    joint.rest_position = glm::vec3(static_cast<float>(rig.position[j].x()),
-                                    static_cast<float>(rig.position[j].y()),
-                                    static_cast<float>(rig.position[j].z()));
+    joint.rest_position =
+        glm::vec3(static_cast<float>(rig.position[j].x()), static_cast<float>(rig.position[j].y()),
+                  static_cast<float>(rig.position[j].z()));
     joint.radius = static_cast<float>(rig.radius[j]);
     model.skeleton.joints.push_back(joint);
   }

@@ -44,13 +44,13 @@ Placement placement_in_view(const scene::Model& model, const glm::vec3& ground,
   if (!(free_size.x > 0.0f && free_size.y > 0.0f)) free_size = view;
   float field = 0.5f;  // metres across at the model's distance, when the intrinsics are unknown
   const float depth = camera::project_to_view(camera, ground).z;
-  if (k.fx > 0.0f && k.fy > 0.0f && k.width > 0 && k.height > 0 && view.x > 0.0f &&
-      view.y > 0.0f && depth > 0.0f) {
+  if (k.fx > 0.0f && k.fy > 0.0f && k.width > 0 && k.height > 0 && view.x > 0.0f && view.y > 0.0f &&
+      depth > 0.0f) {
     // What the view shows of the image (aspect fill crops it), at the model's depth.
     field = std::min(free_size.x, free_size.y) / camera::projected_size(camera, 1.0f, depth);
   } else if (k.fx > 0.0f && k.fy > 0.0f && k.width > 0 && k.height > 0) {
-    field = glm::length(to_eye) * std::min(static_cast<float>(k.width) / k.fx,
-                                           static_cast<float>(k.height) / k.fy);
+    field = glm::length(to_eye) *
+            std::min(static_cast<float>(k.width) / k.fx, static_cast<float>(k.height) / k.fy);
   }
   placement.scale = fit_scale(model, std::clamp(view_share * field, min_metres, max_metres));
   return placement;

@@ -141,7 +141,8 @@ bool session_from_json(const std::string& text, SessionState& state, std::string
     jt.rotation = glm::quat(r[0], r[1], r[2], r[3]);
     const float norm = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
     if (std::abs(norm - 1.0f) > 1e-3f) {
-      error = "has a \"pose\" entry " + std::to_string(i) + " whose rotation is not a unit quaternion";
+      error =
+          "has a \"pose\" entry " + std::to_string(i) + " whose rotation is not a unit quaternion";
       return false;
     }
     s.pose.local.push_back(jt);

@@ -35,8 +35,7 @@ Pick pick_handle(const scene::Skeleton& skeleton, const std::vector<glm::mat4>& 
         !std::isfinite(projected.y)) {
       return false;
     }
-    const float drawn =
-        camera::projected_size(camera, radii[j] * world_scale, projected.z);
+    const float drawn = camera::projected_size(camera, radii[j] * world_scale, projected.z);
     const float distance = glm::length(glm::vec2(projected) - view_pixel);
     if (!(distance <= std::max(drawn, min_radius))) return false;
     out = {static_cast<int>(j), distance, projected.z};

@@ -102,10 +102,9 @@ std::string parse_command_line(int argc, const char* const* argv, Config& config
     } else if (arg == "--size") {
       problem = next("--size");
       const auto x = value.find('x');
-      if (problem.empty() &&
-          (x == std::string::npos || !parse_int(value.substr(0, x), c.size.x) ||
-           !parse_int(value.substr(x + 1), c.size.y) || c.size.x < 16 || c.size.y < 16 ||
-           c.size.x > 8192 || c.size.y > 8192)) {
+      if (problem.empty() && (x == std::string::npos || !parse_int(value.substr(0, x), c.size.x) ||
+                              !parse_int(value.substr(x + 1), c.size.y) || c.size.x < 16 ||
+                              c.size.y < 16 || c.size.x > 8192 || c.size.y > 8192)) {
         problem = "--size needs WIDTHxHEIGHT between 16 and 8192, not '" + value + "'";
       }
     } else if (arg == "--headless") {

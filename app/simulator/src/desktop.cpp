@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <system_error>
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <imgui.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <ar/marker_source.h>
 #include <ar/replay_source.h>

@@ -61,9 +61,7 @@ std::string read_arguments(std::istream& words, app::Command& command) {
             c.radians = glm::radians(degrees);
             return {};
           },
-          [&](OpenModel& c) -> std::string {
-            return words >> c.path ? "" : "open needs a path";
-          },
+          [&](OpenModel& c) -> std::string { return words >> c.path ? "" : "open needs a path"; },
           [&](Export& c) -> std::string {
             if (!(words >> c.path)) return "export needs a path";
             std::string kind;

@@ -42,7 +42,8 @@ struct DeviceFrame {
   /// Limited with a pose (`pose_valid`).
   glm::mat4 camera_to_world{1.0f};
   bool pose_valid = true;
-  camera::Intrinsics intrinsics;  // of the image the source delivers (the CPU image or the GPU texture)
+  camera::Intrinsics
+      intrinsics;  // of the image the source delivers (the CPU image or the GPU texture)
   TrackingState state = TrackingState::NotAvailable;
   /// With Limited: the device's reason, or nothing where the device gives none (ARCore reports
   /// NONE while paused); the assembler then says Initializing before the first tracked frame and

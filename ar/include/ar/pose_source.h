@@ -24,7 +24,7 @@ struct Update {
 };
 
 struct SourceInfo {
-  std::string name;       // for the UI: a session folder, a camera, "ARKit"
+  std::string name;               // for the UI: a session folder, a camera, "ARKit"
   camera::Intrinsics intrinsics;  // nominal, of the images the source delivers
   double nominal_fps = 30.0;
   bool live = false;  // a camera rather than a recording

@@ -22,7 +22,7 @@ enum class CameraAxes { Gl, OpenCv };
 struct SessionDescription {
   int version = 1;
   camera::Intrinsics intrinsics;  // of the stored images (width, height = image size)
-  Distortion distortion;  // of the stored images; replay removes it
+  Distortion distortion;          // of the stored images; replay removes it
   double fps = 30.0;
   double start_time = 0.0;  // timestamp of frame 0 when no frame-time file is given
   std::string video;        // either a video file ...
@@ -57,6 +57,5 @@ struct FrameTime {
   std::string name;
 };
 Result<std::vector<FrameTime>> read_frame_times(const std::filesystem::path& file);
-
 
 }  // namespace posable::ar

@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 constexpr double pi = 3.14159265358979323846;
-constexpr double normal_max_error = 3.0;         // px RMS for Normal tracking
+constexpr double normal_max_error = 3.0;        // px RMS for Normal tracking
 constexpr double max_speed = 4.0;               // m/s beyond which motion counts as excessive
 constexpr double max_angular_speed = 4.0 * pi;  // rad/s
 constexpr double relocalize_seconds = 1.0;

@@ -152,7 +152,8 @@ Result<RecordSummary> record_session(PoseSource& source, const fs::path& folder,
     // Everything on the disk before the folder is renamed in, so that a crash leaves the old
     // session or the new one, whole (the text files are flushed as they are written).
     const bool has_video = fs::exists(temp / video_name, ec);
-    for (const Status& s : {has_video ? sync_file(temp / video_name) : Status(), sync_folder(temp)}) {
+    for (const Status& s :
+         {has_video ? sync_file(temp / video_name) : Status(), sync_folder(temp)}) {
       if (!s) {
         remove_quietly(temp);
         return R::failure(s.message());

@@ -157,8 +157,8 @@ Status sync_folder(const fs::path& folder) {
   Descriptor dir(fd);
   // Some file systems can't flush a folder (EINVAL); their renames are as durable as they get.
   if (::fsync(dir.get()) != 0 && errno != EINVAL && errno != EROFS) {
-    return Status::failure("the folder " + folder.string() + " can't be flushed (" +
-                           reason(errno) + ")");
+    return Status::failure("the folder " + folder.string() + " can't be flushed (" + reason(errno) +
+                           ")");
   }
   return {};
 }

@@ -112,7 +112,8 @@ void BackgroundPass::draw_quad(const PassContext& frame, Program& program, int w
   glm::vec2 uv[4];
   for (int i = 0; i < 4; ++i) {
     const glm::vec3 p = view_to_image * glm::vec3(corners[i], 1.0f);
-    uv[i] = (glm::vec2(p) + 0.5f) / glm::vec2(static_cast<float>(width), static_cast<float>(height));
+    uv[i] =
+        (glm::vec2(p) + 0.5f) / glm::vec2(static_cast<float>(width), static_cast<float>(height));
   }
   const Gl& gl = *gl_;
   gl.UseProgram(program.id());
@@ -165,16 +166,16 @@ bool can_draw_yuv(const YuvView& image) {
   if (w <= 0 || h <= 0 || !detail::plane_ok(image.y, w, h, 1)) return false;
   const int cw = (w + 1) / 2;
   const int ch = (h + 1) / 2;
-  const bool interleaved = image.cb.pixel_stride == 2 && image.cr.pixel_stride == 2 &&
-                           image.cb.row_stride == image.cr.row_stride &&
-                           (image.cr.data == image.cb.data + 1 || image.cb.data == image.cr.data + 1);
+  const bool interleaved =
+      image.cb.pixel_stride == 2 && image.cr.pixel_stride == 2 &&
+      image.cb.row_stride == image.cr.row_stride &&
+      (image.cr.data == image.cb.data + 1 || image.cb.data == image.cr.data + 1);
   if (interleaved) {
     // One two-channel texture over both: its rows must hold whole CbCr pairs.
-    return detail::plane_ok(image.cb, cw, ch, 2) &&
-           detail::plane_ok(image.cr, cw, ch, 2) && image.cb.row_stride % 2 == 0;
+    return detail::plane_ok(image.cb, cw, ch, 2) && detail::plane_ok(image.cr, cw, ch, 2) &&
+           image.cb.row_stride % 2 == 0;
   }
-  return detail::plane_ok(image.cb, cw, ch, 1) &&
-         detail::plane_ok(image.cr, cw, ch, 1);
+  return detail::plane_ok(image.cb, cw, ch, 1) && detail::plane_ok(image.cr, cw, ch, 1);
 }
 
 }  // namespace posable::render

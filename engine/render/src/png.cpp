@@ -27,8 +27,8 @@ std::string write_png(const std::string& path, const std::vector<std::uint8_t>& 
       0) {
     return "cannot encode " + path + " as PNG";
   }
-  return write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(encoded.data()),
-                                                  encoded.size()))
+  return write_file_atomic(
+             path, std::string_view(reinterpret_cast<const char*>(encoded.data()), encoded.size()))
       .message();
 }
 

@@ -14,9 +14,9 @@
 #include <filesystem>
 #include <limits>
 
+#include <stb_image_write.h>
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
-#include <stb_image_write.h>
 
 namespace posable::scene {
 namespace {
@@ -45,7 +45,7 @@ class GlbBuilder {
   }
 
   int add_accessor(int view, int component_type, std::size_t count, const char* type,
-                   json extra = json::object()) {
+                   const json& extra = json::object()) {
     json a = {
         {"bufferView", view}, {"componentType", component_type}, {"count", count}, {"type", type}};
     a.update(extra);
@@ -55,9 +55,9 @@ class GlbBuilder {
 
   template <typename T>
   int add_attribute(const std::vector<T>& values, int component_type, const char* type,
-                    json extra = json::object()) {
+                    const json& extra = json::object()) {
     const int view = add_view(values.data(), values.size() * sizeof(T), gl_array_buffer);
-    return add_accessor(view, component_type, values.size(), type, std::move(extra));
+    return add_accessor(view, component_type, values.size(), type, extra);
   }
 
   std::vector<std::uint8_t> finish(json doc) {
@@ -440,10 +440,10 @@ std::string build(const Model& model, const ExportOptions& options,
     for (std::size_t j = 0; j < joint_count; ++j) {
       const Joint& joint = skeleton.joints[j];
       json node = {{"name", joint.name.empty() ? "joint_" + std::to_string(j) : joint.name}};
-      const glm::mat4 local = joint.parent < 0
-                                  ? frames[j]
-                                  : glm::inverse(frames[static_cast<std::size_t>(joint.parent)]) *
-                                        frames[j];
+      const glm::mat4 local =
+          joint.parent < 0
+              ? frames[j]
+              : glm::inverse(frames[static_cast<std::size_t>(joint.parent)]) * frames[j];
       const glm::vec3 t(local[3]);
       if (t != glm::vec3(0.0f)) node["translation"] = {t.x, t.y, t.z};
       glm::quat q = glm::normalize(glm::quat_cast(glm::mat3(local)));
@@ -504,7 +504,6 @@ std::string build(const Model& model, const ExportOptions& options,
   glb = b.finish(std::move(doc));
   return {};
 }
-
 
 }  // namespace
 

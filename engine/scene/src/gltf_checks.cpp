@@ -101,9 +101,9 @@ std::string compressed_only(const json& doc) {
       const auto b = buffer->get<std::size_t>();
       if (b >= buffers->size()) continue;
       const json& target = (*buffers)[b];
-      const bool fallback_only =
-          has_extension(target, name) && target["extensions"][name].is_object() &&
-          target["extensions"][name].value("fallback", false);
+      const bool fallback_only = has_extension(target, name) &&
+                                 target["extensions"][name].is_object() &&
+                                 target["extensions"][name].value("fallback", false);
       if (fallback_only) return cannot_read(*geometry_codec(name));
     }
   }

@@ -68,8 +68,7 @@ void copy_images_and_materials(const tinygltf::Model& m, const ImageStash& stash
     }
     if (image.encoded.size() >= 4 && image.encoded[0] == 0x89 && image.encoded[1] == 'P') {
       image.mime_type = "image/png";
-    } else if (image.encoded.size() >= 3 && image.encoded[0] == 0xFF &&
-               image.encoded[1] == 0xD8) {
+    } else if (image.encoded.size() >= 3 && image.encoded[0] == 0xFF && image.encoded[1] == 0xD8) {
       image.mime_type = "image/jpeg";
     }
     if (image.rgba.empty() || image.mime_type.empty()) continue;  // warned in decode_image
@@ -122,8 +121,7 @@ void copy_images_and_materials(const tinygltf::Model& m, const ImageStash& stash
                                 src.occlusionTexture.strength);
     mat.emissive_texture = ref(src.emissiveTexture.index, src.emissiveTexture.texCoord, 1.0);
     if (src.emissiveFactor.size() == 3) {
-      mat.emissive =
-          glm::vec3(src.emissiveFactor[0], src.emissiveFactor[1], src.emissiveFactor[2]);
+      mat.emissive = glm::vec3(src.emissiveFactor[0], src.emissiveFactor[1], src.emissiveFactor[2]);
     }
     mat.alpha_mode = src.alphaMode == "MASK"    ? AlphaMode::Mask
                      : src.alphaMode == "BLEND" ? AlphaMode::Blend

@@ -29,8 +29,7 @@ struct ImageStash {
 /// tinygltf's image loader: keeps the encoded bytes in the ImageStash `user` points at and
 /// decodes them. Never fails the load.
 bool decode_image(tinygltf::Image* image, int index, std::string* err, std::string* warn,
-                  int req_width, int req_height, const unsigned char* bytes, int size,
-                  void* user);
+                  int req_width, int req_height, const unsigned char* bytes, int size, void* user);
 
 /// Appends the decoded images, their textures and samplers, and the materials to `model`.
 /// Textures whose image was left out are left out too; materials keep their indices.

@@ -20,8 +20,8 @@ namespace posable::scene::detail {
 
 namespace fs = std::filesystem;
 
-void read_gltf(const std::string& path, const Bytes& bytes, bool binary,
-               const ImportLimits& limits, LoadResult& out) {
+void read_gltf(const std::string& path, const Bytes& bytes, bool binary, const ImportLimits& limits,
+               LoadResult& out) {
   std::size_t json_at = 0;
   std::size_t json_size = bytes.size();
   if (binary) {

@@ -112,8 +112,7 @@ class Converter {
                                 describe_extension(extension) +
                                 " can't be decoded; the model is shown without them");
       } else {
-        out_.warnings.push_back("the extension " + describe_extension(extension) +
-                                " is not kept");
+        out_.warnings.push_back("the extension " + describe_extension(extension) + " is not kept");
       }
     }
     return {};
@@ -357,7 +356,8 @@ class Converter {
 
   // Refuses a primitive that would take the model past the vertex or triangle limit, before its
   // accessors are read.
-  std::string check_budget(const tinygltf::Primitive& prim, int position, const std::string& label) {
+  std::string check_budget(const tinygltf::Primitive& prim, int position,
+                           const std::string& label) {
     std::uint64_t vertices = 0;
     if (position >= 0 && static_cast<std::size_t>(position) < m_.accessors.size()) {
       vertices = m_.accessors[static_cast<std::size_t>(position)].count;

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include <glm/glm.hpp>
 #include <scene/import.h>
 #include <scene/model.h>
+#include <glm/glm.hpp>
 
 namespace posable::scene::detail {
 

@@ -21,10 +21,10 @@ struct PrepareOptions {
 
 /// The welded mesh, centred at the origin with a bounding-box diagonal of 1.
 struct PreparedMesh {
-  Eigen::MatrixX3d positions;       // welded vertices, normalized
-  Eigen::MatrixX3i triangles;       // cleaned: no degenerate or duplicate triangles
-  std::vector<int> welded_of;       // input vertex -> welded vertex (always valid)
-  std::vector<int> part_of;         // welded vertex -> connected part, 0-based
+  Eigen::MatrixX3d positions;  // welded vertices, normalized
+  Eigen::MatrixX3i triangles;  // cleaned: no degenerate or duplicate triangles
+  std::vector<int> welded_of;  // input vertex -> welded vertex (always valid)
+  std::vector<int> part_of;    // welded vertex -> connected part, 0-based
   int part_count = 0;
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  // input = positions * scale + center
   double scale = 1.0;

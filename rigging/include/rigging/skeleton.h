@@ -9,10 +9,10 @@
 namespace posable::rigging {
 
 struct Skeleton {
-  std::vector<int> parent;      // per joint, -1 for roots; parents come before children
-  std::vector<Sphere> joints;   // rest position (sphere centre) and radius
-  std::vector<int> sphere_of;   // joint -> sphere of the sphere mesh
-  std::vector<int> joint_of;    // sphere -> joint
+  std::vector<int> parent;     // per joint, -1 for roots; parents come before children
+  std::vector<Sphere> joints;  // rest position (sphere centre) and radius
+  std::vector<int> sphere_of;  // joint -> sphere of the sphere mesh
+  std::vector<int> joint_of;   // sphere -> joint
   int roots = 0;
 };
 

@@ -37,9 +37,9 @@ struct CollapseStep {
 };
 
 struct CollapseHistory {
-  std::vector<Sphere> initial;                // one per welded vertex
+  std::vector<Sphere> initial;                 // one per welded vertex
   std::vector<std::array<int, 2>> candidates;  // mesh edges and bridges, welded vertex pairs
-  std::vector<CollapseStep> steps;            // in order
+  std::vector<CollapseStep> steps;             // in order
   int bridges = 0;
   bool cancelled = false;
   std::string error;  // set (and the history empty) when the ray queries could not be set up

@@ -93,15 +93,22 @@ FlatMesh subdivide(const FlatMesh& in, int k) {
     for (int i = 0; i <= k; ++i) {
       for (int j = 0; i + j <= k; ++j) {
         std::uint32_t id;
-        if (i == 0 && j == 0) id = a;
-        else if (i == k) id = b;
-        else if (j == k) id = c;
-        else if (j == 0) id = on_edge(a, b, i);
-        else if (i == 0) id = on_edge(a, c, j);
-        else if (i + j == k) id = on_edge(b, c, j);
-        else id = add(&in.positions[3 * std::size_t{a}], &in.positions[3 * std::size_t{b}],
-                      &in.positions[3 * std::size_t{c}],
-                      static_cast<double>(i) / k, static_cast<double>(j) / k);
+        if (i == 0 && j == 0)
+          id = a;
+        else if (i == k)
+          id = b;
+        else if (j == k)
+          id = c;
+        else if (j == 0)
+          id = on_edge(a, b, i);
+        else if (i == 0)
+          id = on_edge(a, c, j);
+        else if (i + j == k)
+          id = on_edge(b, c, j);
+        else
+          id = add(&in.positions[3 * std::size_t{a}], &in.positions[3 * std::size_t{b}],
+                   &in.positions[3 * std::size_t{c}], static_cast<double>(i) / k,
+                   static_cast<double>(j) / k);
         at(i, j) = id;
       }
     }
@@ -173,8 +180,9 @@ std::vector<std::string> sample_models() {
 void models_table(int repeats) {
   std::printf("\nTable 1: phases per model (medians of %d runs; pre-processing median of 3)\n",
               repeats);
-  std::printf("| model | vertices | welded | pre-processing s | handles | rig ms | skinning ms |"
-              " post ms | total s |\n|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| model | vertices | welded | pre-processing s | handles | rig ms | skinning ms |"
+      " post ms | total s |\n|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& path : sample_models()) {
     const FlatMesh mesh = load(path);
     std::vector<double> pre(3);
@@ -235,19 +243,22 @@ void scaling_table(int repeats) {
   const FlatMesh base = load(std::string(POSABLE_SOURCE_DIR) + "/tests/data/meshes/spot.obj");
   std::printf("\nTable 2: scaling (spot.obj, each edge split k ways; medians of %d runs)\n",
               repeats);
-  std::printf("| vertices | welded | pre-processing s | skinning s @20 | rig s @20 | skinning s @100 |"
-              " rig s @100 | peak MB |\n|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| vertices | welded | pre-processing s | skinning s @20 | rig s @20 | skinning s @100 |"
+      " rig s @100 | peak MB |\n|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
   for (int k : {2, 4, 6, 9}) scaling_row(base, k, repeats);
 }
 
 void slider_rows(const std::string& name, const FlatMesh& mesh, int repeats) {
   const auto rigger = make_rigger(mesh, nullptr);
-  std::printf("\nTable 3: re-rig at a new handle count, %s (%zu vertices, %d threads; rig = spheres"
-              " from the history + skeleton + heat weights + top-4 skin; medians of %d runs)\n",
-              name.c_str(), mesh.positions.size() / 3, rigger->preparation().threads, repeats);
-  std::printf("| handles | rig ms | nearest ms | factor ms | solve ms | post ms | total ms |\n"
-              "|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "\nTable 3: re-rig at a new handle count, %s (%zu vertices, %d threads; rig = spheres"
+      " from the history + skeleton + heat weights + top-4 skin; medians of %d runs)\n",
+      name.c_str(), mesh.positions.size() / 3, rigger->preparation().threads, repeats);
+  std::printf(
+      "| handles | rig ms | nearest ms | factor ms | solve ms | post ms | total ms |\n"
+      "|---|---|---|---|---|---|---|\n");
   double worst = 0.0;
   for (int handles : {2, 5, 8, 10, 15, 20, 30, 40, 60, 100}) {
     std::vector<double> rig, nearest, factor, solve, post, total;
@@ -358,7 +369,7 @@ EndToEnd posable_rig(const std::string& path, int handles, int threads, int repe
   EndToEnd e;
   for (int r = 0; r < repeats; ++r) {
     const Run result = run({POSABLE_RIG, path, "-n", std::to_string(handles), "-j",
-                          std::to_string(threads), "-o", out, "--report", report, "-q"});
+                            std::to_string(threads), "-o", out, "--report", report, "-q"});
     if (result.status != 0) {
       std::fprintf(stderr, "posable-rig failed on %s:\n%s\n", path.c_str(), result.output.c_str());
       std::exit(1);
@@ -396,14 +407,16 @@ void end_to_end_table(const std::vector<std::string>& scans, int repeats) {
   const bool blender = on_path("blender");
   const std::string tmp = std::filesystem::temp_directory_path().string() + "/posable_bench_" +
                           std::to_string(getpid());
-  std::printf("\nTable 4: end to end, posable-rig IN -n N -o OUT.glb (wall clock from process start"
-              " to exit; medians of %d runs; phases in ms, from --report; the heat analysis runs"
-              " beside the widths and collapses when there are 2 threads or more)%s\n",
-              repeats, blender ? "" : " [blender not on PATH: no comparison]");
-  std::printf("| mesh | vertices | N | threads | total s | load | prepare | BVH | widths |"
-              " collapses | heat analysis | nearest | factor | solve | top-4 + save |"
-              " peak MB | 1 = N threads | Blender weights s | ratio |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "\nTable 4: end to end, posable-rig IN -n N -o OUT.glb (wall clock from process start"
+      " to exit; medians of %d runs; phases in ms, from --report; the heat analysis runs"
+      " beside the widths and collapses when there are 2 threads or more)%s\n",
+      repeats, blender ? "" : " [blender not on PATH: no comparison]");
+  std::printf(
+      "| mesh | vertices | N | threads | total s | load | prepare | BVH | widths |"
+      " collapses | heat analysis | nearest | factor | solve | top-4 + save |"
+      " peak MB | 1 = N threads | Blender weights s | ratio |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& path : scans) {
     const std::string name = std::filesystem::path(path).filename().string();
     for (int handles : {20, 100}) {
@@ -415,15 +428,17 @@ void end_to_end_table(const std::vector<std::string>& scans, int repeats) {
       const double b = blender ? blender_weights(path, report, std::min(repeats, 3)) : -1.0;
       for (const EndToEnd* e : {&single, &multi}) {
         auto ms = [&](const char* key) { return 1e3 * e->phases.at(key); };
-        std::printf("| %s | %d | %d | %d | %.3f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f |"
-                    " %.0f | %.0f | %.0f | %.0f | %s |",
-                    name.c_str(), e->vertices, handles, e->threads, e->seconds, ms("load"),
-                    ms("prepare"), ms("ray_scene"), ms("inner_widths"), ms("collapse_history"),
-                    ms("heat_analysis"), ms("nearest_bones"), ms("heat_factor"),
-                    ms("heat_solve"), ms("top4_skin") + ms("save"), e->peak_mb,
-                    same ? "same" : "DIFFERENT");
-        if (b > 0) std::printf(" %.3f | %.1fx |\n", b, b / e->seconds);
-        else std::printf(" - | - |\n");
+        std::printf(
+            "| %s | %d | %d | %d | %.3f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f |"
+            " %.0f | %.0f | %.0f | %.0f | %s |",
+            name.c_str(), e->vertices, handles, e->threads, e->seconds, ms("load"), ms("prepare"),
+            ms("ray_scene"), ms("inner_widths"), ms("collapse_history"), ms("heat_analysis"),
+            ms("nearest_bones"), ms("heat_factor"), ms("heat_solve"), ms("top4_skin") + ms("save"),
+            e->peak_mb, same ? "same" : "DIFFERENT");
+        if (b > 0)
+          std::printf(" %.3f | %.1fx |\n", b, b / e->seconds);
+        else
+          std::printf(" - | - |\n");
       }
       std::fflush(stdout);
       for (const std::string& f : {one, all, report}) std::filesystem::remove(f);
@@ -438,14 +453,20 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape): a tool 
   int repeats = 5;
   std::vector<std::string> scans;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--models")) models = true;
-    else if (!std::strcmp(argv[i], "--scaling")) scaling = true;
-    else if (!std::strcmp(argv[i], "--slider")) slider = true;
-    else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::atoi(argv[++i]);
-    else if (argv[i][0] != '-') scans.emplace_back(argv[i]);
+    if (!std::strcmp(argv[i], "--models"))
+      models = true;
+    else if (!std::strcmp(argv[i], "--scaling"))
+      scaling = true;
+    else if (!std::strcmp(argv[i], "--slider"))
+      slider = true;
+    else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
+      repeats = std::atoi(argv[++i]);
+    else if (argv[i][0] != '-')
+      scans.emplace_back(argv[i]);
     else {
-      std::fprintf(stderr, "usage: rigging_bench [--models] [--scaling] [--slider] [--repeats N]"
-                           " [MESH...]\n");
+      std::fprintf(stderr,
+                   "usage: rigging_bench [--models] [--scaling] [--slider] [--repeats N]"
+                   " [MESH...]\n");
       return 2;
     }
   }

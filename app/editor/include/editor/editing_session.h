@@ -47,7 +47,7 @@ struct RigStatus {
   RigPhase phase = RigPhase::None;
   double progress = 0.0;  // of the current phase, 0..1
   int requested_handles = 0;
-  int handles = 0;        // of the rig in use (0 before the first)
+  int handles = 0;               // of the rig in use (0 before the first)
   double prepare_seconds = 0.0;  // building the ModelRigger (once per model)
   double rig_seconds = 0.0;      // spheres and skeleton at this count
   double skin_seconds = 0.0;     // bone-heat weights and the 4-influence skin
@@ -184,9 +184,9 @@ class EditingSession {
   void autosave_if_changed();
   void post_save(const std::string& path, std::function<void(const std::string&)> done);
 
-  std::shared_ptr<const scene::Model> base_;   // the static model being rigged
-  std::shared_ptr<const scene::Model> model_;  // what is drawn: base_ rigged, or base_
-  std::shared_ptr<const ModelRigger> rigger_;  // built once per base_
+  std::shared_ptr<const scene::Model> base_;        // the static model being rigged
+  std::shared_ptr<const scene::Model> model_;       // what is drawn: base_ rigged, or base_
+  std::shared_ptr<const ModelRigger> rigger_;       // built once per base_
   std::shared_ptr<const scene::Model> model_base_;  // the base_ that model_'s rig was made from
   std::string model_path_;
   bool committed_ = false;

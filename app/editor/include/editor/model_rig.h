@@ -13,8 +13,8 @@ namespace posable::editor {
 
 /// Every mesh of a model as one triangle list, in the order of Model::meshes.
 struct FlatMesh {
-  std::vector<float> positions;           // 3 per vertex
-  std::vector<std::uint32_t> triangles;   // 3 per triangle, indices into positions
+  std::vector<float> positions;          // 3 per vertex
+  std::vector<std::uint32_t> triangles;  // 3 per triangle, indices into positions
   [[nodiscard]] rigging::RigInput input() const { return {positions, triangles}; }
 };
 

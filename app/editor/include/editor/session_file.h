@@ -41,7 +41,7 @@ struct SessionState {
   int handles = 0;
   bool rotate_mode = false;
   std::optional<Placement> placement;  // empty: not yet stood on the ground
-  scene::Pose pose;  // empty: the rest pose
+  scene::Pose pose;                    // empty: the rest pose
   ViewState view;
   bool operator==(const SessionState&) const = default;
 };

@@ -2,8 +2,8 @@
 // Choosing the handle under a finger. Handles are the joints of a skeleton, drawn as spheres of
 // scene::handle_radii around their posed positions; the touch target of each is at least a disc
 // of a fixed diameter in millimetres on screen, however small the sphere is drawn, so small or
-// distant handles stay easy to hit. The drawn radius on screen is camera::projected_size, the same the
-// renderer uses. The renderer's own on-screen minimum (FrameParams::handle_min_radius_mm, a few
+// distant handles stay easy to hit. The drawn radius on screen is camera::projected_size, the same
+// the renderer uses. The renderer's own on-screen minimum (FrameParams::handle_min_radius_mm, a few
 // millimetres so a handle stays visible) is smaller than this touch target on purpose: a finger
 // covers more than the eye needs to see, and drawing 9 mm discs would hide the model.
 // Thread-safe: pure functions.

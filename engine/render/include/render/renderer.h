@@ -81,9 +81,9 @@ enum class ShadeMode {
 };
 
 struct FrameParams {
-  camera::Camera camera;                // view size = viewport size in pixels
-  glm::mat4 model_to_world{1.0f};       // placement of the model (may scale uniformly)
-  std::optional<ImageView> background;  // none: clear to clear_color
+  camera::Camera camera;                  // view size = viewport size in pixels
+  glm::mat4 model_to_world{1.0f};         // placement of the model (may scale uniformly)
+  std::optional<ImageView> background;    // none: clear to clear_color
   std::optional<YuvView> background_yuv;  // drawn instead of `background` when set and drawable
   glm::vec4 clear_color{0.12f, 0.12f, 0.14f, 1.0f};
   Light light;

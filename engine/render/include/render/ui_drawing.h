@@ -19,8 +19,8 @@ struct UiVertex {
 };
 
 struct UiCommand {
-  glm::vec4 clip{0.0f};        // x0, y0, x1, y1 in view pixels; nothing outside is drawn
-  std::uint32_t texture = 0;   // a texture from Renderer::create_ui_texture
+  glm::vec4 clip{0.0f};       // x0, y0, x1, y1 in view pixels; nothing outside is drawn
+  std::uint32_t texture = 0;  // a texture from Renderer::create_ui_texture
   std::uint32_t first_index = 0;
   std::uint32_t index_count = 0;
 };

@@ -28,11 +28,11 @@ struct LoadResult {
 /// "Limits"); tests and fuzzing pass smaller ones.
 struct ImportLimits {
   std::uint64_t max_file_bytes = std::uint64_t{1} << 30;
-  std::size_t max_vertices = 1'000'000;   // of the whole model, after reading
-  std::size_t max_triangles = 1'000'000;  // of the whole model
-  std::uint64_t max_image_pixels = std::uint64_t{8192} * 8192;    // of one decoded image
+  std::size_t max_vertices = 1'000'000;                         // of the whole model, after reading
+  std::size_t max_triangles = 1'000'000;                        // of the whole model
+  std::uint64_t max_image_pixels = std::uint64_t{8192} * 8192;  // of one decoded image
   std::uint64_t max_texture_pixels = std::uint64_t{8192} * 8192;  // of all images together
-  std::uint64_t max_json_bytes = std::uint64_t{16} << 20;        // a glTF's JSON text
+  std::uint64_t max_json_bytes = std::uint64_t{16} << 20;         // a glTF's JSON text
 };
 
 /// Reads the model at `path`. The format comes from the content where it can (the GLB magic, a
