@@ -2,7 +2,11 @@
 
 namespace posable::mobile {
 
-void CoreLifecycle::context_ready(Steps& out) {
+void CoreLifecycle::context_made(bool ok, const std::string& message, Steps& out) {
+  if (!ok) {
+    out.push_back({Action::ShowMessage, message});
+    return;
+  }
   context_ = true;
   if (app_ == AppState::None) {
     app_ = AppState::Creating;

@@ -18,11 +18,7 @@ Steps IosLifecycle::view_loaded() {
 
 Steps IosLifecycle::context_made(bool ok, const std::string& message) {
   Steps out;
-  if (!ok) {
-    out.push_back({Action::ShowMessage, message});
-    return out;
-  }
-  core_.context_ready(out);
+  core_.context_made(ok, message, out);
   return out;
 }
 

@@ -14,8 +14,9 @@ namespace posable::mobile {
 
 class CoreLifecycle {
  public:
-  /// A GL context is current: create the app the first time, else give it the new context.
-  void context_ready(Steps& out);
+  /// The answer to MakeContext. A failure is told to the person; a current context creates the
+  /// app the first time, else gives it the new context.
+  void context_made(bool ok, const std::string& message, Steps& out);
   /// The answer to CreateApp or SurfaceCreated; a failure is told to the person. An app that
   /// cannot be created is not tried again.
   void app_ready(bool ok, const std::string& message, Steps& out);
