@@ -23,8 +23,6 @@ struct Node {
   Sphere sphere;
   double area = 0.0;
   double width_area = 0.0;  // sum of area * local half width over the merged vertices
-  unsigned version = 0;
-  bool alive = true;
   std::vector<int> neighbors;
 };
 
@@ -37,12 +35,81 @@ struct Candidate {
   unsigned version_a, version_b;
 };
 
-struct LaterFirst {
-  bool operator()(const Candidate& x, const Candidate& y) const {
-    if (x.cost != y.cost) return x.cost > y.cost;
-    if (x.a != y.a) return x.a > y.a;
-    return x.b > y.b;
+// Cost first, then the pair: a total order on the pairs that are live, so the collapses come out
+// in one order however the queue is laid out.
+bool earlier(const Candidate& x, const Candidate& y) {
+  if (x.cost != y.cost) return x.cost < y.cost;
+  if (x.a != y.a) return x.a < y.a;
+  return x.b < y.b;
+}
+
+// A 4-ary min-heap of candidates under earlier(). Four children share a cache line or two, so a
+// pop touches about half the lines of a binary heap's: the queue holds a few hundred thousand
+// entries on a large mesh, more than the caches.
+class CandidateHeap {
+ public:
+  void reserve(std::size_t n) { items_.reserve(n); }
+  [[nodiscard]] bool empty() const { return items_.empty(); }
+  [[nodiscard]] std::size_t size() const { return items_.size(); }
+
+  // Takes `items` in any order and arranges them into a heap in linear time.
+  void assign(std::vector<Candidate>&& items) {
+    items_ = std::move(items);
+    heapify();
   }
+
+  void push(const Candidate& c) {
+    std::size_t hole = items_.size();
+    items_.push_back(c);
+    while (hole > 0) {
+      const std::size_t parent = (hole - 1) / 4;
+      if (!earlier(c, items_[parent])) break;
+      items_[hole] = items_[parent];
+      hole = parent;
+    }
+    items_[hole] = c;
+  }
+
+  Candidate pop() {
+    const Candidate top = items_.front();
+    const Candidate last = items_.back();
+    items_.pop_back();
+    if (!items_.empty()) sift_down(0, last);
+    return top;
+  }
+
+  // Drops the entries `stale` says are dead and rebuilds the heap from the rest.
+  template <class Stale>
+  void drop(Stale&& stale) {
+    std::erase_if(items_, stale);
+    heapify();
+  }
+
+ private:
+  void heapify() {
+    if (items_.size() < 2) return;
+    for (std::size_t i = (items_.size() - 2) / 4 + 1; i-- > 0;) sift_down(i, items_[i]);
+  }
+
+  // Places `c` at `hole` or below it.
+  void sift_down(std::size_t hole, const Candidate c) {
+    const std::size_t n = items_.size();
+    for (;;) {
+      const std::size_t first = 4 * hole + 1;
+      if (first >= n) break;
+      std::size_t best = first;
+      const std::size_t end = std::min(first + 4, n);
+      for (std::size_t k = first + 1; k < end; ++k) {
+        if (earlier(items_[k], items_[best])) best = k;
+      }
+      if (!earlier(items_[best], c)) break;
+      items_[hole] = items_[best];
+      hole = best;
+    }
+    items_[hole] = c;
+  }
+
+  std::vector<Candidate> items_;
 };
 
 // The radius of the largest ball inside the shape that touches the surface at each vertex, or
@@ -244,7 +311,8 @@ std::vector<std::array<int, 2>> candidate_pairs(const PreparedMesh& mesh, double
 
 class Collapser {
  public:
-  explicit Collapser(std::vector<Node> nodes) : nodes_(std::move(nodes)) {}
+  explicit Collapser(std::vector<Node> nodes)
+      : nodes_(std::move(nodes)), version_(nodes_.size(), 0u) {}
 
   // Queues every candidate at once: their costs are independent, so they are computed in
   // parallel, and the heap is built in linear time. The order collapses come out in is the same
@@ -257,30 +325,36 @@ class Collapser {
     parallel_chunks(count, grain, threads, [&](int, int begin, int end) {
       for (int k = begin; k < end; ++k) valid[k] = evaluate(pairs[k][0], pairs[k][1], all[k]);
     });
-    queue_.reserve(3 * pairs.size());
+    std::size_t kept = 0;
     for (std::size_t k = 0; k < all.size(); ++k) {
-      if (valid[k]) queue_.push_back(all[k]);
+      if (valid[k]) all[kept++] = all[k];
     }
-    std::make_heap(queue_.begin(), queue_.end(), LaterFirst{});
+    all.resize(kept);
+    all.reserve(2 * kept);
+    queue_.assign(std::move(all));
+    compacted_size_ = queue_.size();
   }
 
   void push(int a, int b) {
     Candidate c{};
     if (!evaluate(a, b, c)) return;
-    queue_.push_back(c);
-    std::push_heap(queue_.begin(), queue_.end(), LaterFirst{});
+    queue_.push(c);
   }
 
   // Pops the cheapest valid candidate and applies it; false when none is left.
   bool collapse_next(CollapseStep& step) {
+    // Every collapse leaves the entries of its two spheres stale. Popping them one by one costs a
+    // walk down the heap each (most pops were of stale entries); sweeping them out whenever the
+    // queue has grown by a quarter since the last sweep is far cheaper, and changes nothing that
+    // comes out of it, since the live entries keep their order.
+    if (queue_.size() > compacted_size_ + compacted_size_ / 4 + 1024) {
+      queue_.drop([this](const Candidate& c) { return stale(c); });
+      compacted_size_ = queue_.size();
+    }
     while (!queue_.empty()) {
-      std::pop_heap(queue_.begin(), queue_.end(), LaterFirst{});
-      const Candidate c = queue_.back();
-      queue_.pop_back();
-      const Node& a = nodes_[c.a];
-      const Node& b = nodes_[c.b];
-      if (!a.alive || !b.alive || a.version != c.version_a || b.version != c.version_b) continue;
-      const Sphere sphere = merged_sphere(a, b).first;
+      const Candidate c = queue_.pop();
+      if (stale(c)) continue;
+      const Sphere sphere = merged_sphere(nodes_[c.a], nodes_[c.b]).first;
       merge(c.a, c.b, sphere);
       step = {c.a, c.b, sphere, c.cost};
       for (int k : nodes_[c.a].neighbors) push(c.a, k);
@@ -309,8 +383,14 @@ class Collapser {
     const Node& nb = nodes_[b];
     const auto [s, cost] = merged_sphere(na, nb);
     if (!std::isfinite(cost) || !s.center.allFinite() || !std::isfinite(s.radius)) return false;
-    out = {std::max(cost, 0.0), a, b, na.version, nb.version};
+    out = {std::max(cost, 0.0), a, b, version_[a], version_[b]};
     return true;
+  }
+
+  // An entry is stale once either sphere changed or went (both bump their version), so the
+  // versions alone, in a small array of their own, decide it without touching the nodes.
+  [[nodiscard]] bool stale(const Candidate& c) const {
+    return version_[c.a] != c.version_a || version_[c.b] != c.version_b;
   }
 
   void merge(int keep, int gone, const Sphere& s) {
@@ -320,8 +400,8 @@ class Collapser {
     a.area += b.area;
     a.width_area += b.width_area;
     a.sphere = s;
-    ++a.version;
-    b.alive = false;
+    ++version_[keep];
+    ++version_[gone];
     std::erase(a.neighbors, gone);
     for (int k : b.neighbors) {
       if (k == keep) continue;
@@ -337,7 +417,9 @@ class Collapser {
   }
 
   std::vector<Node> nodes_;
-  std::vector<Candidate> queue_;  // a heap under LaterFirst: the cheapest on top
+  std::vector<unsigned> version_;  // per node, bumped when it changes or is merged away
+  CandidateHeap queue_;
+  std::size_t compacted_size_ = 0;  // queue size after the last dropping of stale entries
 };
 
 }  // namespace
