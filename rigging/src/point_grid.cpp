@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace posable::rigging {
 
@@ -11,12 +12,38 @@ PointGrid::PointGrid(const Eigen::MatrixX3d& points, double cell) : points_(poin
           std::numeric_limits<std::int64_t>::max()};
   max_ = {std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::min(),
           std::numeric_limits<std::int64_t>::min()};
-  cells_.reserve(static_cast<std::size_t>(points.rows()));
-  for (int i = 0; i < points.rows(); ++i) {
-    const Key k = key_of(points.row(i).transpose());
-    cells_[pack(k)].push_back(i);
+  const auto n = static_cast<std::size_t>(points.rows());
+  std::vector<std::pair<std::uint64_t, int>> keyed(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Key k = key_of(points.row(static_cast<Eigen::Index>(i)).transpose());
+    keyed[i] = {pack(k), static_cast<int>(i)};
     min_ = {std::min(min_.x, k.x), std::min(min_.y, k.y), std::min(min_.z, k.z)};
     max_ = {std::max(max_.x, k.x), std::max(max_.y, k.y), std::max(max_.z, k.z)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  order_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    order_[i] = keyed[i].second;
+    if (i == 0 || keyed[i].first != keyed[i - 1].first) {
+      keys_.push_back(keyed[i].first);
+      start_.push_back(static_cast<int>(i));
+    }
+  }
+  start_.push_back(static_cast<int>(n));
+  // A table at most a quarter full, of a power-of-two size.
+  std::size_t size = 2;
+  int bits = 1;
+  while (size < 4 * keys_.size()) {
+    size *= 2;
+    ++bits;
+  }
+  mask_ = size - 1;
+  shift_ = 64 - bits;
+  table_.assign(size, -1);
+  for (std::size_t c = 0; c < keys_.size(); ++c) {
+    std::size_t slot = slot_of(keys_[c]);
+    while (table_[slot] >= 0) slot = (slot + 1) & mask_;
+    table_[slot] = static_cast<int>(c);
   }
 }
 
@@ -61,9 +88,10 @@ int PointGrid::nearest(const Eigen::Vector3d& p) const {
       for (std::int64_t dy = -ring; dy <= ring; ++dy)
         for (std::int64_t dz = -ring; dz <= ring; ++dz) {
           if (std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) != ring) continue;
-          auto it = cells_.find(pack({k.x + dx, k.y + dy, k.z + dz}));
-          if (it == cells_.end()) continue;
-          for (int i : it->second) {
+          const int cell = find(pack({k.x + dx, k.y + dy, k.z + dz}));
+          if (cell < 0) continue;
+          for (int c = start_[cell]; c < start_[cell + 1]; ++c) {
+            const int i = order_[c];
             const double d2 = (points_.row(i).transpose() - p).squaredNorm();
             if (d2 < best_d2 || (d2 == best_d2 && i < best)) {
               best_d2 = d2;

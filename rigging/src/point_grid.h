@@ -2,7 +2,6 @@
 // A uniform hash grid over points for fixed-radius and nearest-point queries.
 
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -25,9 +24,10 @@ class PointGrid {
     for (std::int64_t x = lo.x; x <= hi.x; ++x)
       for (std::int64_t y = lo.y; y <= hi.y; ++y)
         for (std::int64_t z = lo.z; z <= hi.z; ++z) {
-          auto it = cells_.find(pack({x, y, z}));
-          if (it == cells_.end()) continue;
-          for (int i : it->second) {
+          const int cell = find(pack({x, y, z}));
+          if (cell < 0) continue;
+          for (int k = start_[cell]; k < start_[cell + 1]; ++k) {
+            const int i = order_[k];
             const double d2 = (points_.row(i).transpose() - p).squaredNorm();
             if (d2 <= r2) f(i, d2);
           }
@@ -43,10 +43,28 @@ class PointGrid {
   };
   [[nodiscard]] Key key_of(const Eigen::Vector3d& p) const;
   static std::uint64_t pack(const Key& k);
+  /// The cell with packed key `key`, or -1 when no point lies in it.
+  [[nodiscard]] int find(std::uint64_t key) const {
+    for (std::size_t slot = slot_of(key);; slot = (slot + 1) & mask_) {
+      const int cell = table_[slot];
+      if (cell < 0 || keys_[static_cast<std::size_t>(cell)] == key) return cell;
+    }
+  }
+  [[nodiscard]] std::size_t slot_of(std::uint64_t key) const {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_) & mask_;
+  }
 
   const Eigen::MatrixX3d& points_;
   double cell_;
-  std::unordered_map<std::uint64_t, std::vector<int>> cells_;
+  // The points sorted by cell (in index order within one), each cell's run of them, and an
+  // open-addressing table from packed key to cell: flat arrays, so building the grid allocates
+  // four times and a lookup touches a line or two, where a map of vectors allocates per cell.
+  std::vector<int> order_;           // point indices, grouped by cell
+  std::vector<int> start_;           // cell c holds order_[start_[c], start_[c + 1])
+  std::vector<std::uint64_t> keys_;  // packed key of each cell
+  std::vector<int> table_;           // -1: empty slot
+  std::size_t mask_ = 0;
+  int shift_ = 0;
   Key min_{}, max_{};
 };
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <tuple>
 
 #include <Eigen/Geometry>
 
@@ -140,15 +141,33 @@ PrepareResult prepare_mesh(std::span<const float> positions,
     kept.push_back(tri);
   }
   {
-    std::vector<std::pair<std::array<int, 3>, int>> keys(kept.size());
+    // Sorted triples bucketed by their lowest vertex (a counting sort, in input order), then
+    // each bucket's few sorted by the other two: equal triples end up side by side.
+    std::vector<std::array<int, 3>> sorted(kept.size());
+    std::vector<int> first(representatives.size() + 1, 0);
     for (std::size_t t = 0; t < kept.size(); ++t) {
-      keys[t] = {kept[t], static_cast<int>(t)};
-      std::sort(keys[t].first.begin(), keys[t].first.end());
+      sorted[t] = kept[t];
+      std::sort(sorted[t].begin(), sorted[t].end());
+      ++first[static_cast<std::size_t>(sorted[t][0]) + 1];
     }
-    std::sort(keys.begin(), keys.end());
+    for (std::size_t v = 0; v + 1 < first.size(); ++v) first[v + 1] += first[v];
+    std::vector<int> order(kept.size());
+    {
+      std::vector<int> fill(first.begin(), first.end() - 1);
+      for (std::size_t t = 0; t < kept.size(); ++t) {
+        order[fill[sorted[t][0]]++] = static_cast<int>(t);
+      }
+    }
     std::vector<char> duplicate(kept.size(), 0);
-    for (std::size_t k = 1; k < keys.size(); ++k) {
-      if (keys[k].first == keys[k - 1].first) duplicate[keys[k].second] = 1;
+    for (std::size_t v = 0; v + 1 < first.size(); ++v) {
+      const auto begin = order.begin() + first[v];
+      const auto end = order.begin() + first[v + 1];
+      std::sort(begin, end, [&](int x, int y) {
+        return std::tie(sorted[x][1], sorted[x][2], x) < std::tie(sorted[y][1], sorted[y][2], y);
+      });
+      for (auto k = begin; k != end && k + 1 != end; ++k) {
+        if (sorted[*k] == sorted[*(k + 1)]) duplicate[*(k + 1)] = 1;
+      }
     }
     std::size_t out = 0;
     for (std::size_t t = 0; t < kept.size(); ++t) {
@@ -202,27 +221,42 @@ PrepareResult prepare_mesh(std::span<const float> positions,
     ++report.unreferenced_vertices;
   }
 
-  // Connected parts and edge statistics (edges as sorted 64-bit keys: counting runs is far
-  // cheaper than a map on large meshes).
+  // Connected parts and edge statistics. Edges are bucketed by their lower vertex (a counting
+  // sort), so only each vertex's few higher neighbours need sorting before runs are counted: far
+  // cheaper than sorting every edge, or a map, on large meshes.
   UnionFind parts(next);
-  std::vector<std::uint64_t> edges;
-  edges.reserve(static_cast<std::size_t>(3 * mesh.triangles.rows()));
+  std::vector<int> first(static_cast<std::size_t>(next) + 1, 0);
   for (int t = 0; t < mesh.triangles.rows(); ++t) {
     for (int k = 0; k < 3; ++k) {
       const int a = mesh.triangles(t, k);
       const int b = mesh.triangles(t, (k + 1) % 3);
       parts.unite(a, b);
-      edges.push_back((static_cast<std::uint64_t>(std::min(a, b)) << 32) |
-                      static_cast<std::uint32_t>(std::max(a, b)));
+      ++first[static_cast<std::size_t>(std::min(a, b)) + 1];
     }
   }
-  std::sort(edges.begin(), edges.end());
-  for (std::size_t i = 0; i < edges.size();) {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i]) ++j;
-    if (j - i == 1) ++report.boundary_edges;
-    if (j - i > 2) ++report.non_manifold_edges;
-    i = j;
+  for (int v = 0; v < next; ++v) first[v + 1] += first[v];
+  std::vector<int> higher(static_cast<std::size_t>(first[next]));
+  {
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (int t = 0; t < mesh.triangles.rows(); ++t) {
+      for (int k = 0; k < 3; ++k) {
+        const int a = mesh.triangles(t, k);
+        const int b = mesh.triangles(t, (k + 1) % 3);
+        higher[fill[std::min(a, b)]++] = std::max(a, b);
+      }
+    }
+  }
+  for (int v = 0; v < next; ++v) {
+    const auto begin = higher.begin() + first[v];
+    const auto end = higher.begin() + first[v + 1];
+    std::sort(begin, end);
+    for (auto i = begin; i != end;) {
+      auto j = i;
+      while (j != end && *j == *i) ++j;
+      if (j - i == 1) ++report.boundary_edges;
+      if (j - i > 2) ++report.non_manifold_edges;
+      i = j;
+    }
   }
   mesh.part_of.assign(static_cast<std::size_t>(next), -1);
   std::vector<int> part_id(static_cast<std::size_t>(next), -1);

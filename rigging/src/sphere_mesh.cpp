@@ -266,9 +266,32 @@ void join_near_groups(const PreparedMesh& mesh, std::vector<std::array<int, 2>>&
   }
 }
 
+// Sorts pairs of vertices below `n` (first < second) and removes repeats: a counting sort by the
+// first, then each first's few seconds sorted, which is far cheaper than sorting them all.
+void sort_unique(std::vector<std::array<int, 2>>& pairs, int n) {
+  std::vector<int> first(static_cast<std::size_t>(n) + 1, 0);
+  for (const auto& [a, b] : pairs) ++first[static_cast<std::size_t>(a) + 1];
+  for (int v = 0; v < n; ++v) first[v + 1] += first[v];
+  std::vector<int> second(pairs.size());
+  {
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (const auto& [a, b] : pairs) second[fill[a]++] = b;
+  }
+  pairs.clear();
+  for (int v = 0; v < n; ++v) {
+    const auto begin = second.begin() + first[v];
+    const auto end = second.begin() + first[v + 1];
+    std::sort(begin, end);
+    for (auto i = begin; i != end; ++i) {
+      if (i == begin || *i != *(i - 1)) pairs.push_back({v, *i});
+    }
+  }
+}
+
 // Mesh edges plus, for every vertex, its nearest vertex in another part within `distance`.
 std::vector<std::array<int, 2>> candidate_pairs(const PreparedMesh& mesh, double distance,
                                                 int& bridges) {
+  const auto n = static_cast<int>(mesh.positions.rows());
   std::vector<std::array<int, 2>> pairs;
   pairs.reserve(static_cast<std::size_t>(3 * mesh.triangles.rows()));
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
@@ -278,8 +301,7 @@ std::vector<std::array<int, 2>> candidate_pairs(const PreparedMesh& mesh, double
       pairs.push_back({std::min(a, b), std::max(a, b)});
     }
   }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  sort_unique(pairs, n);
   bridges = 0;
   if (mesh.part_count < 2 || distance <= 0.0) return pairs;
 
@@ -304,8 +326,7 @@ std::vector<std::array<int, 2>> candidate_pairs(const PreparedMesh& mesh, double
   std::sort(extra.begin(), extra.end());
   extra.erase(std::unique(extra.begin(), extra.end()), extra.end());
   bridges = static_cast<int>(extra.size());
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  sort_unique(pairs, n);
   return pairs;
 }
 
