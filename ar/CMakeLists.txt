@@ -39,7 +39,8 @@ if(POSABLE_DESKTOP AND NOT IOS AND NOT ANDROID)
   add_library(posable::ar_marker ALIAS posable_ar_marker)
   target_include_directories(posable_ar_marker PUBLIC marker/include PRIVATE marker/src)
   target_link_libraries(posable_ar_marker PUBLIC posable::ar
-    PRIVATE posable_warnings posable_ar_opencv opencv_videoio opencv_calib3d opencv_aruco)
+    PRIVATE posable_warnings posable_ar_opencv opencv_videoio opencv_calib3d opencv_aruco
+    nlohmann_json::nlohmann_json FastFloat::fast_float)
 
   # posable-record: records any desktop source into the session format.
   add_executable(posable-record tools/record.cpp)

@@ -16,7 +16,8 @@ if(TARGET posable::ar_replay AND TARGET posable::ar_marker)
   target_include_directories(posable_ar_testkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(posable_ar_testkit PUBLIC posable::ar posable::ar_marker posable::ar_replay
     opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_aruco PRIVATE posable_warnings)
-  list(APPEND ar_test_sources replay_test.cpp marker_test.cpp generator_test.cpp recorder_test.cpp)
+  list(APPEND ar_test_sources replay_test.cpp marker_test.cpp marker_files_test.cpp generator_test.cpp
+    recorder_test.cpp)
   if(TARGET posable::ar_arcore)
     list(APPEND ar_test_sources bridge_replay_test.cpp)
   endif()

@@ -36,7 +36,7 @@ struct MarkerBoard {
 /// aruco_chessboard session's chessboardinfo_meters.yml); its coordinates must be metres.
 Result<MarkerBoard> read_marker_board(const std::filesystem::path& file, int dictionary);
 
-/// Writes a board in the same format (atomically).
+/// Writes a board in the same format, as YAML (atomically); the name must end in .yml or .yaml.
 Status write_marker_board(const MarkerBoard& board, const std::filesystem::path& file);
 
 /// The OpenCV dictionary id for a name such as "DICT_ARUCO_ORIGINAL" or "DICT_4X4_50"; -1 if
@@ -53,10 +53,10 @@ struct Calibration {
 };
 
 /// Reads an OpenCV FileStorage calibration (image_width, image_height, camera_matrix,
-/// distortion_coefficients), YAML or XML.
+/// distortion_coefficients) in YAML, JSON or XML, with the project's own parser.
 Result<Calibration> read_calibration(const std::filesystem::path& file);
 
-/// Writes one in the same layout (atomically).
+/// Writes one in the same layout, as YAML (atomically); the name must end in .yml or .yaml.
 Status write_calibration(const Calibration& calibration, const std::filesystem::path& file);
 
 struct MarkerOptions {
