@@ -6,6 +6,8 @@ layout(location = 2) in vec2 a_uv;
 layout(location = 3) in vec4 a_color;
 layout(location = 4) in uvec4 a_joints;
 layout(location = 5) in vec4 a_weights;
+layout(location = 6) in uvec4 a_joints_1;
+layout(location = 7) in vec4 a_weights_1;
 
 uniform mat4 u_model;       // model to world
 uniform mat3 u_normal_model;  // cofactor of u_model's 3x3
@@ -33,7 +35,7 @@ vec3 bone_color(int j) {
 void main() {
   vec3 p;
   vec3 n;
-  skin(a_position, a_normal, a_joints, a_weights, p, n);
+  skin(a_position, a_normal, a_joints, a_weights, a_joints_1, a_weights_1, p, n);
   vec4 world = u_model * vec4(p, 1.0);
   v_world = world.xyz;
   v_normal = u_normal_model * n;
@@ -44,9 +46,15 @@ void main() {
   if (u_shade == SHADE_SEGMENTATION || u_shade == SHADE_BONE_HEAT) {
     for (int i = 0; i < 4; ++i) {
       int j = int(a_joints[i]);
-      if (j >= u_joint_count) continue;
-      v_bone_color += a_weights[i] * bone_color(j);
-      if (j == u_heat_joint) v_heat += a_weights[i];
+      if (j < u_joint_count) {
+        v_bone_color += a_weights[i] * bone_color(j);
+        if (j == u_heat_joint) v_heat += a_weights[i];
+      }
+      j = int(a_joints_1[i]);
+      if (j < u_joint_count) {
+        v_bone_color += a_weights_1[i] * bone_color(j);
+        if (j == u_heat_joint) v_heat += a_weights_1[i];
+      }
     }
   }
   gl_Position = u_view_proj * world;

@@ -36,7 +36,7 @@ constexpr const char* usage_text = R"(usage: posable-rig IN -n N -o OUT.glb [opt
 
 Rigs the model in IN (glTF .gltf/.glb, OBJ, PLY, OFF or STL) with N control handles and writes a
 skinned binary glTF: the original meshes, materials and textures, a joint hierarchy placed where
-the model is, and a 4-influence skin.
+the model is, and a skin of up to 8 influences per vertex.
 
 options:
   -n, --handles N       number of handles (joints), 1 or more (default 20); clamped to what the

@@ -17,6 +17,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include "bone_spacing.h"
 #include "parallel.h"
 #include "ray_scene.h"
 
@@ -505,9 +506,15 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
       nearest_visible_bones(v, bones, centre_shells, segments, *s.rays,
                             s.options.max_visibility_tests, s.mesh.part_count > 1, s.threads);
   Eigen::VectorXd heat(n);
+  const std::vector<double> spacing =
+      s.options.reach > 0.0 ? bone_spacing(bones) : std::vector<double>{};
   for (int i = 0; i < n; ++i) {
     if (!nearest[i].seen) ++out.stats.unseen_vertices;
-    const double d = std::max(nearest[i].distance, s.options.min_distance);
+    double d = nearest[i].distance;
+    for (int k = 0; k < nearest[i].count && !spacing.empty(); ++k) {
+      d = std::min(d, s.options.reach * spacing[nearest[i].bone[k]]);
+    }
+    d = std::max(d, s.options.min_distance);
     heat(i) = 1.0 / (d * d);
   }
   if (out.stats.unseen_vertices > 0) {

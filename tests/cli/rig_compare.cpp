@@ -7,9 +7,10 @@
 // Each GLB's report is read from beside it (A.json, B.json, as written by --report). The rigs
 // match when both have the same joints with the same parents, every joint position and radius
 // agrees within T times the model's bounding-box diagonal (--position, default 1e-6), and every
-// vertex's weight for every joint agrees within T (--weight, default 1e-5; the four weights per
-// vertex of the GLB, a joint missing from one side counting as weight 0). Prints one line of the
-// largest differences; exit code 0 when they match, 1 when not, 2 on bad arguments or files.
+// vertex's weight for every joint agrees within T (--weight, default 1e-5; the weights per
+// vertex of the GLB, up to 8 in JOINTS_0/1, a joint missing from one side counting as weight 0).
+// Prints one line of the largest differences; exit code 0 when they match, 1 when not, 2 on bad
+// arguments or files.
 
 #include <scene/import.h>
 #include <tiny_gltf.h>
@@ -24,6 +25,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -87,13 +89,24 @@ bool read_skin(const std::string& glb, std::vector<Influences>& skin, std::strin
         error = glb + ": a primitive of mesh '" + mesh.name + "' has no skin";
         return false;
       }
-      const tinygltf::Accessor& ja = m.accessors[static_cast<std::size_t>(ji->second)];
-      const tinygltf::Accessor& wa = m.accessors[static_cast<std::size_t>(wi->second)];
-      for (std::size_t v = 0; v < wa.count && v < ja.count; ++v) {
+      // Every set of 4 influences: JOINTS_0/WEIGHTS_0, then JOINTS_1/WEIGHTS_1 where written.
+      std::vector<std::pair<const tinygltf::Accessor*, const tinygltf::Accessor*>> sets;
+      for (int set = 0;; ++set) {
+        const auto js = prim.attributes.find("JOINTS_" + std::to_string(set));
+        const auto ws = prim.attributes.find("WEIGHTS_" + std::to_string(set));
+        if (js == prim.attributes.end() || ws == prim.attributes.end()) break;
+        sets.emplace_back(&m.accessors[static_cast<std::size_t>(js->second)],
+                          &m.accessors[static_cast<std::size_t>(ws->second)]);
+      }
+      std::size_t count = m.accessors[static_cast<std::size_t>(wi->second)].count;
+      for (const auto& [ja, wa] : sets) count = std::min({count, ja->count, wa->count});
+      for (std::size_t v = 0; v < count; ++v) {
         Influences influences;
-        for (int k = 0; k < 4; ++k) {
-          const double w = element(m, wa, v, k);
-          if (w > 0.0) influences[static_cast<int>(element(m, ja, v, k))] += w;
+        for (const auto& [ja, wa] : sets) {
+          for (int k = 0; k < 4; ++k) {
+            const double w = element(m, *wa, v, k);
+            if (w > 0.0) influences[static_cast<int>(element(m, *ja, v, k))] += w;
+          }
         }
         skin.push_back(std::move(influences));
       }
@@ -185,7 +198,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape): a tool 
   position_error /= diagonal;
   radius_error /= diagonal;
 
-  // Weights, vertex by vertex, as the sparse maps joint -> weight that the four influences are.
+  // Weights, vertex by vertex, as the sparse maps joint -> weight that the influences are.
   if (a.skin.size() != b.skin.size()) {
     std::printf("%s: DIFFERENT: %zu skinned vertices against %zu\n", name.c_str(), a.skin.size(),
                 b.skin.size());
@@ -210,7 +223,7 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape): a tool 
   std::printf(
       "%s: %s: %zu joints, %d parents differ, position %.2e and radius %.2e of the diagonal "
       "(tolerance %.0e); %zu vertices, weight max %.2e mean %.2e (tolerance %.0e), %zu with "
-      "another joint among their four\n",
+      "another joint among their influences\n",
       name.c_str(), match ? "same" : "DIFFERENT", ja.size(), parents_differ, position_error,
       radius_error, position_tolerance, vertices, weight_error,
       vertices ? weight_error_sum / static_cast<double>(vertices) : 0.0, weight_tolerance,

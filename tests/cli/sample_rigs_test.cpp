@@ -47,12 +47,20 @@ TEST_P(SampleRig, SkinOnTheModelsOwnVerticesIsValid) {
   for (int j = 0; j < joints; ++j) EXPECT_LT(model.skeleton.joints[j].parent, j);
   for (const scene::Mesh& mesh : model.meshes) {
     ASSERT_EQ(mesh.weights.size(), mesh.positions.size());
+    const bool second = mesh.has_second_influences();
+    EXPECT_TRUE(second || mesh.joints_1.empty());
     for (std::size_t v = 0; v < mesh.weights.size(); ++v) {
       const glm::vec4 w = mesh.weights[v];
-      EXPECT_NEAR(w.x + w.y + w.z + w.w, 1.0f, 1e-6f);
+      const glm::vec4 w1 = second ? mesh.weights_1[v] : glm::vec4(0.0f);
+      EXPECT_NEAR(w.x + w.y + w.z + w.w + w1.x + w1.y + w1.z + w1.w, 1.0f, 1e-6f);
       for (int k = 0; k < 4; ++k) {
         EXPECT_GE(w[k], 0.0f);
+        EXPECT_GE(w1[k], 0.0f);
+        EXPECT_LE(w1[k], w[3]);  // the second set holds the smaller weights
         EXPECT_LT(mesh.joints[v][k], joints);
+        if (second) {
+          EXPECT_LT(mesh.joints_1[v][k], joints);
+        }
       }
     }
   }

@@ -232,10 +232,11 @@ TEST(EditingSession, ChangingTheHandleCountKeepsThePose) {
     worst = std::max(worst, e);
   }
   ASSERT_GT(moved, 0.0);
-  // The pose survives: the new rig's blend regions differ from the old one's, so the surface is
-  // kept to within a fifth of what the bend moved (0.15 measured), and no vertex lands further
-  // off than a few percent of the model's size.
-  EXPECT_LT(error / moved, 0.2) << "mean error " << error / after.size();
+  // The pose survives: the new rig's blend regions differ from the old one's (at 40 handles the
+  // heat's reach is bounded by the bone spacing, so they are narrower), so the surface is kept to
+  // within a quarter of what the bend moved (0.21 measured), and no vertex lands further off than
+  // a few percent of the model's size.
+  EXPECT_LT(error / moved, 0.25) << "mean error " << error / after.size();
   EXPECT_LT(worst, 0.05 * model_size(session.model()));
 }
 
@@ -300,11 +301,20 @@ TEST(EditingSession, ExportsThePoseSkinnedOnItsJointsOrBaked) {
 
   // three.js (a web viewer) and Blender, where installed, open the skinned file posed: as loaded,
   // its vertices sit where the baked file has them, and Blender's bones point along the limbs.
+  // three.js reads only JOINTS_0/WEIGHTS_0 (renormalized), so where the skin has a second set of 4
+  // it stands off by what that set carries: 4.5e-4 of the size measured, 2e-3 allowed.
+  bool second_set = false;
+  for (const tinygltf::Mesh& mesh : gltf.meshes) {
+    for (const tinygltf::Primitive& p : mesh.primitives) {
+      second_set = second_set || p.attributes.count("JOINTS_1") > 0;
+    }
+  }
   const std::string tools = std::string(POSABLE_SOURCE_DIR) + "/tests/tools/";
   if (fs::exists(tools + "node_modules/three/package.json")) {
     const std::string three = "node '" + tools + "pose_with_three.mjs' '" + skinned +
-                              "' --posed-like '" + baked + "' > '" + (dir / "three.txt").string() +
-                              "' 2>&1";
+                              "' --posed-like '" + baked + "'" +
+                              (second_set ? " --tolerance 2e-3" : "") + " > '" +
+                              (dir / "three.txt").string() + "' 2>&1";
     EXPECT_EQ(std::system(three.c_str()), 0) << read_text(dir / "three.txt");
   }
   if (std::system("command -v blender > /dev/null 2>&1") == 0) {

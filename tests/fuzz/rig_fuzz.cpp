@@ -30,9 +30,12 @@ POSABLE_FUZZ_TARGET(rig) {
       if (m.joints.size() != m.positions.size() || m.weights.size() != m.positions.size()) {
         __builtin_trap();
       }
-      for (const auto& j : m.joints) {
-        for (int k = 0; k < 4; ++k) {
-          if (j[k] >= joints) __builtin_trap();
+      if (!m.joints_1.empty() && !m.has_second_influences()) __builtin_trap();
+      for (const auto* set : {&m.joints, &m.joints_1}) {
+        for (const auto& j : *set) {
+          for (int k = 0; k < 4; ++k) {
+            if (j[k] >= joints) __builtin_trap();
+          }
         }
       }
     }

@@ -5,6 +5,10 @@
 #include <scene/pose.h>
 #include <scene/skinning.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+
 #include <glm/gtc/quaternion.hpp>
 
 #include "render_test_support.h"
@@ -91,6 +95,72 @@ TEST_P(GpuSkinning, ThousandJointPaletteMatchesCpuReference) {
         glm::angleAxis(a, glm::normalize(glm::vec3(1.0f, 0.3f * static_cast<float>(j % 5), 0.5f)));
   }
   expect_gpu_matches_cpu(*gpu.renderer, model, pose, GetParam().method);
+}
+
+TEST_P(GpuSkinning, EightInfluencesMatchCpuReference) {
+  // The rig's skin: 8 influences per vertex in two sets of 4, on a bent chain, each vertex
+  // blending the 8 joints nearest to it along the tube (the heat weights' shape).
+  testing::Gpu gpu = testing::make_gpu(GetParam().api);
+  ASSERT_TRUE(gpu.renderer) << gpu.error;
+  scene::Model model = testing::make_tube_model(40, 30);
+  const int joints = 24;
+  model.skeleton.joints.clear();
+  for (int j = 0; j < joints; ++j) {
+    const float y = 2.0f * static_cast<float>(j) / static_cast<float>(joints - 1);
+    model.skeleton.joints.push_back({std::to_string(j), j - 1, {0.0f, y, 0.0f}, 0.05f});
+  }
+  scene::Mesh& mesh = model.meshes[0];
+  mesh.joints_1.resize(mesh.positions.size());
+  mesh.weights_1.resize(mesh.positions.size());
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    const float at = mesh.positions[v].y * static_cast<float>(joints - 1) / 2.0f;
+    const int first = std::clamp(static_cast<int>(at) - 3, 0, joints - 8);
+    float total = 0.0f;
+    std::array<float, 8> w{};
+    for (int k = 0; k < 8; ++k) {
+      w[k] = 1.0f / (1.0f + std::abs(at - static_cast<float>(first + k)));
+      total += w[k];
+    }
+    for (int k = 0; k < 4; ++k) {
+      mesh.joints[v][k] = static_cast<std::uint16_t>(first + k);
+      mesh.weights[v][k] = w[k] / total;
+      mesh.joints_1[v][k] = static_cast<std::uint16_t>(first + 4 + k);
+      mesh.weights_1[v][k] = w[4 + k] / total;
+    }
+  }
+  ASSERT_TRUE(mesh.has_second_influences());
+  scene::Pose pose = scene::rest_pose(model.skeleton);
+  for (int j = 0; j < joints; ++j) {
+    pose.local[static_cast<std::size_t>(j)].rotation =
+        glm::angleAxis(0.12f, glm::normalize(glm::vec3(1.0f, 0.0f, 0.3f * static_cast<float>(j % 3))));
+  }
+  expect_gpu_matches_cpu(*gpu.renderer, model, pose, GetParam().method);
+  // The second set counts: without it the same pose skins elsewhere.
+  const auto palette = scene::skinning_palette(model.skeleton, pose);
+  scene::Mesh first_only = mesh;
+  first_only.joints_1.clear();
+  first_only.weights_1.clear();
+  const scene::SkinnedVertices eight = scene::skin_mesh(mesh, palette, GetParam().method);
+  const scene::SkinnedVertices four = scene::skin_mesh(first_only, palette, GetParam().method);
+  float apart = 0.0f;
+  for (std::size_t v = 0; v < eight.positions.size(); ++v) {
+    apart = std::max(apart, glm::length(eight.positions[v] - four.positions[v]));
+  }
+  EXPECT_GT(apart, 1e-2f * model_size(mesh));
+}
+
+TEST(RendererErrors, RejectsOutOfRangeJointsInTheSecondSet) {
+  testing::Gpu gpu = testing::make_gpu(ContextApi::Gles3);
+  ASSERT_TRUE(gpu.renderer) << gpu.error;
+  scene::Model model = testing::make_tube_model();
+  scene::Mesh& mesh = model.meshes[0];
+  mesh.joints_1.assign(mesh.positions.size(), glm::u16vec4(0));
+  mesh.weights_1.assign(mesh.positions.size(), glm::vec4(0.0f));
+  mesh.joints_1[5] = glm::u16vec4(0, 11, 0, 0);
+  mesh.weights_1[5] = glm::vec4(0.0f, 0.1f, 0.0f, 0.0f);
+  const std::string error = gpu.renderer->upload(model);
+  EXPECT_NE(error.find("joint 11"), std::string::npos) << error;
+  EXPECT_EQ(gpu.renderer->take_gl_error(), "");
 }
 
 std::string case_name(const ::testing::TestParamInfo<Case>& param_info) {

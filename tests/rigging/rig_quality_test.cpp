@@ -9,6 +9,7 @@
 #include <rigging/rig.h>
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <string>
 
@@ -117,6 +118,75 @@ TEST(RigQuality, VerticesThatSeeOnlyABoneSegmentRigTheSameOnAnyThreadCount) {
     EXPECT_GT(rigs[0].report.weights.unseen_vertices, 0) << c.name;
     EXPECT_EQ(rigs[0].joints, rigs[1].joints) << c.name;
     EXPECT_EQ(rigs[0].weights, rigs[1].weights) << c.name;  // bit for bit
+  }
+}
+
+// Pieces of the set of vertices where `joint` has weight in the skin, joined along triangle edges
+// (vertices at the same place count as one: the creatures' parts are welded by position).
+int regions_of(const Rig& rig, const Shape& shape, int joint) {
+  const int n = shape.vertex_count();
+  std::vector<int> root(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) root[i] = i;
+  const auto find = [&](int i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  const auto has = [&](int v) {
+    for (std::size_t k = 0; k < rig.weights[v].size(); ++k) {
+      if (rig.joints[v][k] == joint && rig.weights[v][k] > 0.0f) return true;
+    }
+    return false;
+  };
+  std::map<std::array<float, 3>, int> at;
+  for (int i = 0; i < n; ++i) {
+    if (!has(i)) continue;
+    const std::array<float, 3> p = {shape.positions[3 * i], shape.positions[3 * i + 1],
+                                    shape.positions[3 * i + 2]};
+    const auto [it, inserted] = at.emplace(p, i);
+    if (!inserted) root[find(i)] = find(it->second);
+  }
+  for (std::size_t t = 0; t + 2 < shape.triangles.size(); t += 3) {
+    for (int e = 0; e < 3; ++e) {
+      const auto a = static_cast<int>(shape.triangles[t + e]);
+      const auto b = static_cast<int>(shape.triangles[t + (e + 1) % 3]);
+      if (has(a) && has(b)) root[find(a)] = find(b);
+    }
+  }
+  int regions = 0;
+  for (int i = 0; i < n; ++i) regions += has(i) && find(i) == i ? 1 : 0;
+  return regions;
+}
+
+// The skin the GPU draws is the heat solve's: the 8-influence limit drops at most 1% of the
+// weight mass on average and 10% at any vertex (the heat's reach is bounded by the bone spacing
+// where bones lie closer than the limb is thick), weights stay a partition of unity, and on a
+// closed surface each joint's region is one piece. The bench's --influences table sweeps every N up to 100.
+TEST(RigQuality, TheSkinKeepsTheWeightsSolved) {
+  for (const Creature& c : {biped_with_tiny_arms(), octopus(), chair()}) {
+    const auto rigger = rigger_of(c);
+    ASSERT_TRUE(rigger);
+    for (int handles : {10, 40, 100}) {
+      const Rig rig = rig_of(*rigger, handles);
+      const WeightStats& w = rig.report.weights;
+      EXPECT_LE(w.mean_dropped, 0.01) << c.name << " at " << handles;
+      EXPECT_LE(w.max_dropped, 0.10) << c.name << " at " << handles;
+      for (const auto& weights : rig.weights) {
+        float total = 0.0f;
+        for (const float x : weights) {
+          EXPECT_GE(x, 0.0f);
+          total += x;
+        }
+        ASSERT_NEAR(total, 1.0f, 1e-5f) << c.name;
+      }
+      int split = 0;
+      for (int j = 0; j < static_cast<int>(rig.parent.size()); ++j) {
+        split += regions_of(rig, c.shape, j) > 1 ? 1 : 0;
+      }
+      if (c.name != chair().name) {  // one closed surface (the chair's parts are apart)
+        EXPECT_EQ(split, 0) << c.name << " at " << handles
+                            << ": joints whose region is in pieces";
+      }
+    }
   }
 }
 

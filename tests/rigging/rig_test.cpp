@@ -28,11 +28,18 @@ TEST(Rig, RigsACapsuleInItsOwnCoordinates) {
   ASSERT_EQ(rig.weights.size(), static_cast<std::size_t>(s.vertex_count()));
   for (std::size_t v = 0; v < rig.weights.size(); ++v) {
     const auto& w = rig.weights[v];
-    EXPECT_NEAR(w[0] + w[1] + w[2] + w[3], 1.0f, 1e-6f);
-    EXPECT_GE(w[0], w[1]);
-    for (int k = 0; k < 4; ++k) {
+    float total = 0.0f;
+    for (const float x : w) total += x;
+    EXPECT_NEAR(total, 1.0f, 1e-6f);
+    for (std::size_t k = 0; k < w.size(); ++k) {
       EXPECT_LT(rig.joints[v][k], 5);
       EXPECT_GE(w[k], 0.0f);
+      if (k > 0) {
+        EXPECT_GE(w[k - 1], w[k]);  // largest first
+      }
+      if (w[k] == 0.0f) {
+        EXPECT_EQ(rig.joints[v][k], 0);
+      }
     }
   }
 }

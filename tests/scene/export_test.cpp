@@ -3,6 +3,7 @@
 
 #include <scene/export.h>
 #include <scene/import.h>
+#include <scene/pose.h>
 
 #include <cmath>
 #include <cstring>
@@ -20,8 +21,9 @@ namespace {
 using testing::ScratchDir;
 
 // Gives a model `joint_count` joints spread along the longest axis of its bounds, in `roots`
-// chains, and weights from inverse squared distance to the 3 nearest joints (4th slot unused).
-void add_synthetic_skin(Model& model, int joint_count, int roots = 1) {
+// chains, and weights from inverse squared distance to the `influences` nearest joints (3: the
+// 4th slot unused; up to 8, the rest in joints_1/weights_1).
+void add_synthetic_skin(Model& model, int joint_count, int roots = 1, int influences = 3) {
   const auto [lo, hi] = model.bounds();
   const glm::vec3 size = hi - lo;
   const int axis = size.x >= size.y && size.x >= size.z ? 0 : (size.y >= size.z ? 1 : 2);
@@ -48,17 +50,27 @@ void add_synthetic_skin(Model& model, int joint_count, int roots = 1) {
             m.positions[v] - model.skeleton.joints[static_cast<std::size_t>(j)].rest_position;
         by_distance.emplace_back(glm::dot(d, d) / scale2, j);
       }
-      std::partial_sort(by_distance.begin(), by_distance.begin() + std::min(3, joint_count),
-                        by_distance.end());
+      const int used = std::min(influences, joint_count);
+      std::partial_sort(by_distance.begin(), by_distance.begin() + used, by_distance.end());
+      if (influences > 4 && m.joints_1.size() != m.positions.size()) {
+        m.joints_1.assign(m.positions.size(), glm::u16vec4(0));
+        m.weights_1.assign(m.positions.size(), glm::vec4(0.0f));
+      }
       float total = 0.0f;
-      for (int k = 0; k < std::min(3, joint_count); ++k) {
+      for (int k = 0; k < used; ++k) {
         const float w = 1.0f / (by_distance[static_cast<std::size_t>(k)].first + 1e-4f);
-        m.joints[v][k] =
-            static_cast<std::uint16_t>(by_distance[static_cast<std::size_t>(k)].second);
-        m.weights[v][k] = w;
+        const auto j = static_cast<std::uint16_t>(by_distance[static_cast<std::size_t>(k)].second);
+        if (k < 4) {
+          m.joints[v][k] = j;
+          m.weights[v][k] = w;
+        } else {
+          m.joints_1[v][k - 4] = j;
+          m.weights_1[v][k - 4] = w;
+        }
         total += w;
       }
       m.weights[v] /= total;
+      if (influences > 4) m.weights_1[v] /= total;
     }
   }
 }
@@ -203,6 +215,65 @@ TEST(Export, PoseIsWrittenAsJointTransforms) {
   const std::string error = save_glb(r.model, dir.file("wrong.glb"), options).message();
   EXPECT_NE(error.find("pose"), std::string::npos) << error;
   EXPECT_FALSE(std::filesystem::exists(dir.file("wrong.glb")));
+}
+
+TEST(Export, EightInfluencesAreWrittenAsTwoSets) {
+  ScratchDir dir("export_eight");
+  LoadResult r = load_model(POSABLE_TEST_DATA "/meshes/spot.obj");
+  ASSERT_TRUE(r.ok()) << r.error;
+  add_synthetic_skin(r.model, 12, 1, 7);
+  const Mesh& mesh = r.model.meshes.at(0);
+  ASSERT_TRUE(mesh.has_second_influences());
+  Pose pose = rest_pose(r.model.skeleton);
+  for (std::size_t j = 1; j < pose.local.size(); ++j) {
+    pose.local[j].rotation = glm::angleAxis(0.2f, glm::normalize(glm::vec3(0.3f, 1.0f, 0.5f)));
+  }
+  const std::string rest_path = dir.file("eight.glb");
+  ASSERT_TRUE(save_glb(r.model, rest_path).ok());
+  ExportOptions options;
+  options.pose = &pose;
+  const std::string posed_path = dir.file("eight_posed.glb");
+  ASSERT_TRUE(save_glb(r.model, posed_path, options).ok());
+
+  // JOINTS_0/WEIGHTS_0 hold the first 4, JOINTS_1/WEIGHTS_1 the other 4; all 8 sum to 1.
+  const tinygltf::Model m = load_with_tinygltf(rest_path);
+  const tinygltf::Primitive& p = m.meshes.at(0).primitives.at(0);
+  ASSERT_EQ(p.attributes.count("JOINTS_1"), 1u);
+  ASSERT_EQ(p.attributes.count("WEIGHTS_1"), 1u);
+  EXPECT_EQ(p.attributes.count("JOINTS_2"), 0u);
+  const auto w0 = read_all<float>(m, p.attributes.at("WEIGHTS_0"), 4);
+  const auto w1 = read_all<float>(m, p.attributes.at("WEIGHTS_1"), 4);
+  const auto j1 = read_all<std::uint8_t>(m, p.attributes.at("JOINTS_1"), 4);
+  ASSERT_EQ(w1.size(), 4 * mesh.positions.size());
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    float sum = 0.0f;
+    for (std::size_t k = 0; k < 4; ++k) {
+      sum += w0[4 * v + k] + w1[4 * v + k];
+      EXPECT_NEAR(w1[4 * v + k], mesh.weights_1[v][static_cast<int>(k)], 1e-5f);
+      if (w1[4 * v + k] > 0.0f) {
+        EXPECT_EQ(j1[4 * v + k], mesh.joints_1[v][static_cast<int>(k)]);
+      }
+    }
+    EXPECT_NEAR(sum, 1.0f, 1e-6f);
+  }
+
+  // A viewer's joint world transforms times the inverse bind matrices are the pose's palette, so
+  // it skins the 8 influences as the CPU reference does.
+  const tinygltf::Model posed = load_with_tinygltf(posed_path);
+  const std::vector<glm::mat4> globals = test::node_globals(posed);
+  const std::vector<glm::mat4> ibm = test::inverse_binds(posed, posed.skins.at(0));
+  const std::vector<glm::mat4> palette = skinning_palette(r.model.skeleton, pose);
+  ASSERT_EQ(ibm.size(), palette.size());
+  for (std::size_t j = 0; j < palette.size(); ++j) {
+    const glm::mat4 g = globals.at(static_cast<std::size_t>(posed.skins.at(0).joints.at(j)));
+    EXPECT_LT(test::max_difference(g * ibm[j], palette[j]), 1e-5f) << "joint " << j;
+  }
+
+  const std::string missing = testing::validator_missing();
+  if (!missing.empty()) GTEST_SKIP() << "glTF-Validator not available: " << missing;
+  std::string report;
+  EXPECT_EQ(testing::run_validator({rest_path, posed_path}, report), 0) << report;
+  EXPECT_EQ(report.find("  warning"), std::string::npos) << report;
 }
 
 TEST(Export, RiggedMeshWithoutSkinIsAnError) {

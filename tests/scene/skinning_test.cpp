@@ -2,6 +2,8 @@
 // tests check GPU skinning against it.
 
 #include <gtest/gtest.h>
+
+#include <array>
 #include <scene/pose.h>
 #include <scene/skinning.h>
 
@@ -74,6 +76,37 @@ TEST(CpuSkinning, SingleInfluenceIsTheRigidTransformForBothMethods) {
       EXPECT_LT(glm::length(out.normals[v] - glm::mat3(m) * mesh.normals[v]), 1e-5f);
     }
   }
+}
+
+TEST(CpuSkinning, TheSecondSetOfFourInfluencesBlendsLikeTheFirst) {
+  // 8 influences in two sets of 4 skin as the same 8 would in one list: 6 translations of
+  // weights that sum to 1 across both sets move the vertex by their weighted mean.
+  scene::Mesh mesh;
+  mesh.positions = {{0.5f, 1.0f, -0.25f}};
+  mesh.normals = {{0.0f, 1.0f, 0.0f}};
+  mesh.joints = {{0, 1, 2, 3}};
+  mesh.weights = {{0.3f, 0.2f, 0.15f, 0.1f}};
+  mesh.joints_1 = {{4, 5, 0, 0}};
+  mesh.weights_1 = {{0.15f, 0.1f, 0.0f, 0.0f}};
+  ASSERT_TRUE(mesh.has_second_influences());
+  std::vector<glm::mat4> palette;
+  glm::vec3 expected = mesh.positions[0];
+  const std::array<float, 6> w = {0.3f, 0.2f, 0.15f, 0.1f, 0.15f, 0.1f};
+  for (int j = 0; j < 6; ++j) {
+    const glm::vec3 t(0.1f * static_cast<float>(j), -0.05f * static_cast<float>(j * j), 0.2f);
+    palette.push_back(glm::translate(glm::mat4(1.0f), t));
+    expected += w[static_cast<std::size_t>(j)] * t;
+  }
+  for (SkinningMethod method : methods) {
+    const scene::SkinnedVertices out = scene::skin_mesh(mesh, palette, method);
+    EXPECT_LT(glm::length(out.positions[0] - expected), 1e-5f);
+    EXPECT_LT(glm::length(out.normals[0] - mesh.normals[0]), 1e-5f);
+  }
+  // A second set that is not whole is not read.
+  mesh.weights_1.clear();
+  EXPECT_FALSE(mesh.has_second_influences());
+  const scene::SkinnedVertices four = scene::skin_mesh(mesh, palette, SkinningMethod::Linear);
+  EXPECT_GT(glm::length(four.positions[0] - expected), 1e-3f);
 }
 
 TEST(CpuSkinning, DualQuaternionsKeepTheTubeRadiusUnderTwist) {

@@ -4,16 +4,27 @@
 // nodes), and after turning one joint by 60 degrees its vertices move while those it does not
 // influence stay. With --posed-like, FILE is a posed export: as loaded, before anything is
 // turned, its vertices must sit where the baked export of the same pose has them.
+// three.js reads only the first set of 4 influences (JOINTS_0/WEIGHTS_0) and renormalizes them,
+// so a file with 8 sits off by what the second set carries: --tolerance R allows R times the
+// model's size (default 1e-4).
 // Prints a JSON summary; exits 1 when a check fails, 2 when a file won't load.
-// Usage: node pose_with_three.mjs FILE.glb [--posed-like BAKED.glb]
+// Usage: node pose_with_three.mjs FILE.glb [--posed-like BAKED.glb] [--tolerance R]
 import { readFile } from 'node:fs/promises';
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 
 const file = process.argv[2];
-const posedLike = process.argv[3] === '--posed-like' ? process.argv[4] : null;
-if (!file || (process.argv[3] && !posedLike)) {
-  console.error('usage: node pose_with_three.mjs FILE.glb [--posed-like BAKED.glb]');
+let posedLike = null;
+let tolerance = 1e-4;
+let usage = !file;
+for (let i = 3; i < process.argv.length; i += 2) {
+  if (process.argv[i] === '--posed-like' && process.argv[i + 1]) posedLike = process.argv[i + 1];
+  else if (process.argv[i] === '--tolerance' && Number(process.argv[i + 1]) > 0) {
+    tolerance = Number(process.argv[i + 1]);
+  } else usage = true;
+}
+if (usage) {
+  console.error('usage: node pose_with_three.mjs FILE.glb [--posed-like BAKED.glb] [--tolerance R]');
   process.exit(2);
 }
 
@@ -75,7 +86,7 @@ meshes.forEach((mesh, m) => {
     restError = Math.max(restError, p.distanceTo(rest[i]));
   }
 });
-if (!(restError <= 1e-4 * size)) {
+if (!(restError <= tolerance * size)) {
   failures.push(`${posedLike ? 'the pose' : 'rest pose'} is off by ${restError}`);
 }
 

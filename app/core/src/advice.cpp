@@ -25,7 +25,7 @@ std::string rig_advice(const editor::RigStatus& status) {
       advice += r.handles < 100 ? "; more handles may help." : ".";
     }
   }
-  if (r.weights.mean_dropped > 0.05) {
+  if (r.weights.mean_dropped > 0.01) {
     advice += (advice.empty() ? "" : " ") +
               std::string(
                   "Some areas blend many bones and may crease when bent; fewer handles "

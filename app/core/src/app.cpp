@@ -163,7 +163,7 @@ void App::upload_if_changed() {
           std::to_string(r.weights.unseen_vertices) + " of " +
           std::to_string(status.welded_vertices) +
           " vertices see no bone; mean weight dropped by "
-          "the 4-influence limit " +
+          "the 8-influence limit " +
           std::to_string(r.weights.mean_dropped) + ")");
       for (const std::string& note : r.notes) log(note);
     }

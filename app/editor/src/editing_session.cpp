@@ -170,6 +170,8 @@ std::string EditingSession::install_model(Loaded loaded) {
   for (scene::Mesh& mesh : model.meshes) {
     mesh.joints.clear();
     mesh.weights.clear();
+    mesh.joints_1.clear();
+    mesh.weights_1.clear();
   }
   retire_worker();
   pending_handles_ = 0;

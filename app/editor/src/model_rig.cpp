@@ -32,13 +32,23 @@ void apply_rig(const rigging::Rig& rig, scene::Model& model) {
   }
   std::size_t v = 0;
   for (scene::Mesh& mesh : model.meshes) {
-    mesh.joints.resize(mesh.positions.size());
-    mesh.weights.resize(mesh.positions.size());
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i, ++v) {
+    const std::size_t n = mesh.positions.size();
+    mesh.joints.resize(n);
+    mesh.weights.resize(n);
+    // The second set of 4 only where some vertex of the mesh uses it.
+    bool second = false;
+    for (std::size_t i = 0; i < n && !second; ++i) second = rig.weights[v + i][4] > 0.0f;
+    mesh.joints_1.assign(second ? n : 0, glm::u16vec4(0));
+    mesh.weights_1.assign(second ? n : 0, glm::vec4(0.0f));
+    for (std::size_t i = 0; i < n; ++i, ++v) {
       const auto& j = rig.joints[v];
       const auto& w = rig.weights[v];
       mesh.joints[i] = glm::u16vec4(j[0], j[1], j[2], j[3]);
       mesh.weights[i] = glm::vec4(w[0], w[1], w[2], w[3]);
+      if (second) {
+        mesh.joints_1[i] = glm::u16vec4(j[4], j[5], j[6], j[7]);
+        mesh.weights_1[i] = glm::vec4(w[4], w[5], w[6], w[7]);
+      }
     }
   }
 }

@@ -71,10 +71,11 @@ scene::Pose fit_pose(const scene::Model& to, const std::vector<glm::vec3>& targe
   std::vector<std::vector<float>> weight(joints);
   std::size_t v = 0;
   for (const scene::Mesh& mesh : to.meshes) {
+    const bool second = mesh.has_second_influences();
     for (std::size_t i = 0; i < mesh.positions.size(); ++i, ++v) {
-      for (int k = 0; k < 4; ++k) {
-        const std::size_t j = mesh.joints[i][k];
-        const float w = mesh.weights[i][k];
+      for (int k = 0; k < (second ? 8 : 4); ++k) {
+        const std::size_t j = k < 4 ? mesh.joints[i][k] : mesh.joints_1[i][k - 4];
+        const float w = k < 4 ? mesh.weights[i][k] : mesh.weights_1[i][k - 4];
         if (w <= 0.0f || j >= joints) continue;
         from[j].push_back(mesh.positions[i]);
         onto[j].push_back(target[v]);
@@ -121,6 +122,8 @@ scene::Model bake_pose(const scene::Model& model, const scene::Pose& pose) {
     if (!skinned.normals.empty()) mesh.normals = std::move(skinned.normals);
     mesh.joints.clear();
     mesh.weights.clear();
+    mesh.joints_1.clear();
+    mesh.weights_1.clear();
   }
   baked.skeleton.joints.clear();
   return baked;

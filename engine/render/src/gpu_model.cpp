@@ -15,6 +15,8 @@ struct Vertex {
   glm::vec4 color;
   glm::u16vec4 joints;
   glm::vec4 weights;
+  glm::u16vec4 joints_1;  // the second set of 4 influences, zero weights where there is none
+  glm::vec4 weights_1;
 };
 
 std::string check(const scene::Model& model, int max_joints) {
@@ -31,14 +33,16 @@ std::string check(const scene::Model& model, int max_joints) {
                std::to_string(i) + " past its " + std::to_string(n) + " vertices";
       }
     }
-    const bool skinned = mesh.joints.size() == n && mesh.weights.size() == n && n > 0;
-    if (!skinned) continue;
+    if (!mesh.skinned()) continue;
+    const bool second = mesh.has_second_influences();
     for (std::size_t v = 0; v < n; ++v) {
-      for (int k = 0; k < 4; ++k) {
-        if (mesh.weights[v][k] != 0.0f && mesh.joints[v][k] >= joint_count) {
+      for (int k = 0; k < 8; ++k) {
+        if (k >= 4 && !second) break;
+        const float w = k < 4 ? mesh.weights[v][k] : mesh.weights_1[v][k - 4];
+        const std::uint16_t j = k < 4 ? mesh.joints[v][k] : mesh.joints_1[v][k - 4];
+        if (w != 0.0f && j >= joint_count) {
           return "mesh '" + mesh.name + "' vertex " + std::to_string(v) + " uses joint " +
-                 std::to_string(mesh.joints[v][k]) + " but the skeleton has " +
-                 std::to_string(joint_count);
+                 std::to_string(j) + " but the skeleton has " + std::to_string(joint_count);
         }
       }
     }
@@ -80,6 +84,7 @@ GpuMesh upload_mesh(const Gl& gl, const scene::Mesh& mesh) {
   const std::vector<glm::vec3>& normals = mesh.normals.size() == n ? mesh.normals : computed;
   GpuMesh g;
   g.skinned = mesh.joints.size() == n && mesh.weights.size() == n;
+  const bool second = g.skinned && mesh.has_second_influences();
   std::vector<Vertex> vertices(n);
   for (std::size_t v = 0; v < n; ++v) {
     Vertex& out = vertices[v];
@@ -89,6 +94,8 @@ GpuMesh upload_mesh(const Gl& gl, const scene::Mesh& mesh) {
     out.color = mesh.colors.size() == n ? mesh.colors[v] : glm::vec4(1.0f);
     out.joints = g.skinned ? mesh.joints[v] : glm::u16vec4(0);
     out.weights = g.skinned ? mesh.weights[v] : glm::vec4(0.0f);
+    out.joints_1 = second ? mesh.joints_1[v] : glm::u16vec4(0);
+    out.weights_1 = second ? mesh.weights_1[v] : glm::vec4(0.0f);
   }
   g.vao = GlVertexArray(gl);
   g.vbo = GlBuffer(gl);
@@ -115,6 +122,12 @@ GpuMesh upload_mesh(const Gl& gl, const scene::Mesh& mesh) {
   gl.EnableVertexAttribArray(5);
   gl.VertexAttribPointer(5, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                          buffer_offset(offsetof(Vertex, weights)));
+  gl.EnableVertexAttribArray(6);
+  gl.VertexAttribIPointer(6, 4, GL_UNSIGNED_SHORT, sizeof(Vertex),
+                          buffer_offset(offsetof(Vertex, joints_1)));
+  gl.EnableVertexAttribArray(7);
+  gl.VertexAttribPointer(7, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                         buffer_offset(offsetof(Vertex, weights_1)));
   gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo.id());
   gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
                 static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),

@@ -1,6 +1,7 @@
 #pragma once
 // The uploaded model: one vertex array per mesh (position, normal, uv, colour, 4 joints, 4
-// weights at attribute locations 0-5, as mesh.vert and capture.vert read them), the textures,
+// weights, 4 more joints and weights at attribute locations 0-7, as mesh.vert and capture.vert
+// read them; the second set is zero weights on a mesh with 4 influences), the textures,
 // materials and skeleton, the joint palette and the joints' posed positions. The passes draw from
 // it; only the renderer changes it. Private to posable::render; GL thread only.
 

@@ -106,16 +106,17 @@ void append_bytes(void* context, void* data, int size) {
   out->insert(out->end(), bytes, bytes + size);
 }
 
-// The 4 influences of one vertex as the validator wants them: finite, non-negative, summing to
-// one, no joint twice, unused slots joint 0 with weight 0.
-void clean_influences(const glm::u16vec4& joints, const glm::vec4& weights, std::size_t joint_count,
-                      std::array<std::uint16_t, 4>& out_joints, std::array<float, 4>& out_weights) {
-  out_joints = {0, 0, 0, 0};
-  out_weights = {0.0f, 0.0f, 0.0f, 0.0f};
+// The influences of one vertex (4, or 8 with the second set) as the validator wants them: finite,
+// non-negative, summing to one, no joint twice, unused slots joint 0 with weight 0.
+void clean_influences(const std::array<std::uint16_t, 8>& joints,
+                      const std::array<float, 8>& weights, int count, std::size_t joint_count,
+                      std::array<std::uint16_t, 8>& out_joints, std::array<float, 8>& out_weights) {
+  out_joints = {};
+  out_weights = {};
   int used = 0;
-  for (int k = 0; k < 4; ++k) {
-    const float w = weights[k];
-    const std::uint16_t j = joints[k];
+  for (int k = 0; k < count; ++k) {
+    const float w = weights[static_cast<std::size_t>(k)];
+    const std::uint16_t j = joints[static_cast<std::size_t>(k)];
     if (!(w > 0.0f) || !std::isfinite(w) || j >= joint_count) continue;
     int slot = 0;
     while (slot < used && out_joints[static_cast<std::size_t>(slot)] != j) ++slot;
@@ -125,8 +126,9 @@ void clean_influences(const glm::u16vec4& joints, const glm::vec4& weights, std:
   float total = 0.0f;
   for (float w : out_weights) total += w;
   if (used == 0 || !(total > 0.0f)) {
-    out_joints = {0, 0, 0, 0};
-    out_weights = {1.0f, 0.0f, 0.0f, 0.0f};
+    out_joints = {};
+    out_weights = {};
+    out_weights[0] = 1.0f;
     return;
   }
   for (float& w : out_weights) w /= total;
@@ -365,23 +367,48 @@ std::string build(const Model& model, const ExportOptions& options,
       if (mesh.joints.size() != n || mesh.weights.size() != n) {
         return label + " has no skin (joints and weights for every vertex) but the model is rigged";
       }
-      std::vector<std::array<std::uint8_t, 4>> joints8;
-      std::vector<std::array<std::uint16_t, 4>> joints16;
-      std::vector<std::array<float, 4>> weights(n);
+      // Two sets of 4 (JOINTS_0/WEIGHTS_0, JOINTS_1/WEIGHTS_1) where the mesh has 8 influences
+      // and some vertex uses more than 4 once cleaned.
+      const bool second = mesh.has_second_influences();
+      const int count = second ? 8 : 4;
+      std::array<std::vector<std::array<std::uint8_t, 4>>, 2> joints8;
+      std::array<std::vector<std::array<std::uint16_t, 4>>, 2> joints16;
+      std::array<std::vector<std::array<float, 4>>, 2> weights;
+      bool uses_second = false;
       for (std::size_t v = 0; v < n; ++v) {
-        std::array<std::uint16_t, 4> j{};
-        clean_influences(mesh.joints[v], mesh.weights[v], joint_count, j, weights[v]);
-        if (joint_count < 256) {
-          joints8.push_back({static_cast<std::uint8_t>(j[0]), static_cast<std::uint8_t>(j[1]),
-                             static_cast<std::uint8_t>(j[2]), static_cast<std::uint8_t>(j[3])});
-        } else {
-          joints16.push_back(j);
+        std::array<std::uint16_t, 8> in_joints{};
+        std::array<float, 8> in_weights{};
+        for (int k = 0; k < 4; ++k) {
+          in_joints[k] = mesh.joints[v][k];
+          in_weights[k] = mesh.weights[v][k];
+          if (second) {
+            in_joints[4 + k] = mesh.joints_1[v][k];
+            in_weights[4 + k] = mesh.weights_1[v][k];
+          }
+        }
+        std::array<std::uint16_t, 8> j{};
+        std::array<float, 8> w{};
+        clean_influences(in_joints, in_weights, count, joint_count, j, w);
+        uses_second = uses_second || w[4] > 0.0f;
+        for (std::size_t set = 0; set < 2; ++set) {
+          const std::size_t o = 4 * set;
+          weights[set].push_back({w[o], w[o + 1], w[o + 2], w[o + 3]});
+          if (joint_count < 256) {
+            joints8[set].push_back(
+                {static_cast<std::uint8_t>(j[o]), static_cast<std::uint8_t>(j[o + 1]),
+                 static_cast<std::uint8_t>(j[o + 2]), static_cast<std::uint8_t>(j[o + 3])});
+          } else {
+            joints16[set].push_back({j[o], j[o + 1], j[o + 2], j[o + 3]});
+          }
         }
       }
-      attributes["JOINTS_0"] = joint_count < 256
-                                   ? b.add_attribute(joints8, gl_unsigned_byte, "VEC4")
-                                   : b.add_attribute(joints16, gl_unsigned_short, "VEC4");
-      attributes["WEIGHTS_0"] = b.add_attribute(weights, gl_float, "VEC4");
+      for (std::size_t set = 0; set < (uses_second ? 2u : 1u); ++set) {
+        const std::string suffix = std::to_string(set);
+        attributes["JOINTS_" + suffix] =
+            joint_count < 256 ? b.add_attribute(joints8[set], gl_unsigned_byte, "VEC4")
+                              : b.add_attribute(joints16[set], gl_unsigned_short, "VEC4");
+        attributes["WEIGHTS_" + suffix] = b.add_attribute(weights[set], gl_float, "VEC4");
+      }
     }
     // Primitive restart values (all ones) are not allowed as indices, hence the strict bounds.
     int index_accessor = -1;

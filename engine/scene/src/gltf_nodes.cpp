@@ -300,31 +300,44 @@ class Converter {
     const std::size_t n = mesh.positions.size();
     std::vector<glm::dmat4> per_vertex;
     if (!joints.empty()) {
-      const auto ji = prim.attributes.find("JOINTS_0");
-      const auto wi = prim.attributes.find("WEIGHTS_0");
-      std::vector<double> jv;
-      std::vector<double> wv;
-      int jc = 0;
-      int wc = 0;
-      if (ji != prim.attributes.end() && wi != prim.attributes.end() &&
-          read_accessor(m_, ji->second, jv, jc).empty() &&
-          read_accessor(m_, wi->second, wv, wc).empty() && jc == 4 && wc == 4 &&
-          jv.size() == 4 * n && wv.size() == 4 * n) {
+      // Each set of 4 influences the file has (JOINTS_0/WEIGHTS_0, then JOINTS_1/WEIGHTS_1 and
+      // on), as long as they come whole.
+      std::vector<std::vector<double>> jv;
+      std::vector<std::vector<double>> wv;
+      for (int set = 0;; ++set) {
+        const auto ji = prim.attributes.find("JOINTS_" + std::to_string(set));
+        const auto wi = prim.attributes.find("WEIGHTS_" + std::to_string(set));
+        std::vector<double> j;
+        std::vector<double> w;
+        int jc = 0;
+        int wc = 0;
+        if (ji == prim.attributes.end() || wi == prim.attributes.end() ||
+            !read_accessor(m_, ji->second, j, jc).empty() ||
+            !read_accessor(m_, wi->second, w, wc).empty() || jc != 4 || wc != 4 ||
+            j.size() != 4 * n || w.size() != 4 * n) {
+          break;
+        }
+        jv.push_back(std::move(j));
+        wv.push_back(std::move(w));
+      }
+      if (!jv.empty()) {
         per_vertex.resize(n);
         for (std::size_t v = 0; v < n && !per_vertex.empty(); ++v) {
           glm::dmat4 blend(0.0);
           double total = 0.0;
-          for (std::size_t k = 0; k < 4; ++k) {
-            const double w = wv[4 * v + k];
-            const double j = jv[4 * v + k];
-            if (!(w > 0.0)) continue;
-            if (j >= static_cast<double>(joints.size())) {
-              return label + ": JOINTS_0 refers to joint " +
-                     std::to_string(static_cast<std::uint64_t>(j)) + " of a skin with " +
-                     std::to_string(joints.size());
+          for (std::size_t set = 0; set < jv.size(); ++set) {
+            for (std::size_t k = 0; k < 4; ++k) {
+              const double w = wv[set][4 * v + k];
+              const double j = jv[set][4 * v + k];
+              if (!(w > 0.0)) continue;
+              if (j >= static_cast<double>(joints.size())) {
+                return label + ": JOINTS_" + std::to_string(set) + " refers to joint " +
+                       std::to_string(static_cast<std::uint64_t>(j)) + " of a skin with " +
+                       std::to_string(joints.size());
+              }
+              blend += joints[static_cast<std::size_t>(j)] * w;
+              total += w;
             }
-            blend += joints[static_cast<std::size_t>(j)] * w;
-            total += w;
           }
           per_vertex[v] = total > 0.0 ? blend / total : world;
         }

@@ -1,5 +1,8 @@
 #include <scene/skinning.h>
 
+#include <array>
+#include <cstdint>
+
 #include <cmath>
 
 namespace posable::scene {
@@ -61,12 +64,23 @@ SkinnedVertices skin_mesh(const Mesh& mesh, const std::vector<glm::mat4>& palett
     for (const glm::mat4& m : palette) dq.push_back(to_dual_quaternion(m));
   }
 
+  const bool second = mesh.has_second_influences();
+  const int count = second ? 8 : 4;
   for (std::size_t v = 0; v < n; ++v) {
-    const glm::u16vec4 joints = mesh.joints[v];
-    const glm::vec4 weights = mesh.weights[v];
+    // The influences in order: the first set of 4, then the second.
+    std::array<std::uint16_t, 8> joints{};
+    std::array<float, 8> weights{};
+    for (int i = 0; i < 4; ++i) {
+      joints[i] = mesh.joints[v][i];
+      weights[i] = mesh.weights[v][i];
+      if (second) {
+        joints[4 + i] = mesh.joints_1[v][i];
+        weights[4 + i] = mesh.weights_1[v][i];
+      }
+    }
     if (method == SkinningMethod::Linear) {
       glm::mat4 m(0.0f);
-      for (int i = 0; i < 4; ++i) {
+      for (int i = 0; i < count; ++i) {
         if (joints[i] >= palette.size() || weights[i] == 0.0f) continue;
         m += weights[i] * palette[joints[i]];
       }
@@ -77,7 +91,7 @@ SkinnedVertices skin_mesh(const Mesh& mesh, const std::vector<glm::mat4>& palett
       glm::quat dual(0.0f, 0.0f, 0.0f, 0.0f);
       glm::quat first(1.0f, 0.0f, 0.0f, 0.0f);
       bool have_first = false;
-      for (int i = 0; i < 4; ++i) {
+      for (int i = 0; i < count; ++i) {
         if (joints[i] >= dq.size() || weights[i] == 0.0f) continue;
         const DualQuaternion& q = dq[joints[i]];
         if (!have_first) {

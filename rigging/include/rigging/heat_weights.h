@@ -24,6 +24,12 @@ struct HeatOptions {
   int max_visibility_tests = 16;
   /// Smallest distance used in H = 1/d², relative to the bounding-box diagonal.
   double min_distance = 1e-3;
+  /// The reach of the heat: d in H = 1/d² is at most this many times the distance from the
+  /// vertex's bone to the nearest other bone. Heat spreads about d along the surface, so where
+  /// bones lie closer together than the limb is thick (many handles) each bone's weight would
+  /// otherwise cover many of its neighbours' cells, more than a skin of 8 influences can carry.
+  /// Where bones lie farther apart, nothing changes. 0: unbounded (Baran and Popović's H).
+  double reach = 0.3;
   /// Threads for the nearest-bone search and the solves (0: one per hardware thread). The
   /// weights are the same, bit for bit, for any count.
   int threads = 0;

@@ -34,9 +34,10 @@ struct PreparationReport {
 struct WeightStats {
   double max_sum_error = 0.0;  // max |sum of weights - 1| before truncation
   double min_weight = 0.0;     // most negative solver value before clamping
-  double max_dropped = 0.0;    // largest weight mass lost by keeping 4 per vertex
+  double max_dropped = 0.0;    // largest weight mass lost by keeping 8 per vertex (the skin)
   double mean_dropped = 0.0;
   int vertices_with_more_than_4 = 0;  // with more than 4 weights of at least 0.001
+  int vertices_over_limit = 0;        // with more than 8 weights of at least 0.001
   int unseen_vertices = 0;            // saw no bone from inside; took their nearest one
   int unseen_parts = 0;
 };
@@ -50,7 +51,7 @@ struct RigReport {
   double nearest_seconds = 0.0;  // nearest visible bone of every vertex
   double factor_seconds = 0.0;   // factorization of the heat equation
   double solve_seconds = 0.0;    // solves for every bone, normalization
-  double post_seconds = 0.0;     // top-4 skin on the input vertices
+  double post_seconds = 0.0;     // the 8-influence skin on the input vertices
   int threads = 1;               // threads it used
   WeightStats weights;
   std::vector<std::string> notes;  // things a person should know (clamped counts, fallbacks)

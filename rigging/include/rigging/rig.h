@@ -24,14 +24,14 @@ struct RigInput {
   std::span<const std::uint32_t> triangles;
 };
 
-/// A rig: a forest of joints (parents before children) and a 4-influence skin on every input
-/// vertex, in the input's coordinates.
+/// A rig: a forest of joints (parents before children) and a skin of up to 8 influences on every
+/// input vertex, in the input's coordinates.
 struct Rig {
   std::vector<int> parent;                           // -1 for roots
   std::vector<Eigen::Vector3d> position;             // joint rest positions (sphere centres)
   std::vector<double> radius;                        // sphere radii
-  std::vector<std::array<std::uint16_t, 4>> joints;  // per input vertex
-  std::vector<std::array<float, 4>> weights;         // per input vertex, sum 1, largest first
+  std::vector<std::array<std::uint16_t, 8>> joints;  // per input vertex; unused: joint 0
+  std::vector<std::array<float, 8>> weights;         // per input vertex, sum 1, largest first
   RigReport report;
 };
 

@@ -1,5 +1,6 @@
 #pragma once
-// The 4-influence skin that GPUs and glTF take, from full bone weights on the welded mesh.
+// The skin that GPUs and glTF take (up to 8 influences per vertex, glTF's JOINTS_0/WEIGHTS_0 and
+// JOINTS_1/WEIGHTS_1), from full bone weights on the welded mesh.
 
 #include <array>
 #include <cstdint>
@@ -12,15 +13,26 @@
 
 namespace posable::rigging {
 
-struct Skin4 {
-  std::vector<std::array<std::uint16_t, 4>> joints;  // per input vertex
-  std::vector<std::array<float, 4>> weights;         // largest first, sum 1; unused slots 0
+/// Influences per vertex: two sets of 4, as glTF, the renderer and the CPU skinning carry them.
+constexpr int max_influences = 8;
+
+using SkinJoints = std::array<std::uint16_t, max_influences>;
+using SkinWeights = std::array<float, max_influences>;
+
+struct Skin {
+  std::vector<SkinJoints> joints;    // per input vertex
+  std::vector<SkinWeights> weights;  // largest first, sum 1; unused slots 0 with joint 0
 };
 
-/// Keeps the 4 largest weights of every welded vertex, renormalized, and hands them to every
-/// input vertex through `welded_of`. Records what the truncation cost in `stats`. Weight columns
-/// are joint indices (at most 65536 joints).
-Skin4 top_four_skin(const WeightMatrix& weights, const std::vector<int>& welded_of,
-                    WeightStats& stats);
+/// Keeps the max_influences largest weights of every welded vertex, renormalized, and hands them
+/// to every input vertex through `welded_of`. A joint's region does not fall into islands: where
+/// its weight ranks among a vertex's largest only in a piece cut off (along `triangles`, the
+/// welded mesh's) from where it is large, and stays below a tenth of its largest weight in that
+/// part of the mesh (`part_of`, welded vertex -> part) there, the piece is dropped. Records what the limit cost in `stats` (the weights
+/// the heat solve gives are all but sparse enough, HeatOptions::reach). Weight columns are joint
+/// indices (at most 65536 joints). Deterministic; the calling thread.
+Skin limited_skin(const WeightMatrix& weights, const Eigen::MatrixX3i& triangles,
+                  const std::vector<int>& part_of, const std::vector<int>& welded_of,
+                  WeightStats& stats);
 
 }  // namespace posable::rigging

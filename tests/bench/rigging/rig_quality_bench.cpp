@@ -2,7 +2,11 @@
 // vertices see no bone from inside and fall back to their nearest one, how much weight mass the
 // influence limit drops, and how many handles move when the count grows by one.
 //
-//   rig_quality_bench [--tips] [--weights] [--stability] [--influences] [--find-tips] [MESH...]
+//   rig_quality_bench [--tips] [--weights] [--stability] [--influences [--step K]] [--deformation]
+//       [--reach R] [--find-tips] [MESH...]
+//
+// --reach sets HeatOptions::reach for --influences and for the bounded solve of --deformation
+// (0: unbounded).
 //
 // Models: the creatures the rigging tests build, the bundled T-rex and tests/data/meshes (with
 // their named tips), and every mesh file given (real scans: read where they lie; their tips are
@@ -15,14 +19,19 @@
 #include <rigging/sphere_mesh.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <memory>
+#include <random>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "creatures.h"
 #include "rig_quality.h"
@@ -136,55 +145,252 @@ void stability_table(const std::vector<Creature>& models) {
   }
 }
 
+// The weight mass dropped when each welded vertex keeps its k largest weights (mean and worst
+// vertex), as a pair.
+std::pair<double, double> dropped_keeping(const posable::rigging::WeightMatrix& w, int keep) {
+  const auto n = static_cast<int>(w.rows());
+  const auto bones = static_cast<int>(w.cols());
+  const int k = std::min(keep, bones);
+  double sum = 0.0, worst = 0.0;
+  std::vector<float> row(static_cast<std::size_t>(bones));
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < bones; ++j) row[j] = w(i, j);
+    std::nth_element(row.begin(), row.begin() + k - 1, row.end(), std::greater<>{});
+    double kept = 0.0, total = 0.0;
+    for (int j = 0; j < bones; ++j) total += row[j];
+    for (int j = 0; j < k; ++j) kept += row[j];
+    const double dropped = total > 0.0 ? 1.0 - kept / total : 0.0;
+    sum += dropped;
+    worst = std::max(worst, dropped);
+  }
+  return {n > 0 ? sum / n : 0.0, worst};
+}
+
 // What the influence limit costs as it grows: the weight mass dropped when each welded vertex
-// keeps its k largest weights of the solve (mean / worst vertex), for k = 4 (the skin today) and
-// k = 8 (glTF's JOINTS_1/WEIGHTS_1).
-void influences_table(const std::vector<Creature>& models) {
+// keeps its k largest weights of the solve (mean / worst vertex), for k = 4 and k = 8 (glTF's
+// JOINTS_1/WEIGHTS_1), at a few counts and as the worst over every count from 2 to 100 (every
+// `step`-th), with the heat's reach `reach` (HeatOptions::reach; 0 unbounded).
+void influences_table(const std::vector<Creature>& models, double reach, int step) {
   using namespace posable::rigging;
   const std::vector<int> counts = {10, 20, 40, 100};
   std::printf(
       "\nWeight mass dropped by keeping the k largest weights per vertex, mean / worst in"
-      " %%, k = 4 ; k = 8\n");
+      " %%, k = 4 ; k = 8 (heat reach %g)\n",
+      reach);
   std::printf("| model | welded |");
   for (int n : counts) std::printf(" N = %d |", n);
-  std::printf("\n|---|---|");
+  std::printf(" worst over N = 2..100, k = 4 | k = 8 |\n|---|---|");
   for (std::size_t k = 0; k < counts.size(); ++k) std::printf("---|");
-  std::printf("\n");
+  std::printf("---|---|\n");
+  HeatOptions options;
+  options.reach = reach;
   for (const Creature& c : models) {
     const PrepareResult prepared = prepare_mesh(c.shape.positions, c.shape.triangles);
     if (!prepared.ok()) continue;
     const CollapseHistory history = build_collapse_history(prepared.mesh);
-    const HeatSolver solver(prepared.mesh);
+    const HeatSolver solver(prepared.mesh, options);
     const auto n = static_cast<int>(prepared.mesh.positions.rows());
     std::printf("| %s | %d |", c.name.c_str(), n);
-    for (int count : counts) {
+    struct Worst {
+      double mean = 0.0, vertex = 0.0;
+      int mean_at = 0, vertex_at = 0;
+    };
+    std::array<Worst, 2> worst;  // k = 4, k = 8
+    std::string cells;
+    const int most = std::min(100, static_cast<int>(n));
+    for (int count = 2; count <= most; ++count) {
+      const bool listed = std::find(counts.begin(), counts.end(), count) != counts.end();
+      if (!listed && (count - 2) % step != 0) continue;
       const Skeleton skeleton = build_skeleton(sphere_mesh_at(history, count));
       const HeatWeights h = solver.solve(skeleton.joints, skeleton.parent);
       if (!h.ok()) {
-        std::printf(" failed |");
+        if (listed) cells += " failed |";
         continue;
       }
-      const auto bones = static_cast<int>(h.weights.cols());
-      for (int keep : {4, 8}) {
-        double sum = 0.0, worst = 0.0;
-        std::vector<float> row(static_cast<std::size_t>(bones));
-        for (int i = 0; i < n; ++i) {
-          for (int j = 0; j < bones; ++j) row[j] = h.weights(i, j);
-          const int k = std::min(keep, bones);
-          std::nth_element(row.begin(), row.begin() + k - 1, row.end(), std::greater<>{});
-          double kept = 0.0, total = 0.0;
-          for (int j = 0; j < bones; ++j) total += row[j];
-          for (int j = 0; j < k; ++j) kept += row[j];
-          const double dropped = total > 0.0 ? 1.0 - kept / total : 0.0;
-          sum += dropped;
-          worst = std::max(worst, dropped);
-        }
-        std::printf("%s%.2f / %.1f", keep == 4 ? " " : " ; ", 100.0 * sum / n, 100.0 * worst);
+      std::string cell;
+      for (int k = 0; k < 2; ++k) {
+        const auto [mean, vertex] = dropped_keeping(h.weights, k == 0 ? 4 : 8);
+        Worst& w = worst[static_cast<std::size_t>(k)];
+        if (mean > w.mean) w = {mean, w.vertex, count, w.vertex_at};
+        if (vertex > w.vertex) w = {w.mean, vertex, w.mean_at, count};
+        char text[64];
+        std::snprintf(text, sizeof text, "%s%.2f / %.1f", k == 0 ? " " : " ; ", 100.0 * mean,
+                      100.0 * vertex);
+        cell += text;
       }
-      std::printf(" |");
+      if (listed) cells += cell + " |";
+    }
+    std::printf("%s", cells.c_str());
+    for (const Worst& w : worst) {
+      std::printf(" %.2f (N %d) / %.1f (N %d) |", 100.0 * w.mean, w.mean_at, 100.0 * w.vertex,
+                  w.vertex_at);
     }
     std::printf("\n");
     std::fflush(stdout);
+  }
+}
+
+// A rigid transform as rotation and translation (x -> r x + t).
+struct Motion {
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+};
+
+// Poses of the skeleton: each joint turned about its own rest centre by a random axis and an
+// angle up to `degrees`, composed down the forest. Deterministic (fixed seed).
+std::vector<std::vector<Motion>> random_poses(const posable::rigging::Skeleton& s, int count,
+                                              double degrees) {
+  std::mt19937 random(12345);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<std::vector<Motion>> poses;
+  for (int p = 0; p < count; ++p) {
+    std::vector<Motion> global(s.joints.size());
+    for (std::size_t j = 0; j < s.joints.size(); ++j) {
+      Eigen::Vector3d axis(unit(random), unit(random), unit(random));
+      if (axis.norm() < 1e-6) axis = Eigen::Vector3d::UnitX();
+      const double angle = unit(random) * degrees * 3.14159265358979 / 180.0;
+      Motion local;
+      local.r = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+      local.t = s.joints[j].center - local.r * s.joints[j].center;
+      const int parent = s.parent[j];
+      if (parent < 0) {
+        global[j] = local;
+      } else {
+        const Motion& g = global[static_cast<std::size_t>(parent)];
+        global[j] = {g.r * local.r, g.r * local.t + g.t};
+      }
+    }
+    poses.push_back(std::move(global));
+  }
+  return poses;
+}
+
+// Sparse weights of one vertex: (bone, weight), at most `keep` of the largest, renormalized
+// (keep 0: all of them).
+using Influences = std::vector<std::pair<int, double>>;
+std::vector<Influences> skin_of(const posable::rigging::WeightMatrix& w, int keep) {
+  std::vector<Influences> out(static_cast<std::size_t>(w.rows()));
+  for (Eigen::Index i = 0; i < w.rows(); ++i) {
+    Influences& row = out[static_cast<std::size_t>(i)];
+    for (Eigen::Index j = 0; j < w.cols(); ++j) {
+      if (w(i, j) > 0.0f) row.emplace_back(static_cast<int>(j), w(i, j));
+    }
+    if (keep > 0 && static_cast<int>(row.size()) > keep) {
+      std::partial_sort(row.begin(), row.begin() + keep, row.end(), [](const auto& a, const auto& b) {
+        return a.second > b.second || (a.second == b.second && a.first < b.first);
+      });
+      row.resize(static_cast<std::size_t>(keep));
+    }
+    double total = 0.0;
+    for (const auto& [j, x] : row) total += x;
+    for (auto& [j, x] : row) x /= total;
+  }
+  return out;
+}
+
+// Linear blend skinning of every welded vertex.
+std::vector<Eigen::Vector3d> blend(const Eigen::MatrixX3d& v, const std::vector<Influences>& skin,
+                                   const std::vector<Motion>& pose) {
+  std::vector<Eigen::Vector3d> out(static_cast<std::size_t>(v.rows()));
+  for (Eigen::Index i = 0; i < v.rows(); ++i) {
+    const Eigen::Vector3d p = v.row(i).transpose();
+    Eigen::Vector3d q = Eigen::Vector3d::Zero();
+    for (const auto& [j, x] : skin[static_cast<std::size_t>(i)]) {
+      const Motion& m = pose[static_cast<std::size_t>(j)];
+      q += x * (m.r * p + m.t);
+    }
+    out[static_cast<std::size_t>(i)] = q;
+  }
+  return out;
+}
+
+double median(std::vector<double> x) {
+  std::sort(x.begin(), x.end());
+  return x.empty() ? 0.0 : x[x.size() / 2];
+}
+
+// The deformation each skin gives, against the one the unbounded heat solve gives with every
+// weight (Baran and Popović's, what the skin would draw with no influence limit): over random
+// poses (every joint turned up to 20 degrees), the mean and worst vertex distance in 1/1000 of the
+// bounding-box diagonal, and the 99th percentile over edges of |length / reference length - 1|
+// in % (stretch and creases). Medians over the poses.
+void deformation_table(const std::vector<Creature>& models, double reach) {
+  using namespace posable::rigging;
+  const std::vector<int> counts = {10, 20, 40, 100};
+  struct Candidate {
+    const char* name;
+    bool bounded;
+    int keep;
+  };
+  const std::vector<Candidate> candidates = {{"unbounded, 4", false, 4},
+                                             {"unbounded, 8", false, 8},
+                                             {"bounded, 4", true, 4},
+                                             {"bounded, 8", true, 8},
+                                             {"bounded, all", true, 0}};
+  std::printf(
+      "\nDeformation against the unbounded heat solve with every weight, over 8 random poses"
+      " (joints turned up to 20 degrees): mean / worst vertex distance in 1/1000 of the diagonal"
+      " ; 99th percentile edge length change in %% (medians over the poses); heat reach %g\n",
+      reach);
+  std::printf("| model | N |");
+  for (const Candidate& c : candidates) std::printf(" %s |", c.name);
+  std::printf("\n|---|---|");
+  for (std::size_t k = 0; k < candidates.size(); ++k) std::printf("---|");
+  std::printf("\n");
+  HeatOptions unbounded_options;
+  unbounded_options.reach = 0.0;
+  HeatOptions bounded_options;
+  bounded_options.reach = reach;
+  for (const Creature& c : models) {
+    const PrepareResult prepared = prepare_mesh(c.shape.positions, c.shape.triangles);
+    if (!prepared.ok()) continue;
+    const PreparedMesh& mesh = prepared.mesh;
+    const CollapseHistory history = build_collapse_history(mesh);
+    const HeatSolver unbounded(mesh, unbounded_options);
+    const HeatSolver bounded(mesh, bounded_options);
+    for (int count : counts) {
+      if (count > mesh.positions.rows()) continue;
+      const Skeleton skeleton = build_skeleton(sphere_mesh_at(history, count));
+      const HeatWeights a = unbounded.solve(skeleton.joints, skeleton.parent);
+      const HeatWeights b = bounded.solve(skeleton.joints, skeleton.parent);
+      if (!a.ok() || !b.ok()) continue;
+      const std::vector<std::vector<Motion>> poses = random_poses(skeleton, 8, 20.0);
+      const std::vector<Influences> reference_skin = skin_of(a.weights, 0);
+      std::vector<std::vector<Eigen::Vector3d>> reference;
+      for (const auto& pose : poses) reference.push_back(blend(mesh.positions, reference_skin, pose));
+      std::printf("| %s | %d |", c.name.c_str(), count);
+      for (const Candidate& candidate : candidates) {
+        const std::vector<Influences> skin =
+            skin_of(candidate.bounded ? b.weights : a.weights, candidate.keep);
+        std::vector<double> means, worsts, creases;
+        for (std::size_t p = 0; p < poses.size(); ++p) {
+          const std::vector<Eigen::Vector3d> q = blend(mesh.positions, skin, poses[p]);
+          double sum = 0.0, worst = 0.0;
+          for (std::size_t i = 0; i < q.size(); ++i) {
+            const double d = (q[i] - reference[p][i]).norm();
+            sum += d;
+            worst = std::max(worst, d);
+          }
+          means.push_back(sum / static_cast<double>(q.size()));
+          worsts.push_back(worst);
+          std::vector<double> change;
+          for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+            for (int e = 0; e < 3; ++e) {
+              const int i = mesh.triangles(t, e), j = mesh.triangles(t, (e + 1) % 3);
+              const double ref = (reference[p][i] - reference[p][j]).norm();
+              if (ref > 0.0) change.push_back(std::abs((q[i] - q[j]).norm() / ref - 1.0));
+            }
+          }
+          const auto at = change.begin() + static_cast<std::ptrdiff_t>(change.size() * 99 / 100);
+          std::nth_element(change.begin(), at, change.end());
+          creases.push_back(change.empty() ? 0.0 : *at);
+        }
+        std::printf(" %.2f / %.1f ; %.1f |", 1e3 * median(means), 1e3 * median(worsts),
+                    100.0 * median(creases));
+      }
+      std::printf("\n");
+      std::fflush(stdout);
+    }
   }
 }
 
@@ -192,6 +398,9 @@ void influences_table(const std::vector<Creature>& models) {
 
 int main(int argc, char** argv) {
   bool tips = false, weights = false, stability = false, find = false, influences = false;
+  bool deformation = false;
+  double reach = posable::rigging::HeatOptions{}.reach;
+  int step = 1;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--tips"))
@@ -204,16 +413,24 @@ int main(int argc, char** argv) {
       find = true;
     else if (!std::strcmp(argv[i], "--influences"))
       influences = true;
+    else if (!std::strcmp(argv[i], "--deformation"))
+      deformation = true;
+    else if (!std::strcmp(argv[i], "--reach") && i + 1 < argc)
+      reach = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--step") && i + 1 < argc)
+      step = std::max(1, std::atoi(argv[++i]));
     else if (argv[i][0] != '-')
       files.emplace_back(argv[i]);
     else {
       std::fprintf(stderr,
                    "usage: rig_quality_bench [--tips] [--weights] [--stability]"
-                   " [--influences] [--find-tips] [MESH...]\n");
+                   " [--influences [--step K]] [--deformation] [--reach R] [--find-tips]"
+                   " [MESH...]\n");
       return 2;
     }
   }
-  if (!tips && !weights && !stability && !find && !influences) tips = weights = stability = true;
+  if (!tips && !weights && !stability && !find && !influences && !deformation)
+    tips = weights = stability = true;
   std::vector<Creature> models = posable::rigging::test::all_creatures();
   for (Creature& c : posable::rigging::test::sample_models()) models.push_back(std::move(c));
   for (const std::string& f : files) {
@@ -240,6 +457,7 @@ int main(int argc, char** argv) {
   if (tips) tips_table(models);
   if (weights) weights_table(models);
   if (stability) stability_table(models);
-  if (influences) influences_table(models);
+  if (influences) influences_table(models, reach, step);
+  if (deformation) deformation_table(models, reach);
   return 0;
 }

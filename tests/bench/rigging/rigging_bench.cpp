@@ -433,7 +433,7 @@ void end_to_end_table(const std::vector<std::string>& scans, int repeats) {
             " %.0f | %.0f | %.0f | %.0f | %s |",
             name.c_str(), e->vertices, handles, e->threads, e->seconds, ms("load"), ms("prepare"),
             ms("ray_scene"), ms("inner_widths"), ms("collapse_history"), ms("heat_analysis"),
-            ms("nearest_bones"), ms("heat_factor"), ms("heat_solve"), ms("top4_skin") + ms("save"),
+            ms("nearest_bones"), ms("heat_factor"), ms("heat_solve"), ms("skin") + ms("save"),
             e->peak_mb, same ? "same" : "DIFFERENT");
         if (b > 0)
           std::printf(" %.3f | %.1fx |\n", b, b / e->seconds);

@@ -64,7 +64,8 @@ struct Material {
 
 /// One triangle list with one material. Attribute arrays are either empty or as long as
 /// `positions`. `joints`/`weights` are the skin: 4 influences per vertex, indices into
-/// Model::skeleton.joints, weights summing to 1.
+/// Model::skeleton.joints, weights summing to 1; `joints_1`/`weights_1` (glTF's JOINTS_1 and
+/// WEIGHTS_1), when not empty, 4 more per vertex, and then the 8 together sum to 1.
 struct Mesh {
   std::string name;
   std::vector<glm::vec3> positions;
@@ -75,6 +76,18 @@ struct Mesh {
   int material = -1;
   std::vector<glm::u16vec4> joints;
   std::vector<glm::vec4> weights;
+  std::vector<glm::u16vec4> joints_1;
+  std::vector<glm::vec4> weights_1;
+
+  /// Whether the mesh has a skin (joints and weights for every vertex), and a second set of 4.
+  [[nodiscard]] bool skinned() const {
+    return !positions.empty() && joints.size() == positions.size() &&
+           weights.size() == positions.size();
+  }
+  [[nodiscard]] bool has_second_influences() const {
+    return skinned() && joints_1.size() == positions.size() &&
+           weights_1.size() == positions.size();
+  }
 
   /// Unit vertex normals from the triangles, each the area-weighted sum of its faces' normals
   /// (+Y where a vertex touches no triangle of nonzero area); for a mesh that came without
