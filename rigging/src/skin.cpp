@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cassert>
-#include <numeric>
 #include <unordered_map>
 
 #include "union_find.h"
@@ -53,20 +52,24 @@ Skin limited_skin(const WeightMatrix& weights, const Eigen::MatrixX3i& triangles
   // holds the joint's largest weight in the part stays. Influence slots that share a joint across
   // an edge are joined.
   UnionFind pieces(n * k_max);
-  const auto slot_of = [&](int v, int joint) {
-    for (int k = 0; k < k_max; ++k) {
-      if (top[v][k] > 0.0f && id[v][k] == joint) return k;
-    }
-    return -1;
-  };
+  std::vector<std::array<int, k_max>> used(static_cast<std::size_t>(n));  // joint, -1 if empty
+  for (int v = 0; v < n; ++v) {
+    for (int k = 0; k < k_max; ++k) used[v][k] = top[v][k] > 0.0f ? id[v][k] : -1;
+  }
   for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
     for (int e = 0; e < 3; ++e) {
       const int a = triangles(t, e);
       const int c = triangles(t, (e + 1) % 3);
+      const std::array<int, k_max>& from = used[a];
+      const std::array<int, k_max>& to = used[c];
       for (int k = 0; k < k_max; ++k) {
-        if (!(top[a][k] > 0.0f)) continue;
-        const int m = slot_of(c, id[a][k]);
-        if (m >= 0) pieces.unite(a * k_max + k, c * k_max + m);
+        if (from[k] < 0) continue;
+        for (int m = 0; m < k_max; ++m) {
+          if (to[m] == from[k]) {
+            pieces.unite(a * k_max + k, c * k_max + m);
+            break;
+          }
+        }
       }
     }
   }
@@ -74,17 +77,25 @@ Skin limited_skin(const WeightMatrix& weights, const Eigen::MatrixX3i& triangles
   // weight is at least island_share of the joint's largest in the part (a joint whose heat
   // cell is itself in two pieces keeps both).
   constexpr float island_share = 0.1f;
+  std::vector<int> piece(static_cast<std::size_t>(n) * k_max, -1);
   std::vector<float> piece_weight(static_cast<std::size_t>(n) * k_max, 0.0f);
-  std::unordered_map<std::int64_t, float> best;
-  const auto key = [&](int joint, int v) {
-    return static_cast<std::int64_t>(joint) * (static_cast<std::int64_t>(n) + 1) + part_of[v];
+  // Per (joint, part) in a table where that is small (one part, or few), else in a map.
+  const int parts = part_of.empty() ? 1 : 1 + *std::max_element(part_of.begin(), part_of.end());
+  const bool table = static_cast<std::int64_t>(b) * parts <= (std::int64_t{1} << 22);
+  std::vector<float> best_table(table ? static_cast<std::size_t>(b) * parts : 0, 0.0f);
+  std::unordered_map<std::int64_t, float> best_map;
+  const auto best = [&](int joint, int v) -> float& {
+    const std::int64_t key = static_cast<std::int64_t>(joint) * parts + part_of[v];
+    return table ? best_table[static_cast<std::size_t>(key)] : best_map[key];
   };
   for (int v = 0; v < n; ++v) {
     for (int k = 0; k < k_max; ++k) {
       if (!(top[v][k] > 0.0f)) continue;
-      float& p = piece_weight[static_cast<std::size_t>(pieces.find(v * k_max + k))];
-      p = std::max(p, top[v][k]);
-      float& q = best[key(id[v][k], v)];
+      const int p = pieces.find(v * k_max + k);
+      piece[static_cast<std::size_t>(v) * k_max + k] = p;
+      float& pw = piece_weight[static_cast<std::size_t>(p)];
+      pw = std::max(pw, top[v][k]);
+      float& q = best(id[v][k], v);
       q = std::max(q, top[v][k]);
     }
   }
@@ -94,21 +105,16 @@ Skin limited_skin(const WeightMatrix& weights, const Eigen::MatrixX3i& triangles
   for (int v = 0; v < n; ++v) {
     SkinWeights& w = top[v];
     std::array<int, k_max>& ids = id[v];
-    for (int k = 0; k < k_max; ++k) {
-      if (w[k] > 0.0f && piece_weight[static_cast<std::size_t>(pieces.find(v * k_max + k))] <
-                             island_share * best.at(key(ids[k], v))) {
-        w[k] = 0.0f;
-      }
-    }
-    // Largest first again (a cut slot moves back), the order stable for equal weights.
-    std::array<int, k_max> order{};
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return w[x] > w[y]; });
+    // Cut islands; the rest close up, largest first as before.
     SkinWeights sorted{};
     std::array<int, k_max> sorted_ids{};
+    int kept_slots = 0;
     for (int k = 0; k < k_max; ++k) {
-      sorted[k] = w[order[k]];
-      sorted_ids[k] = ids[order[k]];
+      if (!(w[k] > 0.0f)) continue;
+      const int p = piece[static_cast<std::size_t>(v) * k_max + k];
+      if (piece_weight[static_cast<std::size_t>(p)] < island_share * best(ids[k], v)) continue;
+      sorted[kept_slots] = w[k];
+      sorted_ids[kept_slots++] = ids[k];
     }
     double kept = 0.0;
     for (const float x : sorted) kept += x;
