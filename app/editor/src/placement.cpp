@@ -31,13 +31,16 @@ Placement placement_in_view(const scene::Model& model, const glm::vec3& ground,
                             const camera::Camera& camera, glm::vec2 free_size, float view_share) {
   constexpr float min_metres = 0.03f;
   constexpr float max_metres = 2.0f;
-  constexpr float three_quarter = 0.61f;  // 35 degrees
+  // A three-quarter view: the front 35 degrees off the line to the camera, or 60 for a model
+  // longer than it is wide (an animal, a car), whose length would otherwise point at the camera.
+  const auto [lo, hi] = model.bounds();
+  const float off_front = hi.z - lo.z > hi.x - lo.x ? 1.05f : 0.61f;
   Placement placement;
   placement.position = ground;
   const glm::vec3 eye(camera.camera_to_world[3]);
   const glm::vec3 to_eye = eye - ground;
   if (std::abs(to_eye.x) + std::abs(to_eye.z) > 0.0f) {
-    placement.yaw = std::atan2(to_eye.x, to_eye.z) + three_quarter;
+    placement.yaw = std::atan2(to_eye.x, to_eye.z) + off_front;
   }
   const camera::Intrinsics& k = camera.intrinsics;
   const glm::vec2 view(camera.display.view_size);

@@ -30,11 +30,11 @@ float fit_scale(const scene::Model& model, float size_metres);
 
 /// How a model is first stood on the ground in front of a camera: at `ground` (world), turned to
 /// show the camera a three-quarter view (its front, +Z as in glTF, 35 degrees off the line to the
-/// camera), and sized so that its largest side spans `view_share` of the narrower side of
-/// `free_size` (view pixels: the part of the view the model must fit in; zero for the whole view)
-/// at its depth (between 3 cm and 2 m), leaving room around it as the camera comes closer. The
-/// field is what the view shows, after the display's rotation and crop; the image's own field of
-/// view when the camera has no view size.
+/// camera; 60 when it is longer along Z than wide, so its length is seen), and sized so that its
+/// largest side spans `view_share` of the narrower side of `free_size` (view pixels: the part of
+/// the view the model must fit in; zero for the whole view) at its depth (between 3 cm and 2 m),
+/// leaving room around it as the camera comes closer. The field is what the view shows, after the
+/// display's rotation and crop; the image's own field of view when the camera has no view size.
 Placement placement_in_view(const scene::Model& model, const glm::vec3& ground,
                             const camera::Camera& camera, glm::vec2 free_size = {},
                             float view_share = 0.25f);
