@@ -24,11 +24,58 @@
 namespace posable::rigging {
 namespace {
 
-// Cotangent stiffness matrix: positive semi-definite, rows sum to zero.
+// Cotangent stiffness matrix: positive semi-definite, rows sum to zero. Assembled straight into
+// compressed columns (the vertex and its neighbours, sorted): each entry adds up its terms in the
+// order a list of triplets by triangle and corner would, from -0 (which leaves any first term as
+// it is), so the matrix is bit for bit the one Eigen's setFromTriplets makes of that list,
+// without the list (twelve triplets per triangle) or its sorting.
 Eigen::SparseMatrix<double> cotangent_stiffness(const Eigen::MatrixX3d& v,
                                                 const Eigen::MatrixX3i& f) {
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(static_cast<std::size_t>(12 * f.rows() + v.rows()));
+  const auto n = static_cast<int>(v.rows());
+  std::vector<int> first(static_cast<std::size_t>(n) + 1, 0);
+  for (int i = 0; i < n; ++i) ++first[i + 1];  // the diagonal
+  for (Eigen::Index t = 0; t < f.rows(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      ++first[f(t, k) + 1];
+      ++first[f(t, (k + 1) % 3) + 1];
+    }
+  }
+  for (int i = 0; i < n; ++i) first[i + 1] += first[i];
+  std::vector<int> rows(static_cast<std::size_t>(first[n]));
+  {
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (int i = 0; i < n; ++i) rows[fill[i]++] = i;
+    for (Eigen::Index t = 0; t < f.rows(); ++t) {
+      for (int k = 0; k < 3; ++k) {
+        const int a = f(t, k);
+        const int b = f(t, (k + 1) % 3);
+        rows[fill[a]++] = b;
+        rows[fill[b]++] = a;
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> stiffness(n, n);
+  std::vector<int> outer(static_cast<std::size_t>(n) + 1, 0);
+  std::vector<int> inner;
+  inner.reserve(rows.size());
+  for (int c = 0; c < n; ++c) {
+    const auto begin = rows.begin() + first[c];
+    const auto end = rows.begin() + first[c + 1];
+    std::sort(begin, end);
+    for (auto r = begin; r != end; ++r) {
+      if (r == begin || *r != *(r - 1)) inner.push_back(*r);
+    }
+    outer[c + 1] = static_cast<int>(inner.size());
+  }
+  stiffness.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), stiffness.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), stiffness.innerIndexPtr());
+  double* value = stiffness.valuePtr();
+  std::fill(value, value + inner.size(), -0.0);
+  const auto at = [&](int row, int col) -> double& {
+    const auto begin = inner.begin() + outer[col];
+    return value[std::lower_bound(begin, inner.begin() + outer[col + 1], row) - inner.begin()];
+  };
   for (Eigen::Index t = 0; t < f.rows(); ++t) {
     for (int k = 0; k < 3; ++k) {
       const int i = f(t, (k + 1) % 3);
@@ -39,15 +86,13 @@ Eigen::SparseMatrix<double> cotangent_stiffness(const Eigen::MatrixX3d& v,
       // Slivers would put huge entries into the matrix; their cotangent is capped.
       const double cot = std::clamp(a.dot(b) / std::max(sine, 1e-300), -1e4, 1e4);
       const double w = 0.5 * cot;
-      entries.emplace_back(i, j, -w);
-      entries.emplace_back(j, i, -w);
-      entries.emplace_back(i, i, w);
-      entries.emplace_back(j, j, w);
+      at(i, j) += -w;
+      at(j, i) += -w;
+      at(i, i) += w;
+      at(j, j) += w;
     }
   }
-  for (Eigen::Index i = 0; i < v.rows(); ++i) entries.emplace_back(i, i, 0.0);
-  Eigen::SparseMatrix<double> stiffness(v.rows(), v.rows());
-  stiffness.setFromTriplets(entries.begin(), entries.end());
+  for (int i = 0; i < n; ++i) at(i, i) += 0.0;
   return stiffness;
 }
 
@@ -64,6 +109,10 @@ void solve_block(const Eigen::SparseMatrix<double>& factor, RowBlock<Width>& x) 
   const int* inner = factor.innerIndexPtr();
   const double* value = factor.valuePtr();
   for (Eigen::Index j = 0; j < n; ++j) {  // L y = b, column by column
+    // A block's bones heat only their own vertices, so most of y stays zero until the columns
+    // near the root: a zero row changes nothing below it (every value is +0, never -0, and
+    // finite, so x - v * 0 is x), and skipping it gives the very same y.
+    if (x.row(j).isZero(0.0)) continue;
     const int first = outer[j];
     x.row(j) /= value[first];  // the diagonal comes first in each column
     for (int p = first + 1; p < outer[j + 1]; ++p) x.row(inner[p]) -= value[p] * x.row(j);
