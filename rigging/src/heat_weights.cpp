@@ -201,12 +201,40 @@ class ParallelLLT : public SimplicialLLT {
     }
   }
 
-  // factorize(), on up to `threads` threads.
-  void factorize_parallel(const Eigen::SparseMatrix<double>& a, int threads) {
-    const auto n = static_cast<int>(a.cols());
-    Eigen::SparseMatrix<double> ap(n, n);
-    // What Eigen's factorize() does: ap's upper triangle = P a Pᵀ.
-    Eigen::internal::permute_symm_to_symm<Eigen::Lower, Eigen::Upper>(a, ap, m_P.indices().data());
+  // After analyzePattern(a): keeps P a Pᵀ (the upper triangle Eigen's factorize() permutes `a`
+  // into, in the order Eigen lays it out) and where each vertex's diagonal entry lies in it, so
+  // that a factorization of a + diag(d) needs neither `a` nor a permutation of its own.
+  void keep_permuted(const Eigen::SparseMatrix<double>& a) {
+    // Permuting entry numbers instead of values gives, for each entry of the permuted matrix,
+    // the entry of `a` it copies.
+    Eigen::SparseMatrix<double> numbers = a;
+    for (Eigen::Index k = 0; k < numbers.nonZeros(); ++k) {
+      numbers.valuePtr()[k] = static_cast<double>(k);
+    }
+    Eigen::internal::permute_symm_to_symm<Eigen::Lower, Eigen::Upper>(numbers, permuted_,
+                                                                      m_P.indices().data());
+    std::vector<int> vertex_of(static_cast<std::size_t>(a.nonZeros()), -1);
+    for (Eigen::Index c = 0; c < a.outerSize(); ++c) {
+      for (Eigen::Index p = a.outerIndexPtr()[c]; p < a.outerIndexPtr()[c + 1]; ++p) {
+        if (a.innerIndexPtr()[p] == c) vertex_of[p] = static_cast<int>(c);
+      }
+    }
+    base_.resize(static_cast<std::size_t>(permuted_.nonZeros()));
+    diagonal_.assign(static_cast<std::size_t>(a.cols()), 0);
+    for (Eigen::Index k = 0; k < permuted_.nonZeros(); ++k) {
+      const auto from = static_cast<int>(permuted_.valuePtr()[k]);
+      base_[k] = a.valuePtr()[from];
+      if (vertex_of[from] >= 0) diagonal_[vertex_of[from]] = k;
+    }
+  }
+
+  // factorize() of a + diag(d), for the `a` given to keep_permuted(), on up to `threads`
+  // threads. The sums are those of adding d to a copy of a's values, so the factor is the same.
+  void factorize_parallel(const Eigen::VectorXd& d, int threads) {
+    const auto n = static_cast<int>(d.size());
+    Eigen::SparseMatrix<double>& ap = permuted_;
+    std::copy(base_.begin(), base_.end(), ap.valuePtr());
+    for (int i = 0; i < n; ++i) ap.valuePtr()[diagonal_[i]] += d(i);
     m_diag.resize(0);
     std::atomic<bool> ok{true};
     const auto rows = [&](const auto& order) {
@@ -280,6 +308,9 @@ class ParallelLLT : public SimplicialLLT {
 
   std::vector<std::vector<int>> subtrees_;  // disjoint subtrees, heaviest first
   std::vector<int> top_;                    // the nodes above them, ascending
+  Eigen::SparseMatrix<double> permuted_;    // P (a + diag(d)) Pᵀ, upper triangle
+  std::vector<double> base_;                // P a Pᵀ's values
+  std::vector<Eigen::Index> diagonal_;      // where each vertex's diagonal lies in permuted_
 };
 
 }  // namespace
@@ -288,15 +319,13 @@ struct HeatSolver::Impl {
   const PreparedMesh& mesh;
   HeatOptions options;
   int threads = 1;
-  Eigen::SparseMatrix<double> stiffness;
   Eigen::VectorXd areas;
   std::shared_ptr<const RayScene> rays;
 
-  // What solve() changes: the system's values and the numeric factor (its pattern and ordering
-  // come from the analysis in the constructor). One solve at a time holds the mutex.
+  // What solve() changes: the numeric factor of stiffness + M H (its pattern and ordering come
+  // from the analysis in the constructor, which keeps the permuted stiffness in the solver). One
+  // solve at a time holds the mutex.
   std::mutex mutex;
-  Eigen::SparseMatrix<double> system;  // stiffness + M H, same pattern
-  std::vector<Eigen::Index> diagonal;  // position of each diagonal entry in system's values
   ParallelLLT solver;
 
   Impl(const PreparedMesh& m, std::shared_ptr<const RayScene> r, const HeatOptions& o)
@@ -304,17 +333,10 @@ struct HeatSolver::Impl {
     if (!rays) rays = std::make_shared<const RayScene>(m.positions, m.triangles);
     Eigen::MatrixX3d normals;
     vertex_normals_and_areas(m.positions, m.triangles, normals, areas);
-    stiffness = cotangent_stiffness(m.positions, m.triangles);
-    system = stiffness;
-    system.makeCompressed();
-    diagonal.resize(static_cast<std::size_t>(system.rows()));
-    for (Eigen::Index c = 0; c < system.outerSize(); ++c) {
-      for (Eigen::Index p = system.outerIndexPtr()[c]; p < system.outerIndexPtr()[c + 1]; ++p) {
-        if (system.innerIndexPtr()[p] == c) diagonal[c] = p;
-      }
-    }
-    solver.analyzePattern(system);
+    const Eigen::SparseMatrix<double> stiffness = cotangent_stiffness(m.positions, m.triangles);
+    solver.analyzePattern(stiffness);
     solver.plan(threads);
+    solver.keep_permuted(stiffness);
   }
 };
 
@@ -583,11 +605,7 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
   // One factorization of L + M H serves every bone.
   start = std::chrono::steady_clock::now();
   const Eigen::VectorXd mh = s.areas.cwiseProduct(heat);
-  double* values = s.system.valuePtr();
-  const double* base = s.stiffness.valuePtr();
-  std::copy(base, base + s.stiffness.nonZeros(), values);
-  for (int i = 0; i < n; ++i) values[s.diagonal[i]] += mh(i);
-  s.solver.factorize_parallel(s.system, s.threads);
+  s.solver.factorize_parallel(mh, s.threads);
   if (s.solver.info() != Eigen::Success) {
     out.error = "the heat equation could not be factored (the mesh is too degenerate)";
     return out;

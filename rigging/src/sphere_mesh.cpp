@@ -20,7 +20,6 @@ namespace {
 // A sphere being collapsed: the quadric of every surface cell merged into it so far.
 struct Node {
   SphereQuadric quadric;
-  Sphere sphere;
   double area = 0.0;
   double width_area = 0.0;  // sum of area * local half width over the merged vertices
   std::vector<int> neighbors;
@@ -341,7 +340,10 @@ class Collapser {
   void push_all(const std::vector<std::array<int, 2>>& pairs, int threads) {
     constexpr int grain = 4096;
     const auto count = static_cast<int>(pairs.size());
-    std::vector<Candidate> all(pairs.size());
+    // Room for the growth the sweeps in collapse_next() allow, so that the queue never grows.
+    std::vector<Candidate> all;
+    all.reserve(pairs.size() + pairs.size() / 4 + 1025);
+    all.resize(pairs.size());
     std::vector<char> valid(pairs.size(), 0);
     parallel_chunks(count, grain, threads, [&](int, int begin, int end) {
       for (int k = begin; k < end; ++k) valid[k] = evaluate(pairs[k][0], pairs[k][1], all[k]);
@@ -351,7 +353,6 @@ class Collapser {
       if (valid[k]) all[kept++] = all[k];
     }
     all.resize(kept);
-    all.reserve(2 * kept);
     queue_.assign(std::move(all));
     compacted_size_ = queue_.size();
   }
@@ -376,7 +377,7 @@ class Collapser {
       const Candidate c = queue_.pop();
       if (stale(c)) continue;
       const Sphere sphere = merged_sphere(nodes_[c.a], nodes_[c.b]).first;
-      merge(c.a, c.b, sphere);
+      merge(c.a, c.b);
       step = {c.a, c.b, sphere, c.cost};
       for (int k : nodes_[c.a].neighbors) push(c.a, k);
       return true;
@@ -414,13 +415,12 @@ class Collapser {
     return version_[c.a] != c.version_a || version_[c.b] != c.version_b;
   }
 
-  void merge(int keep, int gone, const Sphere& s) {
+  void merge(int keep, int gone) {
     Node& a = nodes_[keep];
     Node& b = nodes_[gone];
     a.quadric += b.quadric;
     a.area += b.area;
     a.width_area += b.width_area;
-    a.sphere = s;
     ++version_[keep];
     ++version_[gone];
     std::erase(a.neighbors, gone);
@@ -492,10 +492,9 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const RayScene&
     const double depth = closed ? widths[v] : 0.0;
     const Sphere medial{p - depth * normals.row(v).transpose(), depth};
     node.quadric += SphereQuadric::pull(medial, options.regularization * areas(v));
-    node.sphere = {p, 0.0};
     node.area = areas(v);
     node.width_area = areas(v) * (closed ? widths[v] : std::min(part_size[v], open_half_width));
-    history.initial[v] = node.sphere;
+    history.initial[v] = {p, 0.0};
   }
   const auto widths_done = std::chrono::steady_clock::now();
   history.width_seconds = std::chrono::duration<double>(widths_done - start).count();
