@@ -18,6 +18,7 @@
 #include <Eigen/SparseCore>
 
 #include "bone_spacing.h"
+#include "nearest_bones.h"
 #include "parallel.h"
 #include "ray_scene.h"
 
@@ -351,16 +352,6 @@ HeatSolver::~HeatSolver() = default;
 
 namespace {
 
-// The bones a vertex takes its heat from: up to 4 tied for nearest, or the two ends of the bone
-// segment it sees, each with its share of the vertex.
-struct NearestBones {
-  std::array<int, 4> bone{};
-  std::array<double, 4> share{};
-  int count = 0;
-  double distance = 0.0;  // to the point it takes its heat from
-  bool seen = false;      // false: nothing visible, bone[0] is the nearest one
-};
-
 // A segment between a joint and its parent, as the sphere mesh interpolates it: the radius goes
 // linearly from one sphere's to the other's.
 struct BoneSegment {
@@ -573,14 +564,17 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
     seg.walked = s.rays->crossings(bones[parent[j]].center, bones[j].center, seg.crossings);
     segments.push_back(std::move(seg));
   }
-  const std::vector<NearestBones> nearest =
+  std::vector<NearestBones> nearest =
       nearest_visible_bones(v, bones, centre_shells, segments, *s.rays,
                             s.options.max_visibility_tests, s.mesh.part_count > 1, s.threads);
+  if (std::any_of(nearest.begin(), nearest.end(), [](const NearestBones& x) { return !x.seen; })) {
+    out.stats.reached_vertices = reach_along_surface(v, s.mesh.triangles, nearest);
+  }
   Eigen::VectorXd heat(n);
   const std::vector<double> spacing =
       s.options.reach > 0.0 ? bone_spacing(bones) : std::vector<double>{};
   for (int i = 0; i < n; ++i) {
-    if (!nearest[i].seen) ++out.stats.unseen_vertices;
+    if (!nearest[i].seen && !nearest[i].reached) ++out.stats.unseen_vertices;
     double d = nearest[i].distance;
     for (int k = 0; k < nearest[i].count && !spacing.empty(); ++k) {
       d = std::min(d, s.options.reach * spacing[nearest[i].bone[k]]);

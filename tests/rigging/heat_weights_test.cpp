@@ -154,7 +154,9 @@ TEST(HeatWeights, AVertexThatSeesNoJointSeesTheBoneBetweenThem) {
   const HeatWeights points = solver.solve(bones);
   const HeatWeights segments = solver.solve(bones, {-1, 0});
   expect_partition_of_unity(segments);
-  EXPECT_LT(segments.stats.unseen_vertices, points.stats.unseen_vertices);
+  // Without the segment, the vertex sees nothing and reaches a seen neighbour along the surface.
+  EXPECT_LT(segments.stats.unseen_vertices + segments.stats.reached_vertices,
+            points.stats.unseen_vertices + points.stats.reached_vertices);
   EXPECT_NEAR(segments.weights(side, 0), 0.5, 0.1);
   EXPECT_NEAR(segments.weights(side, 1), 0.5, 0.1);
 }

@@ -83,7 +83,7 @@ TEST(RigQuality, GrowingTheCountByOneSplitsOneHandle) {
 
 TEST(RigQuality, ClosedCreaturesSeeABoneFromInside) {
   // The bar is 1% of the vertices falling back to their nearest bone at 20 handles and
-  // up; the insect's thin bent legs still miss it at 20.
+  // up; those that see none reach one along the surface, so no closed creature has any.
   for (const Creature& c : all_creatures()) {
     const auto rigger = rigger_of(c);
     ASSERT_TRUE(rigger);
@@ -92,10 +92,27 @@ TEST(RigQuality, ClosedCreaturesSeeABoneFromInside) {
     for (int n : {20, 40}) {
       const Rig rig = rig_of(*rigger, n);
       const double share = static_cast<double>(rig.report.weights.unseen_vertices) / welded;
-      const double bar = c.name == "insect" && n == 20 ? 0.025 : 0.01;
-      EXPECT_LE(share, bar) << c.name << " at " << n << " handles";
+      EXPECT_LE(share, 0.01) << c.name << " at " << n << " handles";
     }
   }
+}
+
+// The bundled T-rex's toes, jaw and claws see no joint in a straight line (a quarter of its
+// vertices at 24 handles); each takes the bones its own surface leads to, none the nearest bone
+// through the air.
+TEST(RigQuality, WhatSeesNoBoneReachesOneAlongTheSurface) {
+  for (const Creature& c : sample_models()) {
+    if (c.name != "trex.glb") continue;
+    const auto rigger = rigger_of(c);
+    ASSERT_TRUE(rigger);
+    for (int n : {12, 24, 40}) {
+      const WeightStats w = rig_of(*rigger, n).report.weights;
+      EXPECT_GT(w.reached_vertices, 0) << n;
+      EXPECT_EQ(w.unseen_vertices, 0) << n;
+    }
+    return;
+  }
+  FAIL() << "trex.glb is not among the sample models";
 }
 
 TEST(RigQuality, VerticesThatSeeOnlyABoneSegmentRigTheSameOnAnyThreadCount) {
@@ -115,7 +132,8 @@ TEST(RigQuality, VerticesThatSeeOnlyABoneSegmentRigTheSameOnAnyThreadCount) {
       ASSERT_TRUE(made.ok()) << made.error;
       rigs.push_back(rig_of(*made.rigger, 10));
     }
-    EXPECT_GT(rigs[0].report.weights.unseen_vertices, 0) << c.name;
+    const WeightStats& w = rigs[0].report.weights;
+    EXPECT_GT(w.unseen_vertices + w.reached_vertices, 0) << c.name;
     EXPECT_EQ(rigs[0].joints, rigs[1].joints) << c.name;
     EXPECT_EQ(rigs[0].weights, rigs[1].weights) << c.name;  // bit for bit
   }
@@ -160,7 +178,8 @@ int regions_of(const Rig& rig, const Shape& shape, int joint) {
 // The skin the GPU draws is the heat solve's: the 8-influence limit drops at most 1% of the
 // weight mass on average and 10% at any vertex (the heat's reach is bounded by the bone spacing
 // where bones lie closer than the limb is thick), weights stay a partition of unity, and on a
-// closed surface each joint's region is one piece. The bench's --influences table sweeps every N up to 100.
+// closed surface each joint's region is one piece. The bench's --influences table sweeps every N up
+// to 100.
 TEST(RigQuality, TheSkinKeepsTheWeightsSolved) {
   for (const Creature& c : {biped_with_tiny_arms(), octopus(), chair()}) {
     const auto rigger = rigger_of(c);
@@ -183,8 +202,7 @@ TEST(RigQuality, TheSkinKeepsTheWeightsSolved) {
         split += regions_of(rig, c.shape, j) > 1 ? 1 : 0;
       }
       if (c.name != chair().name) {  // one closed surface (the chair's parts are apart)
-        EXPECT_EQ(split, 0) << c.name << " at " << handles
-                            << ": joints whose region is in pieces";
+        EXPECT_EQ(split, 0) << c.name << " at " << handles << ": joints whose region is in pieces";
       }
     }
   }

@@ -19,8 +19,9 @@
 namespace posable::rigging {
 
 struct HeatOptions {
-  /// Bones tested for visibility per vertex, nearest first; beyond them a vertex that sees none
-  /// takes its nearest bone (and counts as unseen).
+  /// Bones tested for visibility per vertex, nearest first; a vertex that sees none of them takes
+  /// the bones of the nearest seen vertex along the surface (reached), or where its part has none,
+  /// its nearest bone (unseen).
   int max_visibility_tests = 16;
   /// Smallest distance used in H = 1/d², relative to the bounding-box diagonal.
   double min_distance = 1e-3;

@@ -38,7 +38,8 @@ struct WeightStats {
   double mean_dropped = 0.0;
   int vertices_with_more_than_4 = 0;  // with more than 4 weights of at least 0.001
   int vertices_over_limit = 0;        // with more than 8 weights of at least 0.001
-  int unseen_vertices = 0;            // saw no bone from inside; took their nearest one
+  int reached_vertices = 0;  // saw no bone from inside; took a seen vertex's along the surface
+  int unseen_vertices = 0;   // saw none, nor reached a vertex that does; took their nearest one
   int unseen_parts = 0;
 };
 

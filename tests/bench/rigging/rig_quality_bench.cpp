@@ -93,7 +93,8 @@ void tips_table(const std::vector<Creature>& models) {
 void weights_table(const std::vector<Creature>& models) {
   const std::vector<int> counts = {10, 20, 40, 60, 100};
   std::printf(
-      "\nFallback share (vertices that see no bone from inside, of the welded ones) and"
+      "\nFallback share (vertices that see no bone from inside nor reach one that does along the"
+      " surface, of the welded ones) and"
       " weight mass dropped by the influence limit (mean / worst vertex), in %%\n");
   std::printf("| model | welded |");
   for (int n : counts) std::printf(" N = %d |", n);
@@ -276,9 +277,10 @@ std::vector<Influences> skin_of(const posable::rigging::WeightMatrix& w, int kee
       if (w(i, j) > 0.0f) row.emplace_back(static_cast<int>(j), w(i, j));
     }
     if (keep > 0 && static_cast<int>(row.size()) > keep) {
-      std::partial_sort(row.begin(), row.begin() + keep, row.end(), [](const auto& a, const auto& b) {
-        return a.second > b.second || (a.second == b.second && a.first < b.first);
-      });
+      std::partial_sort(row.begin(), row.begin() + keep, row.end(),
+                        [](const auto& a, const auto& b) {
+                          return a.second > b.second || (a.second == b.second && a.first < b.first);
+                        });
       row.resize(static_cast<std::size_t>(keep));
     }
     double total = 0.0;
@@ -357,7 +359,8 @@ void deformation_table(const std::vector<Creature>& models, double reach) {
       const std::vector<std::vector<Motion>> poses = random_poses(skeleton, 8, 20.0);
       const std::vector<Influences> reference_skin = skin_of(a.weights, 0);
       std::vector<std::vector<Eigen::Vector3d>> reference;
-      for (const auto& pose : poses) reference.push_back(blend(mesh.positions, reference_skin, pose));
+      for (const auto& pose : poses)
+        reference.push_back(blend(mesh.positions, reference_skin, pose));
       std::printf("| %s | %d |", c.name.c_str(), count);
       for (const Candidate& candidate : candidates) {
         const std::vector<Influences> skin =
