@@ -231,19 +231,37 @@ class ParallelLLT : public SimplicialLLT {
 
   // factorize() of a + diag(d), for the `a` given to keep_permuted(), on up to `threads`
   // threads. The sums are those of adding d to a copy of a's values, so the factor is the same.
+  //
+  // Row k of L depends only on the rows and columns of a + diag(d) in k's subtree of the
+  // elimination tree. So where the last factorization succeeded, only the rows above a vertex
+  // whose d changed are computed again, and the rest are kept: the factor is still the one a
+  // whole factorization makes, bit for bit. Moving a slider by one handle changes the heat near
+  // one bone, which leaves about half of the work (most of it, for small changes) undone.
   void factorize_parallel(const Eigen::VectorXd& d, int threads) {
     const auto n = static_cast<int>(d.size());
     Eigen::SparseMatrix<double>& ap = permuted_;
     std::copy(base_.begin(), base_.end(), ap.valuePtr());
     for (int i = 0; i < n; ++i) ap.valuePtr()[diagonal_[i]] += d(i);
     m_diag.resize(0);
+    // The rows to compute: all, or the changed vertices and their ancestors.
+    std::vector<char> redo(static_cast<std::size_t>(n), 1);
+    const bool partial = factored_d_.size() == static_cast<std::size_t>(n);
+    if (partial) {
+      std::fill(redo.begin(), redo.end(), char{0});
+      for (int i = 0; i < n; ++i) {
+        if (factored_d_[i] == d(i)) continue;
+        for (int k = m_P.indices()(i); k >= 0 && !redo[k]; k = m_parent[k]) redo[k] = 1;
+      }
+    }
+    factored_d_.clear();  // until this factorization has succeeded
     std::atomic<bool> ok{true};
     const auto rows = [&](const auto& order) {
       std::vector<double> y(static_cast<std::size_t>(n), 0.0);
       std::vector<int> pattern(static_cast<std::size_t>(n));
       std::vector<int> tags(static_cast<std::size_t>(n), -1);
       for (int k : order) {
-        if (!row(ap, k, y.data(), pattern.data(), tags.data())) {
+        if (!redo[k]) continue;
+        if (!row(ap, k, y.data(), pattern.data(), tags.data(), partial)) {
           ok = false;
           return;
         }
@@ -260,11 +278,14 @@ class ParallelLLT : public SimplicialLLT {
     }
     m_info = ok ? Eigen::Success : Eigen::NumericalIssue;
     m_factorizationIsOk = true;
+    if (ok) factored_d_.assign(d.data(), d.data() + n);
   }
 
- private:
   // Row k of L, as Eigen's factorize_preordered computes it (LLT, no shift).
-  bool row(const Eigen::SparseMatrix<double>& ap, int k, double* y, int* pattern, int* tags) {
+  // With `again`, the other rows of the factor are already in place, so each column's count of
+  // rows so far is found (the rows of a column are in ascending order) rather than kept.
+  bool row(const Eigen::SparseMatrix<double>& ap, int k, double* y, int* pattern, int* tags,
+           bool again) {
     const int n = static_cast<int>(ap.cols());
     const int* lp = m_matrix.outerIndexPtr();
     int* li = m_matrix.innerIndexPtr();
@@ -289,6 +310,10 @@ class ParallelLLT : public SimplicialLLT {
     y[k] = 0.0;
     for (; top < n; ++top) {
       const int i = pattern[top];
+      if (again) {
+        m_nonZerosPerCol[i] =
+            static_cast<int>(std::lower_bound(li + lp[i] + 1, li + lp[i + 1], k) - (li + lp[i]));
+      }
       double yi = y[i];
       y[i] = 0.0;
       const double l_ki = yi = yi / lx[lp[i]];
@@ -312,6 +337,7 @@ class ParallelLLT : public SimplicialLLT {
   Eigen::SparseMatrix<double> permuted_;    // P (a + diag(d)) Pᵀ, upper triangle
   std::vector<double> base_;                // P a Pᵀ's values
   std::vector<Eigen::Index> diagonal_;      // where each vertex's diagonal lies in permuted_
+  std::vector<double> factored_d_;          // d of the factor in place; empty if there is none
 };
 
 }  // namespace

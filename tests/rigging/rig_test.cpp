@@ -103,6 +103,30 @@ TEST(Rig, SameRigOnOneThreadAndOnSeveral) {
   }
 }
 
+TEST(Rig, ReRiggingAtAnotherCountGivesTheRigOfAFreshRigger) {
+  // The heat solver refactors only what a new count changes; the rig must not show it. Counts one
+  // apart (a slider dragged), far apart, and back again, on one and on several threads.
+  test::Shape s = test::bent_tube(0.2, 1.0, 40, 48);
+  s.append(test::uv_sphere({0.3, 1.4, 0}, 0.25, 24, 48));
+  ASSERT_GT(s.vertex_count(), 2048);
+  for (int threads : {1, 2}) {
+    RiggerOptions options;
+    options.threads = threads;
+    RiggerResult slider = Rigger::create({s.positions, s.triangles}, {}, options);
+    ASSERT_TRUE(slider.ok()) << slider.error;
+    for (int handles : {17, 18, 19, 18, 40, 3, 41, 17}) {
+      const RigResult moved = slider.rigger->rig(handles);
+      RiggerResult fresh = Rigger::create({s.positions, s.triangles}, {}, options);
+      ASSERT_TRUE(fresh.ok()) << fresh.error;
+      const RigResult once = fresh.rigger->rig(handles);
+      ASSERT_TRUE(moved.ok() && once.ok());
+      EXPECT_EQ(moved.rig.parent, once.rig.parent) << handles;
+      EXPECT_EQ(moved.rig.joints, once.rig.joints) << handles;
+      EXPECT_EQ(moved.rig.weights, once.rig.weights) << handles;  // bit for bit
+    }
+  }
+}
+
 TEST(Rig, ConcurrentRigsOfOneRiggerAgree) {
   const test::Shape s = test::capsule({0, 0, 0}, 0.3, 2.0, 16, 32);
   RiggerResult made = Rigger::create({s.positions, s.triangles});

@@ -4,7 +4,7 @@
 //  2. scaling: a sample model subdivided to about 10k, 50k, 100k and 250k vertices, rigged at 20
 //     and 100 handles, with the peak resident memory of a process doing only that;
 //  3. the slider: a ~10k-vertex model (and every scan given) re-rigged at a new handle count,
-//     from the stored history;
+//     from the stored history, one count on from the last rig (a step) or from far away (a jump);
 //  4. end to end, for every mesh file given on the command line (real scans: they are read where
 //     they lie, never copied here): `posable-rig IN -n N -o OUT.glb` on 1 thread and on all, its
 //     phases, peak memory, whether both thread counts give the same GLB byte for byte, and, where
@@ -254,22 +254,30 @@ void slider_rows(const std::string& name, const FlatMesh& mesh, int repeats) {
   const auto rigger = make_rigger(mesh, nullptr);
   std::printf(
       "\nTable 3: re-rig at a new handle count, %s (%zu vertices, %d threads; rig = spheres"
-      " from the history + skeleton + heat weights + top-4 skin; medians of %d runs)\n",
+      " from the history + skeleton + heat weights + skin; medians of %d runs). A slider moves"
+      " one count at a time and the heat solver refactors only what that changes, so each"
+      " timed rig at N follows an untimed one at N - 1 (a step); `jump` follows one at the far"
+      " end of the range instead (100, or 2 for counts above 50).\n",
       name.c_str(), mesh.positions.size() / 3, rigger->preparation().threads, repeats);
   std::printf(
-      "| handles | rig ms | nearest ms | factor ms | solve ms | post ms | total ms |\n"
-      "|---|---|---|---|---|---|---|\n");
-  double worst = 0.0;
+      "| handles | rig ms | nearest ms | factor ms | solve ms | post ms | step total ms |"
+      " jump factor ms | jump total ms |\n|---|---|---|---|---|---|---|---|---|\n");
+  double worst = 0.0, worst_jump = 0.0;
+  const auto timed = [&](int from, int handles) {
+    if (!rigger->rig(from).ok()) std::exit(1);
+    auto result = rigger->rig(handles);
+    if (!result.ok()) {
+      std::fprintf(stderr, "rig failed: %s\n", result.error.c_str());
+      std::exit(1);
+    }
+    return result;
+  };
   for (int handles : {2, 5, 8, 10, 15, 20, 30, 40, 60, 100}) {
-    std::vector<double> rig, nearest, factor, solve, post, total;
+    std::vector<double> rig, nearest, factor, solve, post, total, jump_factor, jump_total;
     int got = 0;
     for (int r = 0; r < repeats; ++r) {
-      const auto result = rigger->rig(handles);
-      if (!result.ok()) {
-        std::fprintf(stderr, "rig failed: %s\n", result.error.c_str());
-        std::exit(1);
-      }
-      const auto& rep = result.rig.report;
+      const auto step = timed(std::max(handles - 1, 1), handles);
+      const auto& rep = step.rig.report;
       rig.push_back(rep.rig_seconds);
       nearest.push_back(rep.nearest_seconds);
       factor.push_back(rep.factor_seconds);
@@ -277,13 +285,19 @@ void slider_rows(const std::string& name, const FlatMesh& mesh, int repeats) {
       post.push_back(rep.post_seconds);
       total.push_back(rep.rig_seconds + rep.skin_seconds + rep.post_seconds);
       got = rep.handles;
+      const auto jump = timed(handles > 50 ? 2 : 100, handles);
+      const auto& j = jump.rig.report;
+      jump_factor.push_back(j.factor_seconds);
+      jump_total.push_back(j.rig_seconds + j.skin_seconds + j.post_seconds);
     }
     worst = std::max(worst, median(total));
-    std::printf("| %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", got, 1e3 * median(rig),
-                1e3 * median(nearest), 1e3 * median(factor), 1e3 * median(solve),
-                1e3 * median(post), 1e3 * median(total));
+    worst_jump = std::max(worst_jump, median(jump_total));
+    std::printf("| %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", got,
+                1e3 * median(rig), 1e3 * median(nearest), 1e3 * median(factor), 1e3 * median(solve),
+                1e3 * median(post), 1e3 * median(total), 1e3 * median(jump_factor),
+                1e3 * median(jump_total));
   }
-  std::printf("slowest count: %.2f ms\n", 1e3 * worst);
+  std::printf("slowest count: %.2f ms a step, %.2f ms a jump\n", 1e3 * worst, 1e3 * worst_jump);
   std::fflush(stdout);
 }
 
