@@ -47,9 +47,8 @@ Skin limited_skin(const WeightMatrix& weights, const Eigen::MatrixX3i& triangles
     if (significant > k_max) ++stats.vertices_over_limit;
   }
 
-  // Each joint's region in one piece per part of the mesh: where a joint's small weight ranks
-  // among a vertex's 8 largest only here and there, those islands are cut, and the piece that
-  // holds the joint's largest weight in the part stays. Influence slots that share a joint across
+  // Where a joint's small weight ranks among a vertex's 8 largest only here and there, those
+  // islands are cut; the pieces where it is large stay. Influence slots that share a joint across
   // an edge are joined.
   UnionFind pieces(n * k_max);
   std::vector<std::array<int, k_max>> used(static_cast<std::size_t>(n));  // joint, -1 if empty
@@ -75,8 +74,9 @@ Skin limited_skin(const WeightMatrix& weights, const Eigen::MatrixX3i& triangles
   }
   // Each piece's largest weight, and each (joint, part)'s: a piece is kept when its largest
   // weight is at least island_share of the joint's largest in the part (a joint whose heat
-  // cell is itself in two pieces keeps both).
-  constexpr float island_share = 0.1f;
+  // cell is itself in two pieces keeps both). Cutting more would drop more of the weight solved
+  // at some vertices (a tenth: 15.6% at the worst vertex of the beast scan at 100 handles).
+  constexpr float island_share = 0.05f;
   std::vector<int> piece(static_cast<std::size_t>(n) * k_max, -1);
   std::vector<float> piece_weight(static_cast<std::size_t>(n) * k_max, 0.0f);
   // Per (joint, part) in a table where that is small (one part, or few), else in a map.

@@ -311,10 +311,9 @@ TEST(EditingSession, ExportsThePoseSkinnedOnItsJointsOrBaked) {
   }
   const std::string tools = std::string(POSABLE_SOURCE_DIR) + "/tests/tools/";
   if (fs::exists(tools + "node_modules/three/package.json")) {
-    const std::string three = "node '" + tools + "pose_with_three.mjs' '" + skinned +
-                              "' --posed-like '" + baked + "'" +
-                              (second_set ? " --tolerance 2e-3" : "") + " > '" +
-                              (dir / "three.txt").string() + "' 2>&1";
+    const std::string three =
+        "node '" + tools + "pose_with_three.mjs' '" + skinned + "' --posed-like '" + baked + "'" +
+        (second_set ? " --tolerance 2e-3" : "") + " > '" + (dir / "three.txt").string() + "' 2>&1";
     EXPECT_EQ(std::system(three.c_str()), 0) << read_text(dir / "three.txt");
   }
   if (std::system("command -v blender > /dev/null 2>&1") == 0) {

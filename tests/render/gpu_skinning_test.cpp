@@ -131,8 +131,8 @@ TEST_P(GpuSkinning, EightInfluencesMatchCpuReference) {
   ASSERT_TRUE(mesh.has_second_influences());
   scene::Pose pose = scene::rest_pose(model.skeleton);
   for (int j = 0; j < joints; ++j) {
-    pose.local[static_cast<std::size_t>(j)].rotation =
-        glm::angleAxis(0.12f, glm::normalize(glm::vec3(1.0f, 0.0f, 0.3f * static_cast<float>(j % 3))));
+    pose.local[static_cast<std::size_t>(j)].rotation = glm::angleAxis(
+        0.12f, glm::normalize(glm::vec3(1.0f, 0.0f, 0.3f * static_cast<float>(j % 3))));
   }
   expect_gpu_matches_cpu(*gpu.renderer, model, pose, GetParam().method);
   // The second set counts: without it the same pose skins elsewhere.

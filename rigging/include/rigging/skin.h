@@ -25,12 +25,13 @@ struct Skin {
 };
 
 /// Keeps the max_influences largest weights of every welded vertex, renormalized, and hands them
-/// to every input vertex through `welded_of`. A joint's region does not fall into islands: where
-/// its weight ranks among a vertex's largest only in a piece cut off (along `triangles`, the
-/// welded mesh's) from where it is large, and stays below a tenth of its largest weight in that
-/// part of the mesh (`part_of`, welded vertex -> part) there, the piece is dropped. Records what the limit cost in `stats` (the weights
-/// the heat solve gives are all but sparse enough, HeatOptions::reach). Weight columns are joint
-/// indices (at most 65536 joints). Deterministic; the calling thread.
+/// to every input vertex through `welded_of`. Islands are cut: where a joint's weight ranks among
+/// a vertex's largest only in a piece (joined along `triangles`, the welded mesh's) whose largest
+/// weight for it is under a twentieth of its largest in that part of the mesh (`part_of`, welded
+/// vertex -> part), the piece is dropped, so a joint's region does not scatter. Records what the
+/// limit cost in `stats` (the weights the heat solve gives are all but sparse enough,
+/// HeatOptions::reach). Weight columns are joint indices (at most 65536 joints). Deterministic;
+/// the calling thread.
 Skin limited_skin(const WeightMatrix& weights, const Eigen::MatrixX3i& triangles,
                   const std::vector<int>& part_of, const std::vector<int>& welded_of,
                   WeightStats& stats);

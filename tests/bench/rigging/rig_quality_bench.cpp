@@ -25,8 +25,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <map>
 #include <memory>
+#include <numeric>
 #include <random>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -90,6 +93,66 @@ void tips_table(const std::vector<Creature>& models) {
   }
 }
 
+// Joints of `rig` whose region (the vertices where the skin gives them weight) falls into more
+// pieces than the parts of the mesh it touches, pieces joined along triangle edges and through
+// vertices at the same place.
+int split_regions(const Rig& rig, const posable::rigging::test::Shape& shape) {
+  const int n = shape.vertex_count();
+  std::vector<int> root(static_cast<std::size_t>(n));
+  const auto find = [&](int i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  const auto unite = [&](int a, int b) { root[find(a)] = find(b); };
+  // The parts: triangles and shared positions.
+  std::iota(root.begin(), root.end(), 0);
+  std::map<std::array<float, 3>, int> at;
+  for (int i = 0; i < n; ++i) {
+    const std::array<float, 3> p = {shape.positions[3 * i], shape.positions[3 * i + 1],
+                                    shape.positions[3 * i + 2]};
+    const auto [it, inserted] = at.emplace(p, i);
+    if (!inserted) unite(i, it->second);
+  }
+  for (std::size_t t = 0; t + 2 < shape.triangles.size(); t += 3) {
+    for (int e = 0; e < 3; ++e) unite(shape.triangles[t + e], shape.triangles[t + (e + 1) % 3]);
+  }
+  std::vector<int> part(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) part[i] = find(i);
+  int split = 0;
+  for (int joint = 0; joint < static_cast<int>(rig.parent.size()); ++joint) {
+    const auto has = [&](int v) {
+      for (std::size_t k = 0; k < rig.weights[v].size(); ++k) {
+        if (rig.joints[v][k] == joint && rig.weights[v][k] > 0.0f) return true;
+      }
+      return false;
+    };
+    std::iota(root.begin(), root.end(), 0);
+    std::map<std::array<float, 3>, int> first;
+    for (int i = 0; i < n; ++i) {
+      if (!has(i)) continue;
+      const std::array<float, 3> p = {shape.positions[3 * i], shape.positions[3 * i + 1],
+                                      shape.positions[3 * i + 2]};
+      const auto [it, inserted] = first.emplace(p, i);
+      if (!inserted) unite(i, it->second);
+    }
+    for (std::size_t t = 0; t + 2 < shape.triangles.size(); t += 3) {
+      for (int e = 0; e < 3; ++e) {
+        const auto a = static_cast<int>(shape.triangles[t + e]);
+        const auto b = static_cast<int>(shape.triangles[t + (e + 1) % 3]);
+        if (has(a) && has(b)) unite(a, b);
+      }
+    }
+    std::set<int> pieces, parts;
+    for (int i = 0; i < n; ++i) {
+      if (!has(i)) continue;
+      pieces.insert(find(i));
+      parts.insert(part[i]);
+    }
+    split += pieces.size() > parts.size() ? 1 : 0;
+  }
+  return split;
+}
+
 void weights_table(const std::vector<Creature>& models) {
   const std::vector<int> counts = {10, 20, 40, 60, 100};
   std::printf(
@@ -98,15 +161,16 @@ void weights_table(const std::vector<Creature>& models) {
       " weight mass dropped by the influence limit (mean / worst vertex), in %%\n");
   std::printf("| model | welded |");
   for (int n : counts) std::printf(" N = %d |", n);
-  std::printf(" rig ms at 100 |\n|---|---|");
+  std::printf(" rig ms at 100 | joints whose region is in pieces, per N |\n|---|---|");
   for (std::size_t k = 0; k < counts.size(); ++k) std::printf("---|");
-  std::printf("---|\n");
+  std::printf("---|---|\n");
   for (const Creature& c : models) {
     const auto rigger = make_rigger(c);
     if (!rigger) continue;
     const int welded = rigger->preparation().welded_vertices;
     std::printf("| %s | %d |", c.name.c_str(), welded);
     double ms = 0.0;
+    std::string split;
     for (int n : counts) {
       const auto start = std::chrono::steady_clock::now();
       const Rig rig = rig_at(*rigger, n);
@@ -114,8 +178,9 @@ void weights_table(const std::vector<Creature>& models) {
       const auto& w = rig.report.weights;
       std::printf(" %.2f ; %.2f / %.1f |", 100.0 * w.unseen_vertices / welded,
                   100.0 * w.mean_dropped, 100.0 * w.max_dropped);
+      split += (split.empty() ? "" : " / ") + std::to_string(split_regions(rig, c.shape));
     }
-    std::printf(" %.0f |\n", ms);
+    std::printf(" %.0f | %s |\n", ms, split.c_str());
     std::fflush(stdout);
   }
 }
@@ -359,6 +424,7 @@ void deformation_table(const std::vector<Creature>& models, double reach) {
       const std::vector<std::vector<Motion>> poses = random_poses(skeleton, 8, 20.0);
       const std::vector<Influences> reference_skin = skin_of(a.weights, 0);
       std::vector<std::vector<Eigen::Vector3d>> reference;
+      reference.reserve(poses.size());
       for (const auto& pose : poses)
         reference.push_back(blend(mesh.positions, reference_skin, pose));
       std::printf("| %s | %d |", c.name.c_str(), count);

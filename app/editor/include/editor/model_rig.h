@@ -21,7 +21,8 @@ struct FlatMesh {
 FlatMesh flatten(const scene::Model& model);
 
 /// Gives the model the rig's skeleton (joints named joint_0…, radii for handles) and each mesh its
-/// slice of the rig's skin (the second set of 4 influences only on meshes that use it). Precondition: the rig was made from flatten(model).
+/// slice of the rig's skin (the second set of 4 influences only on meshes that use it).
+/// Precondition: the rig was made from flatten(model).
 void apply_rig(const rigging::Rig& rig, scene::Model& model);
 
 /// The per-model rigging state for a model: build once (on a worker thread), rig at any handle

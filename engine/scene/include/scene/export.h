@@ -38,8 +38,8 @@ struct ExportOptions {
 /// bind matrices that translate by -rest_position; JOINTS_0 (unsigned byte below 256 joints, else
 /// unsigned short) and WEIGHTS_0 (float, renormalized to sum 1; unused slots are joint 0 with
 /// weight 0), and JOINTS_1/WEIGHTS_1 alike where a mesh has a second set of 4 influences that
-/// some vertex uses (the 8 then sum to 1). skin.skeleton is the root joint when there is one; a forest of several roots hangs
-/// under one extra node, "skeleton", which is then skin.skeleton.
+/// some vertex uses (the 8 then sum to 1). skin.skeleton is the root joint when there is one; a
+/// forest of several roots hangs under one extra node, "skeleton", which is then skin.skeleton.
 ///
 /// The failure's message names the file and the problem.
 Status save_glb(const Model& model, const std::string& path, const ExportOptions& options = {});

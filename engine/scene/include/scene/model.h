@@ -85,8 +85,7 @@ struct Mesh {
            weights.size() == positions.size();
   }
   [[nodiscard]] bool has_second_influences() const {
-    return skinned() && joints_1.size() == positions.size() &&
-           weights_1.size() == positions.size();
+    return skinned() && joints_1.size() == positions.size() && weights_1.size() == positions.size();
   }
 
   /// Unit vertex normals from the triangles, each the area-weighted sum of its faces' normals

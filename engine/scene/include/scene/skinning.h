@@ -43,8 +43,8 @@ struct SkinnedVertices {
 ///
 /// The influences are the 4 of joints/weights and, where the mesh has them, the 4 of
 /// joints_1/weights_1. Weights are used as given (they should sum to 1). A mesh without a skin
-/// (empty joints or weights) comes back unchanged; influences of zero weight or whose joint index is outside the
-/// palette are skipped rather than read out of bounds.
+/// (empty joints or weights) comes back unchanged; influences of zero weight or whose joint index
+/// is outside the palette are skipped rather than read out of bounds.
 SkinnedVertices skin_mesh(const Mesh& mesh, const std::vector<glm::mat4>& palette,
                           SkinningMethod method);
 
