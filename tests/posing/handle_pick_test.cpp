@@ -41,6 +41,35 @@ TEST(HandlePick, SmallHandleGetsANineMillimetreTarget) {
   EXPECT_FALSE(pick_handle(s, globals, glm::mat4(1.0f), dense, centre + glm::vec2(0, 54.5f)).hit());
 }
 
+// A broad finger (its contact radius from the phone) reaches as far as its contact, but no
+// farther than the width of the 9 mm target (54 px at 6 px/mm), however broad it says it is.
+TEST(HandlePick, ABroadFingerReachesAsFarAsItsContact) {
+  scene::Skeleton s;
+  s.joints.push_back({"a", -1, {0.0f, 0.0f, 0.0f}, 0.005f});
+  const camera::Camera camera = camera_at({0.0f, 0.0f, 1.0f});
+  const auto globals = rest_globals(s);
+  const glm::vec2 centre(319.5f, 239.5f);
+  PickOptions broad;
+  broad.touch_radius = 40.0f;
+  EXPECT_FALSE(
+      pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(39.5f, 0)).hit());
+  EXPECT_TRUE(
+      pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(39.5f, 0), broad).hit());
+  EXPECT_FALSE(
+      pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(40.5f, 0), broad).hit());
+  PickOptions palm;
+  palm.touch_radius = 300.0f;
+  EXPECT_TRUE(
+      pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(53.5f, 0), palm).hit());
+  EXPECT_FALSE(
+      pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(54.5f, 0), palm).hit());
+  PickOptions fingertip;  // a contact smaller than the target changes nothing
+  fingertip.touch_radius = 10.0f;
+  EXPECT_TRUE(
+      pick_handle(s, globals, glm::mat4(1.0f), camera, centre + glm::vec2(26.5f, 0), fingertip)
+          .hit());
+}
+
 TEST(HandlePick, LargeHandleIsHitWhereverItIsDrawn) {
   scene::Skeleton s;
   // A sphere of 0.1 (drawn at 0.6 of it, scene/handle_size.h: 30 px at 1 m), in a skeleton long

@@ -266,6 +266,20 @@ INSTANTIATE_TEST_SUITE_P(Views, Gestures,
 // The sign convention on a rig where the answer is known by eye: the camera looks down -Z at a
 // bone pointing +X; a counter-clockwise sweep on screen must swing the tip towards +Y (up), which
 // is counter-clockwise as seen from the camera. In portrait the same holds on the turned screen.
+// The finger's contact radius, as the phone reports it with the touch, widens the target.
+TEST(PoseEditor, ABroadFingerPicksAHandleBeyondTheNineMillimetreTarget) {
+  const GestureView v = view_of(camera_at({0.0f, 0.0f, 1.0f}));
+  for (const float radius : {0.0f, 40.0f}) {
+    PoseEditor editor = rest_editor();
+    const glm::vec2 tip = screen_of(editor, v, 2);
+    const glm::vec2 beyond = tip + 35.0f * glm::normalize(tip - screen_of(editor, v, 1));
+    TouchEvent down = touch_event(1, began, beyond);
+    down.radius = radius;
+    editor.touch(down, v);
+    EXPECT_EQ(editor.selected(), radius > 0.0f ? 2 : -1) << radius;
+  }
+}
+
 TEST(PoseEditor, CounterClockwiseOnScreenIsCounterClockwiseAsSeen) {
   for (const Fit fit : {Fit::Identity, Fit::Portrait}) {
     PoseEditor editor = rest_editor();

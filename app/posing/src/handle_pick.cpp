@@ -1,5 +1,6 @@
 #include <posing/handle_pick.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <posing/joint_drag.h>
@@ -17,7 +18,9 @@ Pick pick_handle(const scene::Skeleton& skeleton, const std::vector<glm::mat4>& 
     return best;
   }
   const float world_scale = std::cbrt(std::abs(glm::determinant(glm::mat3(model_to_world))));
-  const float min_radius = 0.5f * options.min_target_mm * camera.pixels_per_mm;
+  const float target_mm = options.min_target_mm * camera.pixels_per_mm;
+  const float min_radius =
+      std::max(0.5f * target_mm, std::min(std::max(options.touch_radius, 0.0f), target_mm));
   const std::vector<float> radii = scene::handle_radii(skeleton);
 
   struct Candidate {

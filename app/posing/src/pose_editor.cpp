@@ -164,8 +164,10 @@ void PoseEditor::begin_finger(const TouchEvent& event, const GestureView& view) 
     tap_moved_ = false;
     paused_ = false;
     status_.clear();
+    PickOptions pick_options = options_.pick;
+    pick_options.touch_radius = event.radius;
     const Pick pick = pick_handle(skeleton_, globals_, view.model_to_world, view.camera,
-                                  event.position, options_.pick);
+                                  event.position, pick_options);
     if (!pick.hit()) {
       state_ = State::Pending;
       return;

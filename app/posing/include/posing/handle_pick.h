@@ -24,6 +24,10 @@ struct PickOptions {
   /// equally near; the one nearer the camera wins. This resolves handles drawn on top of
   /// each other (one behind another along the touch ray).
   float tie_pixels = 1.0f;
+  /// Radius of the finger's contact, view pixels (TouchEvent::radius; 0 when unknown). A broad
+  /// finger reaches a handle as far as its contact does, up to the width of the smallest target
+  /// (a palm or a reported 50 mm must not reach every handle on screen).
+  float touch_radius = 0.0f;
 };
 
 /// A handle under the finger: the joint, its distance on screen from the touch (view pixels) and
@@ -38,10 +42,10 @@ struct Pick {
 /// The handle under `view_pixel`. `globals` are the model-space joint transforms of the current
 /// pose (scene::global_transforms); `model_to_world` places the model in the world and must be a
 /// similarity (rotation, uniform scale, translation). A handle is a candidate when it lies in
-/// front of the near plane and the touch falls within max(drawn radius, min_target_mm / 2) of its
-/// projected centre; among candidates the smallest screen distance wins, then the smallest depth.
-/// Returns a Pick with joint -1 when there is none, or when the inputs do not match
-/// (globals.size() != skeleton.joints.size()).
+/// front of the near plane and the touch falls within max(drawn radius, min_target_mm / 2, touch
+/// radius up to min_target_mm) of its projected centre; among candidates the smallest screen
+/// distance wins, then the smallest depth. Returns a Pick with joint -1 when there is none, or when
+/// the inputs do not match (globals.size() != skeleton.joints.size()).
 Pick pick_handle(const scene::Skeleton& skeleton, const std::vector<glm::mat4>& globals,
                  const glm::mat4& model_to_world, const camera::Camera& camera,
                  const glm::vec2& view_pixel, const PickOptions& options = {});
