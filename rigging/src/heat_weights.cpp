@@ -253,6 +253,10 @@ class ParallelLLT : public SimplicialLLT {
         for (int k = m_P.indices()(i); k >= 0 && !redo[k]; k = m_parent[k]) redo[k] = 1;
       }
     }
+    if (partial) {
+      // Every column's rows so far: its diagonal, then those of kept rows, skipped in row().
+      for (int i = 0; i < n; ++i) m_nonZerosPerCol[i] = 1;
+    }
     factored_d_.clear();  // until this factorization has succeeded
     std::atomic<bool> ok{true};
     const auto rows = [&](const auto& order) {
@@ -283,7 +287,8 @@ class ParallelLLT : public SimplicialLLT {
 
   // Row k of L, as Eigen's factorize_preordered computes it (LLT, no shift).
   // With `again`, the other rows of the factor are already in place, so each column's count of
-  // rows so far is found (the rows of a column are in ascending order) rather than kept.
+  // rows so far is moved on past those of the kept rows (a column's rows are in ascending order,
+  // and rows come here in ascending order) rather than counted.
   bool row(const Eigen::SparseMatrix<double>& ap, int k, double* y, int* pattern, int* tags,
            bool again) {
     const int n = static_cast<int>(ap.cols());
@@ -310,9 +315,8 @@ class ParallelLLT : public SimplicialLLT {
     y[k] = 0.0;
     for (; top < n; ++top) {
       const int i = pattern[top];
-      if (again) {
-        m_nonZerosPerCol[i] =
-            static_cast<int>(std::lower_bound(li + lp[i] + 1, li + lp[i + 1], k) - (li + lp[i]));
+      if (again) {  // on past the kept rows, which come first in the column's ascending rows
+        while (li[lp[i] + m_nonZerosPerCol[i]] < k) ++m_nonZerosPerCol[i];
       }
       double yi = y[i];
       y[i] = 0.0;
