@@ -598,7 +598,7 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
       nearest_visible_bones(v, bones, centre_shells, segments, *s.rays,
                             s.options.max_visibility_tests, s.mesh.part_count > 1, s.threads);
   if (std::any_of(nearest.begin(), nearest.end(), [](const NearestBones& x) { return !x.seen; })) {
-    out.stats.reached_vertices = reach_along_surface(v, s.mesh.triangles, nearest);
+    out.stats.reached_vertices = reach_along_surface(s.mesh.triangles, nearest);
   }
   Eigen::VectorXd heat(n);
   const std::vector<double> spacing =
@@ -610,7 +610,7 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
       d = std::min(d, s.options.reach * spacing[nearest[i].bone[k]]);
     }
     d = std::max(d, s.options.min_distance);
-    heat(i) = 1.0 / (d * d);
+    heat(i) = nearest[i].reached ? 0.0 : 1.0 / (d * d);
   }
   if (out.stats.unseen_vertices > 0) {
     std::vector<char> part_seen(static_cast<std::size_t>(s.mesh.part_count), 0);

@@ -1,6 +1,6 @@
 #pragma once
-// What each vertex takes its heat from (H = 1/d² toward the bones it sees), and the way a
-// vertex that sees none finds one along the surface.
+// What each vertex takes its heat from (H = 1/d² toward the bones it sees), and which vertices
+// that see none are reached along the surface from those that do.
 
 #include <array>
 #include <vector>
@@ -17,17 +17,16 @@ struct NearestBones {
   int count = 0;
   double distance = 0.0;  // to the point it takes its heat from
   bool seen = false;      // false: nothing visible, bone[0] is the nearest one
-  bool reached = false;   // not seen, but took the bones of a seen vertex along the surface
+  bool reached = false;   // not seen, but a seen vertex is reached along the surface: no heat
 };
 
-/// Gives every vertex that sees no bone the bones of the seen vertex nearest to it along the
-/// mesh's edges (those of `triangles`), at the distance of that
-/// vertex's bones plus the way there, and marks it `reached`. A toe behind its neighbour, a jaw
-/// behind the teeth, or a claw curled under a hand sees no joint in a straight line, yet belongs
-/// to the bones its own surface leads to, not to whatever bone is nearest through the air. A part
-/// of the mesh where nothing sees a bone keeps the nearest bone. Serial and deterministic.
-/// Returns how many vertices were reached.
-int reach_along_surface(const Eigen::MatrixX3d& v, const Eigen::MatrixX3i& triangles,
-                        std::vector<NearestBones>& nearest);
+/// Marks `reached` every vertex that sees no bone but whose surface leads (along the edges of
+/// `triangles`, through other such vertices) to one that sees a bone. A toe behind its neighbour,
+/// the inside of a mouth or a claw curled under a hand sees no joint in a straight line, yet
+/// belongs to the bones its own surface leads to, not to whatever bone is nearest through the air:
+/// such a vertex takes no heat of its own (H = 0), so its weights are the smooth blend the heat
+/// equation carries in from the seen vertices around it. A part where nothing sees a bone keeps
+/// its nearest bone. Returns how many vertices were reached.
+int reach_along_surface(const Eigen::MatrixX3i& triangles, std::vector<NearestBones>& nearest);
 
 }  // namespace posable::rigging
