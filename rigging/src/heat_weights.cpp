@@ -208,7 +208,10 @@ class ParallelLLT : public SimplicialLLT {
   void keep_permuted(const Eigen::SparseMatrix<double>& a) {
     // Permuting entry numbers instead of values gives, for each entry of the permuted matrix,
     // the entry of `a` it copies.
-    Eigen::SparseMatrix<double> numbers = a;
+    // Assigned rather than copy-constructed: Eigen's copy constructor leaks its first array when
+    // a later allocation fails, and the out-of-memory test makes every allocation fail in turn.
+    Eigen::SparseMatrix<double> numbers;
+    numbers = a;
     for (Eigen::Index k = 0; k < numbers.nonZeros(); ++k) {
       numbers.valuePtr()[k] = static_cast<double>(k);
     }
