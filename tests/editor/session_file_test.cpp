@@ -105,6 +105,12 @@ TEST(SessionFile, BadFilesGiveErrorsAndLeaveTheStateAlone) {
        R"({"format":"posable-session","version":1,"model":"m.glb","handles":4,
            "committed_model":"../../etc/x.glb",
            "placement":{"position":[0,0,0],"yaw":0,"scale":1}})"},
+      {"mode.json",
+       R"({"format":"posable-session","version":1,"model":"m.glb","handles":4,"mode":{}})"},
+      {"format.json", R"({"format": 7, "version": 1})"},
+      {"free_camera.json",
+       R"({"format":"posable-session","version":1,"model":"m.glb","handles":4,
+           "view":{"free_camera":"yes"}})"},
   };
   for (const auto& [name, text] : cases) {
     const fs::path path = dir / name;

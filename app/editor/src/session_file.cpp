@@ -63,7 +63,9 @@ std::string session_to_json(const SessionState& state) {
   return j.dump(2) + "\n";
 }
 
-bool session_from_json(const std::string& text, SessionState& state, std::string& error) {
+namespace {
+
+bool read_session(const std::string& text, SessionState& state, std::string& error) {
   const json j = json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) {
     error = "is not a JSON object";
@@ -170,6 +172,19 @@ bool session_from_json(const std::string& text, SessionState& state, std::string
   }
   state = std::move(s);
   return true;
+}
+
+}  // namespace
+
+bool session_from_json(const std::string& text, SessionState& state, std::string& error) {
+  // A field of another type than its default (a "mode" that is an object) makes the JSON
+  // library's value() throw; such a file is refused like any other bad one.
+  try {
+    return read_session(text, state, error);
+  } catch (const json::exception& e) {
+    error = std::string("has a field of the wrong type (") + e.what() + ")";
+    return false;
+  }
 }
 
 std::string write_file_atomic(const std::string& path, const std::string& bytes) {
