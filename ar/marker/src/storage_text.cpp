@@ -1,6 +1,7 @@
 #include "storage_text.h"
 
 #include <fast_float/fast_float.h>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -33,6 +34,13 @@ json storage_scalar(std::string_view t) {
     return std::numeric_limits<double>::quiet_NaN();
   }
   return std::string(t);
+}
+
+std::string at_line(std::string_view text, std::size_t at, const std::string& message) {
+  const std::size_t end = std::min(at, text.size());
+  const auto breaks =
+      std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(end), '\n');
+  return "line " + std::to_string(breaks + 1) + ": " + message;
 }
 
 Result<json> parse_storage_text(std::string_view text) {

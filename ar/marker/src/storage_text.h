@@ -29,6 +29,10 @@ Result<nlohmann::json> parse_storage_xml(std::string_view text);
 /// ".Nan" as OpenCV writes them), true or false, else the text as a string.
 nlohmann::json storage_scalar(std::string_view text);
 
+/// `message` prefixed with the line (from 1) that byte `at` of `text` is on, for the parsers'
+/// errors.
+std::string at_line(std::string_view text, std::size_t at, const std::string& message);
+
 /// Nesting deeper than this is refused before it can exhaust the stack.
 inline constexpr int max_storage_depth = 64;
 

@@ -52,11 +52,7 @@ class XmlReader {
   static bool space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
   json fail(const std::string& message) {
-    if (ok()) {
-      std::size_t line = 1;
-      for (std::size_t i = 0; i < at_ && i < s_.size(); ++i) line += s_[i] == '\n' ? 1 : 0;
-      error_ = "line " + std::to_string(line) + ": " + message;
-    }
+    if (ok()) error_ = at_line(s_, at_, message);
     at_ = s_.size();
     return nullptr;
   }

@@ -61,11 +61,7 @@ class YamlReader {
   }
 
   json fail(const std::string& message) {
-    if (ok()) {
-      std::size_t line = 1;
-      for (std::size_t i = 0; i < at_ && i < s_.size(); ++i) line += s_[i] == '\n' ? 1 : 0;
-      error_ = "line " + std::to_string(line) + ": " + message;
-    }
+    if (ok()) error_ = at_line(s_, at_, message);
     at_ = s_.size();  // stop every loop
     return nullptr;
   }
