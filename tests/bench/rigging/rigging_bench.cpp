@@ -39,6 +39,7 @@ namespace {
 
 using posable::editor::FlatMesh;
 using posable::rigging::Rigger;
+using posable::rigging::RiggerOptions;
 using Clock = std::chrono::steady_clock;
 
 double median(std::vector<double> v) {
@@ -150,9 +151,14 @@ RigTimes time_rig(const Rigger& rigger, int handles, int repeats) {
   return t;
 }
 
+// Threads the in-process tables rig with (--threads; 0: one per hardware thread).
+int bench_threads = 0;
+
 std::unique_ptr<Rigger> make_rigger(const FlatMesh& mesh, double* seconds) {
   const auto start = Clock::now();
-  auto made = Rigger::create(mesh.input());
+  RiggerOptions options;
+  options.threads = bench_threads;
+  auto made = Rigger::create(mesh.input(), {}, options);
   if (!made.ok()) {
     std::fprintf(stderr, "rigger failed: %s\n", made.error.c_str());
     std::exit(1);
@@ -475,12 +481,15 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape): a tool 
       slider = true;
     else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
       repeats = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
+      bench_threads = std::max(0, std::atoi(argv[++i]));
     else if (argv[i][0] != '-')
       scans.emplace_back(argv[i]);
     else {
-      std::fprintf(stderr,
-                   "usage: rigging_bench [--models] [--scaling] [--slider] [--repeats N]"
-                   " [MESH...]\n");
+      std::fprintf(
+          stderr,
+          "usage: rigging_bench [--models] [--scaling] [--slider] [--repeats N] [--threads N]"
+          " [MESH...]\n");
       return 2;
     }
   }
