@@ -186,8 +186,8 @@ RigResult Rigger::rig_unguarded(int handles, const Progress& progress) const {
 
   start = std::chrono::steady_clock::now();
   const PreparedMesh& mesh = state_->mesh;
-  Skin skin =
-      limited_skin(heat.weights, mesh.triangles, mesh.part_of, mesh.welded_of, report.weights);
+  Skin skin = limited_skin(heat.weights, mesh.triangles, mesh.part_of, mesh.welded_of,
+                           report.weights, state_->threads);
   Rig& rig = result.rig;
   rig.joints = std::move(skin.joints);
   rig.weights = std::move(skin.weights);

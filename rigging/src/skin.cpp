@@ -4,6 +4,7 @@
 #include <cassert>
 #include <unordered_map>
 
+#include "parallel.h"
 #include "union_find.h"
 
 namespace posable::rigging {
@@ -13,7 +14,7 @@ constexpr float significant_weight = 1e-3f;
 
 Skin limited_skin(const WeightMatrix& weights, const Eigen::MatrixX3i& triangles,
                   const std::vector<int>& part_of, const std::vector<int>& welded_of,
-                  WeightStats& stats) {
+                  WeightStats& stats, int threads) {
   assert(weights.cols() <= 65536);
   constexpr int k_max = max_influences;
   const auto n = static_cast<int>(weights.rows());
@@ -21,30 +22,41 @@ Skin limited_skin(const WeightMatrix& weights, const Eigen::MatrixX3i& triangles
   std::vector<std::array<int, k_max>> id(static_cast<std::size_t>(n));
   std::vector<SkinWeights> top(static_cast<std::size_t>(n));
   std::vector<double> total(static_cast<std::size_t>(n), 0.0);
-  for (int i = 0; i < n; ++i) {
-    // Insertion into a sorted top k; ties keep the lower joint index first.
-    std::array<int, k_max>& ids = id[i];
-    ids.fill(0);
-    SkinWeights& w = top[i];
-    w.fill(0.0f);
-    int significant = 0;
-    for (int j = 0; j < b; ++j) {
-      const float x = weights(i, j);
-      total[i] += x;
-      if (x <= 0.0f) continue;
-      if (x >= significant_weight) ++significant;
-      if (x <= w[k_max - 1]) continue;
-      int k = k_max - 1;
-      while (k > 0 && x > w[k - 1]) {
-        w[k] = w[k - 1];
-        ids[k] = ids[k - 1];
-        --k;
+  // Each vertex's top k on its own; the counts are combined in chunk order afterwards.
+  constexpr int grain = 2048;
+  const int chunks = chunk_count(n, grain);
+  std::vector<int> more_than_4(static_cast<std::size_t>(chunks), 0);
+  std::vector<int> over_limit(static_cast<std::size_t>(chunks), 0);
+  parallel_chunks(n, grain, threads, [&](int chunk, int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      // Insertion into a sorted top k; ties keep the lower joint index first.
+      std::array<int, k_max>& ids = id[i];
+      ids.fill(0);
+      SkinWeights& w = top[i];
+      w.fill(0.0f);
+      int significant = 0;
+      for (int j = 0; j < b; ++j) {
+        const float x = weights(i, j);
+        total[i] += x;
+        if (x <= 0.0f) continue;
+        if (x >= significant_weight) ++significant;
+        if (x <= w[k_max - 1]) continue;
+        int k = k_max - 1;
+        while (k > 0 && x > w[k - 1]) {
+          w[k] = w[k - 1];
+          ids[k] = ids[k - 1];
+          --k;
+        }
+        w[k] = x;
+        ids[k] = j;
       }
-      w[k] = x;
-      ids[k] = j;
+      if (significant > 4) ++more_than_4[chunk];
+      if (significant > k_max) ++over_limit[chunk];
     }
-    if (significant > 4) ++stats.vertices_with_more_than_4;
-    if (significant > k_max) ++stats.vertices_over_limit;
+  });
+  for (int c = 0; c < chunks; ++c) {
+    stats.vertices_with_more_than_4 += more_than_4[c];
+    stats.vertices_over_limit += over_limit[c];
   }
 
   // Where a joint's small weight ranks among a vertex's 8 largest only here and there, those
@@ -100,32 +112,44 @@ Skin limited_skin(const WeightMatrix& weights, const Eigen::MatrixX3i& triangles
     }
   }
 
+  // Looks up without inserting, so that threads may share the map.
+  const auto best_of = [&](int joint, int v) {
+    const std::int64_t key = static_cast<std::int64_t>(joint) * parts + part_of[v];
+    if (table) return best_table[static_cast<std::size_t>(key)];
+    const auto it = best_map.find(key);
+    return it == best_map.end() ? 0.0f : it->second;
+  };
   std::vector<SkinJoints> joints(static_cast<std::size_t>(n));
-  double dropped_sum = 0.0;
+  std::vector<double> dropped_of(static_cast<std::size_t>(n), 0.0);
+  parallel_chunks(n, grain, threads, [&](int, int begin, int end) {
+    for (int v = begin; v < end; ++v) {
+      SkinWeights& w = top[v];
+      std::array<int, k_max>& ids = id[v];
+      // Cut islands; the rest close up, largest first as before.
+      SkinWeights sorted{};
+      std::array<int, k_max> sorted_ids{};
+      int kept_slots = 0;
+      for (int k = 0; k < k_max; ++k) {
+        if (!(w[k] > 0.0f)) continue;
+        const int p = piece[static_cast<std::size_t>(v) * k_max + k];
+        if (piece_weight[static_cast<std::size_t>(p)] < island_share * best_of(ids[k], v)) continue;
+        sorted[kept_slots] = w[k];
+        sorted_ids[kept_slots++] = ids[k];
+      }
+      double kept = 0.0;
+      for (const float x : sorted) kept += x;
+      dropped_of[v] = total[v] > 0.0 ? std::max(0.0, 1.0 - kept / total[v]) : 0.0;
+      for (int k = 0; k < k_max; ++k) {
+        w[k] = kept > 0.0 ? static_cast<float>(sorted[k] / kept) : (k == 0 ? 1.0f : 0.0f);
+        // Unused slots point at the first joint with zero weight, as glTF expects.
+        joints[v][k] = static_cast<std::uint16_t>(w[k] > 0.0f ? sorted_ids[k] : 0);
+      }
+    }
+  });
+  double dropped_sum = 0.0;  // in vertex order, whatever the threads
   for (int v = 0; v < n; ++v) {
-    SkinWeights& w = top[v];
-    std::array<int, k_max>& ids = id[v];
-    // Cut islands; the rest close up, largest first as before.
-    SkinWeights sorted{};
-    std::array<int, k_max> sorted_ids{};
-    int kept_slots = 0;
-    for (int k = 0; k < k_max; ++k) {
-      if (!(w[k] > 0.0f)) continue;
-      const int p = piece[static_cast<std::size_t>(v) * k_max + k];
-      if (piece_weight[static_cast<std::size_t>(p)] < island_share * best(ids[k], v)) continue;
-      sorted[kept_slots] = w[k];
-      sorted_ids[kept_slots++] = ids[k];
-    }
-    double kept = 0.0;
-    for (const float x : sorted) kept += x;
-    const double dropped = total[v] > 0.0 ? std::max(0.0, 1.0 - kept / total[v]) : 0.0;
-    stats.max_dropped = std::max(stats.max_dropped, dropped);
-    dropped_sum += dropped;
-    for (int k = 0; k < k_max; ++k) {
-      w[k] = kept > 0.0 ? static_cast<float>(sorted[k] / kept) : (k == 0 ? 1.0f : 0.0f);
-      // Unused slots point at the first joint with zero weight, as glTF expects.
-      joints[v][k] = static_cast<std::uint16_t>(w[k] > 0.0f ? sorted_ids[k] : 0);
-    }
+    stats.max_dropped = std::max(stats.max_dropped, dropped_of[v]);
+    dropped_sum += dropped_of[v];
   }
   stats.mean_dropped = n > 0 ? dropped_sum / n : 0.0;
 

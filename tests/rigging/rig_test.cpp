@@ -100,6 +100,12 @@ TEST(Rig, SameRigOnOneThreadAndOnSeveral) {
     EXPECT_EQ(a.radius, b.radius);
     EXPECT_EQ(a.joints, b.joints);
     EXPECT_EQ(a.weights, b.weights);  // bit for bit
+    // The skin's statistics too, sums included.
+    EXPECT_EQ(a.report.weights.mean_dropped, b.report.weights.mean_dropped);
+    EXPECT_EQ(a.report.weights.max_dropped, b.report.weights.max_dropped);
+    EXPECT_EQ(a.report.weights.vertices_with_more_than_4,
+              b.report.weights.vertices_with_more_than_4);
+    EXPECT_EQ(a.report.weights.vertices_over_limit, b.report.weights.vertices_over_limit);
   }
 }
 
