@@ -558,6 +558,45 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The bones in depth-first preorder of the forest `parent` describes (roots and children in
+// index order), or in index order where there is no forest (or what is given is not one).
+std::vector<int> depth_first_order(const std::vector<int>& parent, int count) {
+  std::vector<int> order(static_cast<std::size_t>(count));
+  std::iota(order.begin(), order.end(), 0);
+  if (parent.size() != static_cast<std::size_t>(count)) return order;
+  std::vector<int> first_child(static_cast<std::size_t>(count), -1);
+  std::vector<int> next_sibling(static_cast<std::size_t>(count), -1);
+  std::vector<int> roots;
+  for (int j = count - 1; j >= 0; --j) {  // backwards, so that lists come out in index order
+    const int p = parent[j];
+    if (p < 0 || p >= count || p == j) continue;
+    next_sibling[j] = first_child[p];
+    first_child[p] = j;
+  }
+  for (int j = 0; j < count; ++j) {
+    if (parent[j] < 0 || parent[j] >= count || parent[j] == j) roots.push_back(j);
+  }
+  std::vector<char> placed(static_cast<std::size_t>(count), 0);
+  std::vector<int> stack;
+  std::size_t at = 0;
+  for (const int root : roots) {
+    stack.push_back(root);
+    while (!stack.empty()) {
+      const int j = stack.back();
+      stack.pop_back();
+      if (placed[j]) continue;
+      placed[j] = 1;
+      order[at++] = j;
+      // Children pushed last first, so the first child comes off the stack next.
+      std::vector<int> children;
+      for (int c = first_child[j]; c >= 0; c = next_sibling[c]) children.push_back(c);
+      for (auto c = children.rbegin(); c != children.rend(); ++c) stack.push_back(*c);
+    }
+  }
+  if (at != static_cast<std::size_t>(count)) std::iota(order.begin(), order.end(), 0);  // a cycle
+  return order;
+}
+
 }  // namespace
 
 HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const Progress& progress) const {
@@ -650,6 +689,10 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
   out.weights.resize(n, b);
   const Eigen::SparseMatrix<double>& factor = s.solver.matrixL().nestedExpression();
   const auto& permutation = s.solver.permutationP();
+  // Bones go into blocks in depth-first order of their forest, so a block holds a limb or two
+  // rather than bones from all over: its right-hand sides are then non-zero only in a few
+  // subtrees of the elimination tree, and the forward solve skips the rest.
+  const std::vector<int> order = depth_first_order(parent, b);
   struct Block {
     int first, width;
   };
@@ -660,11 +703,13 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
     blocks.push_back({first, std::min(width, left)});
     first += width;
   }
+  std::vector<int> position(static_cast<std::size_t>(b));  // of each bone in `order`
+  for (int k = 0; k < b; ++k) position[order[k]] = k;
   const auto solve_bones = [&](const Block& block, auto& x) {
     x.setZero();
     for (int i = 0; i < n; ++i) {
       for (int k = 0; k < nearest[i].count; ++k) {
-        const int j = nearest[i].bone[k] - block.first;
+        const int j = position[nearest[i].bone[k]] - block.first;
         if (j >= 0 && j < block.width) {
           x(permutation.indices()(i), j) = mh(i) * nearest[i].share[k];
         }
@@ -672,10 +717,11 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
     }
     solve_block(factor, x);
     double lowest = 0.0;
+    const int* bone = order.data() + block.first;
     for (int i = 0; i < n; ++i) {
       const auto row = x.row(permutation.indices()(i));
       for (int j = 0; j < block.width; ++j) {
-        out.weights(i, block.first + j) = static_cast<float>(row(j));
+        out.weights(i, bone[j]) = static_cast<float>(row(j));
         lowest = std::min(lowest, row(j));
       }
     }
