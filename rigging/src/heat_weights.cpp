@@ -428,15 +428,26 @@ std::vector<NearestBones> nearest_visible_bones(const Eigen::MatrixX3d& v,
   const int tests = std::min(b, std::max(max_tests, 1));
   const int segment_tests = std::min(bs, segments_tried);
   std::vector<NearestBones> out(static_cast<std::size_t>(n));
+  // The bones' centres and radii as columns, so that the gaps of a vertex to all of them are
+  // computed a packet at a time (sqrt is exact in SIMD as in scalar code: the same gaps).
+  Eigen::ArrayXd cx(b), cy(b), cz(b), radius(b);
+  for (int j = 0; j < b; ++j) {
+    cx(j) = bones[j].center.x();
+    cy(j) = bones[j].center.y();
+    cz(j) = bones[j].center.z();
+    radius(j) = bones[j].radius;
+  }
   parallel_chunks(n, grain, threads, [&](int, int begin, int end) {
-    std::vector<double> gap(static_cast<std::size_t>(b));
+    Eigen::ArrayXd gap(b);
     std::vector<int> order(static_cast<std::size_t>(b));
     std::vector<double> segment_gap(static_cast<std::size_t>(bs));
     std::vector<int> segment_order(static_cast<std::size_t>(bs));
     const auto gaps_to = [&](const Eigen::Vector3d& p) {
+      // (centre - p).norm() - radius, term for term as Eigen's norm of a 3-vector sums them.
+      gap = ((cx - p.x()).square() + (cy - p.y()).square() + (cz - p.z()).square()).sqrt() -
+            radius;
       int closest = 0;
-      for (int j = 0; j < b; ++j) {
-        gap[j] = (bones[j].center - p).norm() - bones[j].radius;
+      for (int j = 1; j < b; ++j) {
         if (gap[j] < gap[closest]) closest = j;
       }
       return closest;
@@ -454,8 +465,7 @@ std::vector<NearestBones> nearest_visible_bones(const Eigen::MatrixX3d& v,
       const int local = i - begin;
       closest_of[local] = closest;
       const double limit = gap[closest] + 1e-9;
-      alone[local] =
-          std::count_if(gap.begin(), gap.end(), [&](double g) { return g <= limit; }) == 1;
+      alone[local] = (gap <= limit).count() == 1;
       const Eigen::Vector3d to = bones[closest].center - p;
       const double length = to.norm();
       if (alone[local] && length > 1e-9) {
