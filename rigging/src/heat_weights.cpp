@@ -102,9 +102,12 @@ Eigen::SparseMatrix<double> cotangent_stiffness(const Eigen::MatrixX3d& v,
 // `x` holds the permuted right-hand sides on entry and the permuted solutions on return.
 template <int Width>
 using RowBlock = Eigen::Matrix<double, Eigen::Dynamic, Width, Eigen::RowMajor>;
+// A block over a workspace that blocks of every width share.
+template <int Width>
+using RowBlockMap = Eigen::Map<RowBlock<Width>, Eigen::Aligned16>;
 
 template <int Width>
-void solve_block(const Eigen::SparseMatrix<double>& factor, RowBlock<Width>& x) {
+void solve_block(const Eigen::SparseMatrix<double>& factor, RowBlockMap<Width>& x) {
   const auto n = factor.cols();
   const int* outer = factor.outerIndexPtr();
   const int* inner = factor.innerIndexPtr();
@@ -141,6 +144,7 @@ class ParallelLLT : public SimplicialLLT {
     const int* lp = m_matrix.outerIndexPtr();
     subtrees_.clear();
     top_.clear();
+    is_top_.clear();
     if (threads <= 1 || n < 2048) return;
     // Work of a node ~ its column count squared; a subtree's is the sum over its nodes.
     std::vector<double> work(static_cast<std::size_t>(n));
@@ -185,6 +189,8 @@ class ParallelLLT : public SimplicialLLT {
       return;
     }
     std::sort(top_.begin(), top_.end());
+    is_top_.assign(static_cast<std::size_t>(n), 0);
+    for (const int k : top_) is_top_[k] = 1;
     // Heaviest first, so threads finish together; each subtree's nodes in ascending order
     // (children come before parents).
     std::sort(pieces.begin(), pieces.end(), [&](int a, int b) { return heavier(b, a); });
@@ -339,8 +345,59 @@ class ParallelLLT : public SimplicialLLT {
     return true;
   }
 
+  // solve_block's L Lᵀ x = b, with x as there, on up to `threads` threads over the subtrees of
+  // the plan (one workspace for all threads, where a block per thread needs one each). The
+  // nonzeros of column j of L are ancestors of j in the elimination tree, in ascending order:
+  // first those in j's subtree of the plan, then those above it. So the forward solve does each
+  // subtree on its own up to the rows above, then goes through all columns in order applying
+  // what each gives the rows above; the backward solve does the rows above first, then each
+  // subtree. Every row goes through the operations of solve_block, in its order: the same x.
+  template <int Width>
+  void solve_parallel(RowBlockMap<Width>& x, int threads, std::vector<int>& above_from) const {
+    const auto n = static_cast<int>(m_matrix.cols());
+    const int* outer = m_matrix.outerIndexPtr();
+    const int* inner = m_matrix.innerIndexPtr();
+    const double* value = m_matrix.valuePtr();
+    above_from.resize(static_cast<std::size_t>(n));
+    const auto subtree_count = static_cast<int>(subtrees_.size());
+    parallel_chunks(subtree_count, 1, threads, [&](int, int at, int) {
+      for (const int j : subtrees_[at]) {
+        if (x.row(j).isZero(0.0)) continue;
+        const int first = outer[j];
+        x.row(j) /= value[first];
+        int p = first + 1;
+        for (; p < outer[j + 1] && !is_top_[inner[p]]; ++p) {
+          x.row(inner[p]) -= value[p] * x.row(j);
+        }
+        above_from[j] = p;
+      }
+    });
+    for (int j = 0; j < n; ++j) {
+      if (x.row(j).isZero(0.0)) continue;
+      int p = above_from[j];
+      if (is_top_[j]) {
+        x.row(j) /= value[outer[j]];
+        p = outer[j] + 1;
+      }
+      for (; p < outer[j + 1]; ++p) x.row(inner[p]) -= value[p] * x.row(j);
+    }
+    const auto backward = [&](int j) {
+      const int first = outer[j];
+      for (int p = first + 1; p < outer[j + 1]; ++p) x.row(j) -= value[p] * x.row(inner[p]);
+      x.row(j) /= value[first];
+    };
+    for (auto k = top_.rbegin(); k != top_.rend(); ++k) backward(*k);
+    parallel_chunks(subtree_count, 1, threads, [&](int, int at, int) {
+      const std::vector<int>& nodes = subtrees_[at];
+      for (auto k = nodes.rbegin(); k != nodes.rend(); ++k) backward(*k);
+    });
+  }
+
+  [[nodiscard]] bool split() const { return !subtrees_.empty(); }
+
   std::vector<std::vector<int>> subtrees_;  // disjoint subtrees, heaviest first
   std::vector<int> top_;                    // the nodes above them, ascending
+  std::vector<char> is_top_;                // per node: in top_
   Eigen::SparseMatrix<double> permuted_;    // P (a + diag(d)) Pᵀ, upper triangle
   std::vector<double> base_;                // P a Pᵀ's values
   std::vector<Eigen::Index> diagonal_;      // where each vertex's diagonal lies in permuted_
@@ -713,6 +770,13 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
     blocks.push_back({first, std::min(width, left)});
     first += width;
   }
+  // A block per thread, each with a workspace of its own, while those fit the budget; beyond
+  // that (a workspace is 13 MB at 100k vertices, and a phone has 6 to 8 cores) blocks one after
+  // another, each on every thread over the subtrees of the elimination tree.
+  const int concurrent = std::min(s.threads, static_cast<int>(blocks.size()));
+  const bool tree = s.solver.split() && s.threads > 1 &&
+                    concurrent * 16.0 * sizeof(double) * n > s.options.solve_workspace_bytes;
+  std::vector<int> above_from;
   std::vector<int> position(static_cast<std::size_t>(b));  // of each bone in `order`
   for (int k = 0; k < b; ++k) position[order[k]] = k;
   const auto solve_bones = [&](const Block& block, auto& x) {
@@ -725,7 +789,11 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
         }
       }
     }
-    solve_block(factor, x);
+    if (tree) {
+      s.solver.solve_parallel(x, s.threads, above_from);
+    } else {
+      solve_block(factor, x);
+    }
     double lowest = 0.0;
     const int* bone = order.data() + block.first;
     for (int i = 0; i < n; ++i) {
@@ -740,22 +808,26 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
   // Each block's most negative value, combined in block order afterwards; blocks are run in
   // rounds of one per thread so progress can be reported (and a cancel seen) between rounds.
   std::vector<double> lowest(blocks.size(), 0.0);
-  const int round = std::max(1, s.threads);
-  std::vector<RowBlock<16>> wide(static_cast<std::size_t>(round));  // one per slot of a round
+  const int round = tree ? 1 : std::max(1, s.threads);
+  // One workspace per slot of a round, for the widest block.
+  std::vector<Eigen::VectorXd> workspace(static_cast<std::size_t>(round));
   for (int first = 0; first < static_cast<int>(blocks.size()); first += round) {
     const int count = std::min<int>(round, static_cast<int>(blocks.size()) - first);
-    parallel_chunks(count, 1, s.threads, [&](int slot, int, int) {
+    parallel_chunks(count, 1, tree ? 1 : s.threads, [&](int slot, int, int) {
       const int k = first + slot;
       const Block& block = blocks[k];
+      Eigen::VectorXd& w = workspace[slot];
       if (block.width > 8) {
-        RowBlock<16>& x = wide[slot];
-        x.resize(n, 16);
+        w.resize(16 * Eigen::Index{n});
+        RowBlockMap<16> x(w.data(), n, 16);
         lowest[k] = solve_bones(block, x);
       } else if (block.width > 4) {
-        RowBlock<8> x(n, 8);
+        w.resize(std::max<Eigen::Index>(w.size(), 8 * Eigen::Index{n}));
+        RowBlockMap<8> x(w.data(), n, 8);
         lowest[k] = solve_bones(block, x);
       } else {
-        RowBlock<4> x(n, 4);
+        w.resize(std::max<Eigen::Index>(w.size(), 4 * Eigen::Index{n}));
+        RowBlockMap<4> x(w.data(), n, 4);
         lowest[k] = solve_bones(block, x);
       }
     });

@@ -172,5 +172,33 @@ TEST(HeatWeights, SolverIsReusableAcrossBoneSets) {
   EXPECT_EQ(again.weights, once.weights);
 }
 
+TEST(HeatWeights, SameWeightsOnAnyThreadsAndWorkspaceBudget) {
+  // Over 2048 vertices, so that the elimination tree is split; with no budget for a workspace
+  // per thread, each block is solved on every thread over the subtrees.
+  test::Shape s = test::bent_tube(0.2, 1.0, 40, 48);
+  s.append(test::uv_sphere({0.3, 1.4, 0}, 0.25, 24, 48));
+  PrepareResult p = prepare_mesh(s.positions, s.triangles);
+  ASSERT_TRUE(p.ok()) << p.error;
+  ASSERT_GT(p.mesh.positions.rows(), 2048);
+  const SphereMesh m = sphere_mesh_at(build_collapse_history(p.mesh), 40);
+  const Skeleton skeleton = build_skeleton(m);
+  std::vector<HeatWeights> all;
+  for (int threads : {1, 2, 3}) {
+    for (double budget : {0.0, 1e12}) {
+      HeatOptions options;
+      options.threads = threads;
+      options.solve_workspace_bytes = budget;
+      const HeatSolver solver(p.mesh, options);
+      all.push_back(solver.solve(skeleton.joints, skeleton.parent));
+      ASSERT_TRUE(all.back().ok()) << all.back().error;
+    }
+  }
+  for (const HeatWeights& h : all) {
+    EXPECT_EQ(h.weights, all[0].weights);  // bit for bit
+    EXPECT_EQ(h.stats.min_weight, all[0].stats.min_weight);
+    EXPECT_EQ(h.stats.max_sum_error, all[0].stats.max_sum_error);
+  }
+}
+
 }  // namespace
 }  // namespace posable::rigging

@@ -34,6 +34,11 @@ struct HeatOptions {
   /// Threads for the nearest-bone search and the solves (0: one per hardware thread). The
   /// weights are the same, bit for bit, for any count.
   int threads = 0;
+  /// Memory the solves may take for workspaces (bytes). Blocks of bones are solved one per
+  /// thread, each in a workspace of 16 columns of doubles per vertex, while those fit; beyond
+  /// that, one block at a time on every thread (a little slower on two threads, and memory that
+  /// does not grow with the thread count). The weights are the same either way.
+  double solve_workspace_bytes = 16.0 * 1024 * 1024;
 };
 
 /// One row per vertex, one column per bone; rows are what skinning reads, so they are contiguous.
