@@ -6,6 +6,10 @@
 #include <new>
 #include <string>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include <rigging/heat_weights.h>
 #include <rigging/prepare.h>
 #include <rigging/skeleton.h>
@@ -117,6 +121,13 @@ RiggerResult Rigger::create_unguarded(const RigInput& input, const Progress& pro
         state->heat = std::make_unique<const HeatSolver>(state->mesh, rays, heat_options);
         report.solver_seconds = seconds_since(solver_start);
       });
+  // What the analysis and the collapses freed (METIS's graphs, the collapse queue) stays
+  // resident in glibc's heaps, scattered or in another thread's arena, where the rig's large
+  // arrays cannot reuse it; glibc gives it back to the system only when asked. Asking takes
+  // 3 ms and lowers the peak of a first rig at 100k vertices from 224 MB to 195 MB.
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
   if (state->history.cancelled) {
     result.cancelled = true;
     return result;
