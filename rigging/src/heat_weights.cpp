@@ -501,8 +501,7 @@ std::vector<NearestBones> nearest_visible_bones(const Eigen::MatrixX3d& v,
     std::vector<int> segment_order(static_cast<std::size_t>(bs));
     const auto gaps_to = [&](const Eigen::Vector3d& p) {
       // (centre - p).norm() - radius, term for term as Eigen's norm of a 3-vector sums them.
-      gap = ((cx - p.x()).square() + (cy - p.y()).square() + (cz - p.z()).square()).sqrt() -
-            radius;
+      gap = ((cx - p.x()).square() + (cy - p.y()).square() + (cz - p.z()).square()).sqrt() - radius;
       int closest = 0;
       for (int j = 1; j < b; ++j) {
         if (gap[j] < gap[closest]) closest = j;
