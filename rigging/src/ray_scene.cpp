@@ -7,8 +7,10 @@
 #include <mutex>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <embree3/rtcore.h>
+#include <Eigen/Geometry>
 
 namespace posable::rigging {
 namespace {
@@ -91,12 +93,96 @@ RTCRay make_ray(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_nea
 // Embree marks an occluded ray by setting tfar to -inf.
 bool was_occluded(const RTCRay& ray) { return std::isinf(ray.tfar) && ray.tfar < 0.0f; }
 
+// How far (relative) past a query's ends Embree is asked to look, so that the faces the exact
+// distance puts just inside are among those it offers.
+constexpr double widen = 1e-5;
+
+// The scene's triangles as Embree holds them (its own copies, alive as long as the scene).
+struct Faces {
+  const float* vertices = nullptr;
+  const unsigned* indices = nullptr;
+
+  // Where the ray meets the plane of triangle `prim`, and whether it leaves through the front,
+  // in double precision from the scene's vertices: the same on every architecture, where
+  // Embree's kernels (with and without fused multiply-adds, 4 or 8 wide) round what they report
+  // each their own way. `t` stays `fallback` when the ray runs along the plane.
+  struct Meeting {
+    double t;
+    bool outwards;
+  };
+  [[nodiscard]] Meeting meet(unsigned prim, const Eigen::Vector3d& origin,
+                             const Eigen::Vector3d& direction, double fallback) const {
+    const auto corner = [&](int k) {
+      const float* v = vertices + 3 * static_cast<std::size_t>(indices[3 * prim + k]);
+      return Eigen::Vector3d(v[0], v[1], v[2]);
+    };
+    const Eigen::Vector3d a = corner(0);
+    // (v1 - v0) x (v2 - v0), as Embree's geometric normal: outward for counter-clockwise faces.
+    const Eigen::Vector3d n = (corner(1) - a).cross(corner(2) - a);
+    const double along = n.dot(direction);
+    return {along != 0.0 ? n.dot(a - origin) / along : fallback, along > 0.0};
+  }
+};
+
+// What every query passes Embree, so that the faces Embree finds are judged by their exact
+// distance. Near a query's ends (a face around the vertex a ray leaves, a surface just short of
+// the bone it aims at) Embree's rounding would otherwise decide, and differently on each
+// architecture. Embree is asked to look a little past both ends (`widen`) and offers each face
+// it finds to on_face():
+// - a query of segments (each ray's id is its segment's index) keeps only the faces inside the
+//   segment's bounds;
+// - a walk notes every face with its exact distance and turns it down, so that the traversal
+//   goes on to the end; it then takes them in the order of that distance (and face index),
+//   whatever order Embree's kernels met them in, and decides itself which of two faces at one
+//   place (the two sides of a sheet, the faces on either side of an edge) counts.
+struct Query {
+  RTCIntersectContext base{};  // first, so that Embree's pointer to it is one to the whole
+  const Faces* faces = nullptr;
+  const RayScene::Segment* segments = nullptr;  // a query of segments, or
+  struct Meet {
+    double t;
+    unsigned prim;
+    bool outwards;
+  };
+  std::vector<Meet>* meets = nullptr;  // a walk: every face it meets, up to `cap`
+  const RayScene::Segment* walked = nullptr;
+  std::size_t cap = 0;
+
+  explicit Query(const Faces& f) : faces(&f) { rtcInitIntersectContext(&base); }
+
+  static void on_face(const RTCFilterFunctionNArguments* args) {
+    const auto* self = reinterpret_cast<const Query*>(args->context);
+    for (unsigned i = 0; i < args->N; ++i) {
+      if (args->valid[i] != -1) continue;
+      const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
+      const RayScene::Segment& s = self->meets != nullptr
+                                       ? *self->walked
+                                       : self->segments[RTCRayN_id(args->ray, args->N, i)];
+      const double rounded = RTCRayN_tfar(args->ray, args->N, i);
+      // Far from both ends (by much more than a float's rounding in coordinates of about 1),
+      // Embree's distance decides as the exact one would.
+      const double guard = 1e-5 * (1.0 + rounded);
+      if (self->meets == nullptr && rounded > s.t_near + guard && rounded < s.t_far - guard) {
+        continue;
+      }
+      const Faces::Meeting m = self->faces->meet(prim, s.origin, s.direction, rounded);
+      if (self->meets == nullptr) {
+        if (!(m.t > s.t_near && m.t < s.t_far)) args->valid[i] = 0;
+      } else if (self->meets->size() <= self->cap) {  // past the cap, let stand: Embree stops soon
+        self->meets->push_back({m.t, prim, m.outwards});
+        args->valid[i] = 0;
+      }
+    }
+  }
+};
+
 }  // namespace
 
 struct RayScene::Impl {
   std::shared_ptr<Device> device = shared_device();
   RTCScene scene = nullptr;
   std::string error;
+  Faces faces;
 
   ~Impl() {
     if (scene != nullptr) rtcReleaseScene(scene);
@@ -119,6 +205,7 @@ RayScene::RayScene(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& tr
   auto* indices = static_cast<unsigned*>(
       rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                               3 * sizeof(unsigned), static_cast<std::size_t>(triangles.rows())));
+  s.faces = {vertices, indices};
   if (s.scene == nullptr || geometry == nullptr || vertices == nullptr || indices == nullptr) {
     if (geometry != nullptr) rtcReleaseGeometry(geometry);
     s.error = s.device->take_error();
@@ -126,6 +213,8 @@ RayScene::RayScene(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& tr
     return;
   }
   rtcSetSceneFlags(s.scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetGeometryIntersectFilterFunction(geometry, &Query::on_face);
+  rtcSetGeometryOccludedFilterFunction(geometry, &Query::on_face);
   for (Eigen::Index i = 0; i < positions.rows(); ++i) {
     for (int k = 0; k < 3; ++k) vertices[3 * i + k] = static_cast<float>(positions(i, k));
   }
@@ -152,52 +241,66 @@ double RayScene::first_hit(const Eigen::Vector3d& origin, const Eigen::Vector3d&
                            double t_near, double t_far) const {
   const double inf = std::numeric_limits<double>::infinity();
   if (impl_->scene == nullptr) return inf;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
+  const Segment segment{origin, direction, t_near, t_far};
+  Query query(impl_->faces);
+  query.segments = &segment;
   RTCRayHit hit{};
-  hit.ray = make_ray(origin, direction, t_near, t_far);
+  hit.ray = make_ray(origin, direction, t_near * (1.0 - widen), t_far * (1.0 + widen));
   hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(impl_->scene, &context, &hit);
-  return hit.hit.geomID == RTC_INVALID_GEOMETRY_ID ? inf : static_cast<double>(hit.ray.tfar);
+  rtcIntersect1(impl_->scene, &query.base, &hit);
+  if (hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return inf;
+  return impl_->faces.meet(hit.hit.primID, origin, direction, hit.ray.tfar).t;
 }
 
 bool RayScene::occluded(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                         double t_near, double t_far) const {
-  if (impl_->scene == nullptr) return false;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRay ray = make_ray(origin, direction, t_near, t_far);
-  rtcOccluded1(impl_->scene, &context, &ray);
-  return was_occluded(ray);
+  const Segment segment{origin, direction, t_near, t_far};
+  char blocked = 0;
+  occluded(std::span(&segment, 1), std::span(&blocked, 1));
+  return blocked != 0;
 }
 
 namespace {
 
 // Walks the ray from `origin` along unit `direction` up to `t_far`, calling cross(t, outwards)
 // at each surface it crosses until that returns false. False when it stopped so or crossed more
-// than `max_crossings`; true when it got through.
+// than `max_crossings`; true when it got through. Faces within a relative hair of each other
+// are one place: going in there counts before coming out, and each way once.
 template <typename Cross>
-bool walk(RTCScene scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-          double t_far, int max_crossings, const Cross& cross) {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  float from = 0.0f;
-  for (int k = 0; k <= max_crossings; ++k) {
-    RTCRayHit hit{};
-    hit.ray = make_ray(origin, direction, from, t_far);
-    hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene, &context, &hit);
-    if (hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return true;
-    if (k == max_crossings) return false;
-    // Embree's geometric normal is (v1 - v0) x (v2 - v0): outward for counter-clockwise faces.
-    const double facing =
-        hit.hit.Ng_x * direction.x() + hit.hit.Ng_y * direction.y() + hit.hit.Ng_z * direction.z();
-    if (!cross(static_cast<double>(hit.ray.tfar), facing > 0.0)) return false;
-    // On past the hit by a relative hair, so that the face across an edge the ray passes
-    // through does not count the same crossing twice.
-    from = std::nextafter(hit.ray.tfar, std::numeric_limits<float>::infinity()) * (1.0f + 1e-6f);
+bool walk(RTCScene scene, const Faces& faces, const Eigen::Vector3d& origin,
+          const Eigen::Vector3d& direction, double t_far, int max_crossings, const Cross& cross) {
+  const RayScene::Segment segment{origin, direction, 0.0, t_far};
+  std::vector<Query::Meet> meets;
+  Query query(faces);
+  query.meets = &meets;
+  query.walked = &segment;
+  query.cap = 4 * static_cast<std::size_t>(max_crossings) + 4;
+  RTCRayHit hit{};
+  hit.ray = make_ray(origin, direction, 0.0, t_far * (1.0 + widen));
+  hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene, &query.base, &hit);
+  if (meets.size() > query.cap) return false;
+  std::erase_if(meets, [&](const Query::Meet& m) { return !(m.t < t_far); });
+  std::sort(meets.begin(), meets.end(), [](const Query::Meet& x, const Query::Meet& y) {
+    return x.t < y.t || (x.t == y.t && x.prim < y.prim);
+  });
+  int crossed = 0;
+  for (std::size_t first = 0; first < meets.size();) {
+    const double t = std::max(meets[first].t, 0.0);
+    bool in = false;
+    bool out = false;
+    std::size_t next = first;
+    for (; next < meets.size() && meets[next].t <= meets[first].t + 1e-6 * t; ++next) {
+      (meets[next].outwards ? out : in) = true;
+    }
+    first = next;
+    for (const bool outwards : {false, true}) {
+      if (!(outwards ? out : in)) continue;
+      if (++crossed > max_crossings) return false;
+      if (!cross(t, outwards)) return false;
+    }
   }
-  return false;
+  return true;
 }
 
 }  // namespace
@@ -207,11 +310,12 @@ int RayScene::shells_around(const Eigen::Vector3d& p, int max_crossings) const {
   // Off the axes and diagonals, where the faces of modelled shapes line up.
   const Eigen::Vector3d direction = Eigen::Vector3d(0.5377, 0.6121, 0.5797).normalized();
   int shells = 0;
-  const bool through = walk(impl_->scene, p, direction, std::numeric_limits<double>::infinity(),
-                            max_crossings, [&](double, bool outwards) {
-                              shells += outwards ? 1 : -1;
-                              return true;
-                            });
+  const bool through =
+      walk(impl_->scene, impl_->faces, p, direction, std::numeric_limits<double>::infinity(),
+           max_crossings, [&](double, bool outwards) {
+             shells += outwards ? 1 : -1;
+             return true;
+           });
   return through ? shells : -1;
 }
 
@@ -221,7 +325,7 @@ bool RayScene::inside_way(const Eigen::Vector3d& from, int shells, const Eigen::
   const Eigen::Vector3d way = to - from;
   const double length = way.norm();
   if (!(length > margin)) return length <= margin;
-  return walk(impl_->scene, from, way / length, length - margin, max_crossings,
+  return walk(impl_->scene, impl_->faces, from, way / length, length - margin, max_crossings,
               [&](double, bool outwards) {
                 shells += outwards ? -1 : 1;
                 return shells > 0;
@@ -235,7 +339,7 @@ bool RayScene::crossings(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
   const Eigen::Vector3d way = to - from;
   const double length = way.norm();
   if (!(length > 0.0)) return true;
-  return walk(impl_->scene, from, way / length, length, max_crossings,
+  return walk(impl_->scene, impl_->faces, from, way / length, length, max_crossings,
               [&](double t, bool outwards) {
                 out.emplace_back(t / length, outwards ? -1 : 1);
                 return true;
@@ -259,15 +363,16 @@ void RayScene::occluded(std::span<const Segment> segments, std::span<char> block
   // Embree traces a batch of rays as a stream.
   constexpr std::size_t batch = 256;
   RTCRay rays[batch];
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
+  Query query(impl_->faces);
   for (std::size_t first = 0; first < segments.size(); first += batch) {
     const std::size_t count = std::min(batch, segments.size() - first);
+    query.segments = segments.data() + first;
     for (std::size_t k = 0; k < count; ++k) {
       const Segment& s = segments[first + k];
-      rays[k] = make_ray(s.origin, s.direction, s.t_near, s.t_far);
+      rays[k] = make_ray(s.origin, s.direction, s.t_near * (1.0 - widen), s.t_far * (1.0 + widen));
+      rays[k].id = static_cast<unsigned>(k);
     }
-    rtcOccluded1M(impl_->scene, &context, rays, static_cast<unsigned>(count), sizeof(RTCRay));
+    rtcOccluded1M(impl_->scene, &query.base, rays, static_cast<unsigned>(count), sizeof(RTCRay));
     for (std::size_t k = 0; k < count; ++k) blocked[first + k] = was_occluded(rays[k]);
   }
 }
