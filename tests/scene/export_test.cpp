@@ -4,6 +4,7 @@
 #include <scene/export.h>
 #include <scene/import.h>
 #include <scene/pose.h>
+#include <scene/skinning.h>
 
 #include <cmath>
 #include <cstring>
@@ -208,6 +209,16 @@ TEST(Export, PoseIsWrittenAsJointTransforms) {
     const glm::mat4 g = globals.at(static_cast<std::size_t>(m.skins.at(0).joints.at(j)));
     EXPECT_LT(test::max_difference(g * ibm[j], palette[j]), 1e-5f) << "joint " << j;
   }
+  // Opened again, the file is the model as posed (what a viewer shows), not at rest.
+  const LoadResult back = load_model(path);
+  ASSERT_TRUE(back.ok()) << back.error;
+  const SkinnedVertices posed = skin_mesh(r.model.meshes.at(0), palette, SkinningMethod::Linear);
+  ASSERT_EQ(back.model.meshes.at(0).positions.size(), posed.positions.size());
+  float worst = 0.0f;
+  for (std::size_t v = 0; v < posed.positions.size(); ++v) {
+    worst = std::max(worst, glm::distance(back.model.meshes[0].positions[v], posed.positions[v]));
+  }
+  EXPECT_LT(worst, 1e-4f);
 
   Pose wrong = pose;
   wrong.local.pop_back();

@@ -99,7 +99,11 @@ std::string check_accessor(const tinygltf::Model& m, int index, AccessorView& ou
   const std::string label = "accessor " + std::to_string(index);
   const int csize = component_size(a.componentType);
   const int comps = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
-  if (csize == 0 || comps <= 0 || comps > 4) {
+  // Vectors and scalars, and the one matrix a reader needs: a skin's inverse bind matrices, float
+  // MAT4 as the specification requires (no column padding at that component size).
+  const bool bind_matrices =
+      a.type == TINYGLTF_TYPE_MAT4 && a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+  if (csize == 0 || comps <= 0 || (comps > 4 && !bind_matrices)) {
     return label + " has an unsupported component type or element type";
   }
   out.components = comps;
