@@ -102,12 +102,9 @@ Eigen::SparseMatrix<double> cotangent_stiffness(const Eigen::MatrixX3d& v,
 // `x` holds the permuted right-hand sides on entry and the permuted solutions on return.
 template <int Width>
 using RowBlock = Eigen::Matrix<double, Eigen::Dynamic, Width, Eigen::RowMajor>;
-// A block over a workspace that blocks of every width share.
-template <int Width>
-using RowBlockMap = Eigen::Map<RowBlock<Width>, Eigen::Aligned16>;
 
-template <int Width>
-void solve_block(const Eigen::SparseMatrix<double>& factor, RowBlockMap<Width>& x) {
+template <class Rows>
+void solve_block(const Eigen::SparseMatrix<double>& factor, Rows& x) {
   const auto n = factor.cols();
   const int* outer = factor.outerIndexPtr();
   const int* inner = factor.innerIndexPtr();
@@ -352,8 +349,8 @@ class ParallelLLT : public SimplicialLLT {
   // subtree on its own up to the rows above, then goes through all columns in order applying
   // what each gives the rows above; the backward solve does the rows above first, then each
   // subtree. Every row goes through the operations of solve_block, in its order: the same x.
-  template <int Width>
-  void solve_parallel(RowBlockMap<Width>& x, int threads, std::vector<int>& above_from) const {
+  template <class Rows>
+  void solve_parallel(Rows& x, int threads, std::vector<int>& above_from) const {
     const auto n = static_cast<int>(m_matrix.cols());
     const int* outer = m_matrix.outerIndexPtr();
     const int* inner = m_matrix.innerIndexPtr();
@@ -808,25 +805,23 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
   // rounds of one per thread so progress can be reported (and a cancel seen) between rounds.
   std::vector<double> lowest(blocks.size(), 0.0);
   const int round = tree ? 1 : std::max(1, s.threads);
-  // One workspace per slot of a round, for the widest block.
-  std::vector<Eigen::VectorXd> workspace(static_cast<std::size_t>(round));
+  // One workspace per slot of a round for the widest blocks (a map over one buffer shared with
+  // the narrower ones was slower: Eigen then knows less about the rows).
+  std::vector<RowBlock<16>> workspace(static_cast<std::size_t>(round));
   for (int first = 0; first < static_cast<int>(blocks.size()); first += round) {
     const int count = std::min<int>(round, static_cast<int>(blocks.size()) - first);
     parallel_chunks(count, 1, tree ? 1 : s.threads, [&](int slot, int, int) {
       const int k = first + slot;
       const Block& block = blocks[k];
-      Eigen::VectorXd& w = workspace[slot];
+      RowBlock<16>& w = workspace[slot];
       if (block.width > 8) {
-        w.resize(16 * Eigen::Index{n});
-        RowBlockMap<16> x(w.data(), n, 16);
-        lowest[k] = solve_bones(block, x);
+        w.resize(n, 16);
+        lowest[k] = solve_bones(block, w);
       } else if (block.width > 4) {
-        w.resize(std::max<Eigen::Index>(w.size(), 8 * Eigen::Index{n}));
-        RowBlockMap<8> x(w.data(), n, 8);
+        RowBlock<8> x(n, 8);
         lowest[k] = solve_bones(block, x);
       } else {
-        w.resize(std::max<Eigen::Index>(w.size(), 4 * Eigen::Index{n}));
-        RowBlockMap<4> x(w.data(), n, 4);
+        RowBlock<4> x(n, 4);
         lowest[k] = solve_bones(block, x);
       }
     });
