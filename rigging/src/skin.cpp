@@ -75,6 +75,12 @@ Skin limited_skin(const WeightMatrix& weights, const Eigen::MatrixX3i& triangles
       const std::array<int, k_max>& to = used[c];
       for (int k = 0; k < k_max; ++k) {
         if (from[k] < 0) continue;
+        // Neighbours mostly rank their joints alike, so the same slot is tried first (a joint
+        // has one slot per vertex at most, so it is the one the search would find).
+        if (to[k] == from[k]) {
+          pieces.unite(a * k_max + k, c * k_max + k);
+          continue;
+        }
         for (int m = 0; m < k_max; ++m) {
           if (to[m] == from[k]) {
             pieces.unite(a * k_max + k, c * k_max + m);
