@@ -749,7 +749,6 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
   // per bone, and the blocks are solved in parallel. A column's arithmetic does not depend on the
   // block it is in, so neither the block widths nor the thread count change any weight.
   start = std::chrono::steady_clock::now();
-  out.weights.resize(n, b);
   const Eigen::SparseMatrix<double>& factor = s.solver.matrixL().nestedExpression();
   const auto& permutation = s.solver.permutationP();
   // Bones go into blocks in depth-first order of their forest, so a block holds a limb or two
@@ -775,15 +774,44 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
   std::vector<int> above_from;
   std::vector<int> position(static_cast<std::size_t>(b));  // of each bone in `order`
   for (int k = 0; k < b; ++k) position[order[k]] = k;
-  const auto solve_bones = [&](const Block& block, auto& x) {
-    x.setZero();
+  // The right-hand sides' non-zeros, by block (a counting sort), so that the nearest bones (72
+  // bytes a vertex) are gone before the weights and the workspaces are made.
+  struct Entry {
+    int row, column;  // permuted row, column in the block
+    double value;
+  };
+  std::vector<int> block_of(static_cast<std::size_t>(b));  // by position in `order`
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    for (int j = 0; j < blocks[k].width; ++j) block_of[blocks[k].first + j] = static_cast<int>(k);
+  }
+  std::vector<int> entries_from(blocks.size() + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < nearest[i].count; ++k) {
+      ++entries_from[block_of[position[nearest[i].bone[k]]] + 1];
+    }
+  }
+  for (std::size_t k = 0; k < blocks.size(); ++k) entries_from[k + 1] += entries_from[k];
+  std::vector<Entry> entries(static_cast<std::size_t>(entries_from.back()));
+  std::vector<int> first_bone(static_cast<std::size_t>(n));
+  {
+    std::vector<int> fill(entries_from.begin(), entries_from.end() - 1);
     for (int i = 0; i < n; ++i) {
+      first_bone[i] = nearest[i].bone[0];
       for (int k = 0; k < nearest[i].count; ++k) {
-        const int j = position[nearest[i].bone[k]] - block.first;
-        if (j >= 0 && j < block.width) {
-          x(permutation.indices()(i), j) = mh(i) * nearest[i].share[k];
-        }
+        const int at = position[nearest[i].bone[k]];
+        const int block = block_of[at];
+        entries[fill[block]++] = {permutation.indices()(i), at - blocks[block].first,
+                                  mh(i) * nearest[i].share[k]};
       }
+    }
+  }
+  std::vector<NearestBones>().swap(nearest);
+  out.weights.resize(n, b);
+  const auto solve_bones = [&](int block_index, auto& x) {
+    const Block& block = blocks[block_index];
+    x.setZero();
+    for (int e = entries_from[block_index]; e < entries_from[block_index + 1]; ++e) {
+      x(entries[e].row, entries[e].column) = entries[e].value;
     }
     if (tree) {
       s.solver.solve_parallel(x, s.threads, above_from);
@@ -816,13 +844,13 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
       RowBlock<16>& w = workspace[slot];
       if (block.width > 8) {
         w.resize(n, 16);
-        lowest[k] = solve_bones(block, w);
+        lowest[k] = solve_bones(k, w);
       } else if (block.width > 4) {
         RowBlock<8> x(n, 8);
-        lowest[k] = solve_bones(block, x);
+        lowest[k] = solve_bones(k, x);
       } else {
         RowBlock<4> x(n, 4);
-        lowest[k] = solve_bones(block, x);
+        lowest[k] = solve_bones(k, x);
       }
     });
     const int done = blocks[first + count - 1].first + blocks[first + count - 1].width;
@@ -849,7 +877,7 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
       sum_error[chunk] = std::max(sum_error[chunk], std::abs(sum - 1.0));
       if (!(clamped > 0.0)) {  // cannot happen for an SPD solve, but never divide by zero
         out.weights.row(i).setZero();
-        out.weights(i, nearest[i].bone[0]) = 1.0f;
+        out.weights(i, first_bone[i]) = 1.0f;
         continue;
       }
       for (int j = 0; j < b; ++j) {
