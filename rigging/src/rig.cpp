@@ -5,6 +5,7 @@
 #include <exception>
 #include <new>
 #include <string>
+#include <utility>
 
 #ifdef __GLIBC__
 #include <malloc.h>
@@ -197,7 +198,7 @@ RigResult Rigger::rig_unguarded(int handles, const Progress& progress) const {
 
   start = std::chrono::steady_clock::now();
   const PreparedMesh& mesh = state_->mesh;
-  Skin skin = limited_skin(heat.weights, mesh.triangles, mesh.part_of, mesh.welded_of,
+  Skin skin = limited_skin(std::move(heat.weights), mesh.triangles, mesh.part_of, mesh.welded_of,
                            report.weights, state_->threads);
   Rig& rig = result.rig;
   rig.joints = std::move(skin.joints);

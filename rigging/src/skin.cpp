@@ -12,7 +12,7 @@ namespace posable::rigging {
 // Heat reaches every vertex a little; weights below this do not count as influences.
 constexpr float significant_weight = 1e-3f;
 
-Skin limited_skin(const WeightMatrix& weights, const Eigen::MatrixX3i& triangles,
+Skin limited_skin(WeightMatrix weights, const Eigen::MatrixX3i& triangles,
                   const std::vector<int>& part_of, const std::vector<int>& welded_of,
                   WeightStats& stats, int threads) {
   assert(weights.cols() <= 65536);
@@ -58,6 +58,7 @@ Skin limited_skin(const WeightMatrix& weights, const Eigen::MatrixX3i& triangles
     stats.vertices_with_more_than_4 += more_than_4[c];
     stats.vertices_over_limit += over_limit[c];
   }
+  weights.resize(0, 0);  // all that is needed of it is in `top` now: its memory goes
 
   // Where a joint's small weight ranks among a vertex's 8 largest only here and there, those
   // islands are cut; the pieces where it is large stay. Influence slots that share a joint across

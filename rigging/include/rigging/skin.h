@@ -30,10 +30,11 @@ struct Skin {
 /// weight for it is under a twentieth of its largest in that part of the mesh (`part_of`, welded
 /// vertex -> part), the piece is dropped, so a joint's region does not scatter. Records what the
 /// limit cost in `stats` (the weights the heat solve gives are all but sparse enough,
-/// HeatOptions::reach). Weight columns are joint indices (at most 65536 joints). Deterministic:
+/// HeatOptions::reach). Weight columns are joint indices (at most 65536 joints); the matrix is
+/// taken by value and freed once read, so a caller done with it moves it in. Deterministic:
 /// the same skin and stats on any number of `threads` (the calling thread and up to threads - 1
 /// of its own).
-Skin limited_skin(const WeightMatrix& weights, const Eigen::MatrixX3i& triangles,
+Skin limited_skin(WeightMatrix weights, const Eigen::MatrixX3i& triangles,
                   const std::vector<int>& part_of, const std::vector<int>& welded_of,
                   WeightStats& stats, int threads = 1);
 
