@@ -18,10 +18,12 @@ add_compile_definitions(GLM_FORCE_XYZW_ONLY)
 # on another reorders them and gives another rig. So no contraction of a*b+c into one instruction
 # (GCC contracts by default where the target has FMA, as arm64 has, clang within an expression),
 # and Eigen's NEON code, which fuses multiply-adds explicitly where __ARM_FEATURE_FMA is defined,
-# is told the feature is absent. x86-64 builds without -march have no FMA and are unaffected.
+# is told the feature is absent (after arm_neon.h, which clang's own intrinsics need it for:
+# platform/no_fused_multiply_add.h). x86-64 builds without -march have no FMA and are unaffected.
 add_compile_options(-ffp-contract=off)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|arm)")
-  add_compile_options(-U__ARM_FEATURE_FMA)
+  add_compile_options(
+    "$<$<COMPILE_LANGUAGE:CXX>:SHELL:-include ${PROJECT_SOURCE_DIR}/platform/no_fused_multiply_add.h>")
 endif()
 
 option(POSABLE_WERROR "Treat warnings as errors (CI turns this on)" OFF)
