@@ -219,7 +219,17 @@ Update ArcoreSource::update(CameraFrame& out) {
   in.pose_valid = state == AR_TRACKING_STATE_TRACKING;
 
   std::string image_message;
-  if (!m.texture_image()) {
+  if (m.texture_image()) {
+    // Where ARCore shows the texture: the view's corners in OpenGL normalized device coordinates,
+    // bottom-left first, into the texture's normalized coordinates.
+    const float ndc[8] = {-1.0f, -1.0f, 1.0f, -1.0f, -1.0f, 1.0f, 1.0f, 1.0f};
+    float uv[8] = {};
+    ArFrame_transformCoordinates2d(s, m.frame,
+                                   AR_COORDINATES_2D_OPENGL_NORMALIZED_DEVICE_COORDINATES, 4, ndc,
+                                   AR_COORDINATES_2D_TEXTURE_NORMALIZED, uv);
+    in.texture_corners.emplace();
+    for (int i = 0; i < 4; ++i) (*in.texture_corners)[i] = {uv[2 * i], uv[2 * i + 1]};
+  } else {
     in.image = read_image(s, m.frame, image_message);
     if (!in.image.empty() &&
         (in.image.width != in.intrinsics.width || in.image.height != in.intrinsics.height)) {

@@ -59,6 +59,7 @@ Update FrameAssembler::assemble(const DeviceFrame& in, CameraFrame& out) {
 
   out.image = {};
   out.yuv = {};
+  out.texture_corners = delivery_ == ImageDelivery::None ? in.texture_corners : std::nullopt;
   if (delivery_ == ImageDelivery::None || in.image.empty()) return {FrameStatus::NewFrame, {}};
   if (Status s = check_yuv(in.image); !s) {
     return {FrameStatus::Failed, s.message()};

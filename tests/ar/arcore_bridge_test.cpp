@@ -458,6 +458,21 @@ TEST(ArcoreBridge, DisplayTransformMatchesArcoresForEveryRotation) {
             EXPECT_NEAR(ours.x, sdk[i], 0.05f);
             EXPECT_NEAR(ours.y, sdk[i + 1], 0.05f);
           }
+          // With the texture, the frame says where ARCore shows it: the view's corners (edges of
+          // the corner pixels) mapped into the texture, where the display transform puts them.
+          ASSERT_EQ(frame.texture_corners.has_value(), delivery == ImageDelivery::None);
+          if (frame.texture_corners) {
+            const glm::mat3 to_image = glm::inverse(to_view);
+            const glm::vec2 v(view);
+            const glm::vec2 corners[4] = {
+                {-0.5f, v.y - 0.5f}, {v.x - 0.5f, v.y - 0.5f}, {-0.5f, -0.5f}, {v.x - 0.5f, -0.5f}};
+            for (int i = 0; i < 4; ++i) {
+              const glm::vec2 uv =
+                  (glm::vec2(to_image * glm::vec3(corners[i], 1.0f)) + 0.5f) / glm::vec2(w, h);
+              EXPECT_NEAR((*frame.texture_corners)[i].x, uv.x, 1e-4f) << "corner " << i;
+              EXPECT_NEAR((*frame.texture_corners)[i].y, uv.y, 1e-4f) << "corner " << i;
+            }
+          }
         }
       }
       ArFrame_destroy(probe);

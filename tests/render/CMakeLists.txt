@@ -3,7 +3,9 @@
 # (libc++, arm64) have no OpenCV and leave that comparison out.
 find_library(POSABLE_STB_LIBRARY stb REQUIRED)
 file(GLOB render_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-set(render_test_libs posable::render posable::scene posable::ar ${POSABLE_STB_LIBRARY})
+# EGL directly too: the camera-texture test shares a texture through an EGLImage, as Android does.
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+set(render_test_libs posable::render posable::scene posable::ar OpenGL::EGL ${POSABLE_STB_LIBRARY})
 if(POSABLE_DESKTOP)
   find_package(OpenCV REQUIRED COMPONENTS core calib3d)
   list(APPEND render_test_libs opencv_core opencv_calib3d)

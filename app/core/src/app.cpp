@@ -380,6 +380,10 @@ void App::frame(const FrameInput& input) {
         render::ImageView{frame_.image.data(), frame_.image.width, frame_.image.height,
                           frame_.image.channels(), frame_.image.stride};
   }
+  if (input.camera_texture != 0 && frame_.texture_corners && renderer_->can_draw_camera_texture()) {
+    // A phone's camera texture, sampled where the platform shows it: nothing crosses the CPU.
+    params.camera_texture = render::CameraTexture{input.camera_texture, *frame_.texture_corners};
+  }
   if (frame_.light.valid) {
     params.light.intensity = frame_.light.ambient_intensity;
     params.light.color = frame_.light.color;

@@ -14,6 +14,7 @@
 #include <ar/pose_source.h>
 #include <ar/yuv_image.h>
 
+#include <array>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <optional>
@@ -52,6 +53,9 @@ struct DeviceFrame {
   LightEstimate light;
   std::vector<DevicePlane> planes;
   YuvImage image;  // the CPU image, when the bridge read one
+  /// With ImageDelivery::None: where the view's corners (bottom-left, bottom-right, top-left,
+  /// top-right) lie in the device's camera texture, as the device maps them.
+  std::optional<std::array<glm::vec2, 4>> texture_corners;
 };
 
 /// What a bridge hands on of the camera image.

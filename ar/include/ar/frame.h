@@ -12,9 +12,11 @@
 
 #include <ar/yuv_image.h>
 
+#include <array>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace posable::ar {
@@ -90,7 +92,12 @@ struct CameraFrame {
   /// the renderer can upload them without a conversion on the CPU. Same size as `image` when
   /// both are set; either may be empty.
   YuvImage yuv;
-  camera::Intrinsics intrinsics;  // of `image` and `yuv`
+  /// For sources whose image stays on the GPU (a phone's camera texture, ImageDelivery::None):
+  /// where the view's corners (bottom-left, bottom-right, top-left, top-right) lie in that texture,
+  /// in its normalized coordinates, as the platform maps them. The renderer samples the texture
+  /// there (render::CameraTexture).
+  std::optional<std::array<glm::vec2, 4>> texture_corners;
+  camera::Intrinsics intrinsics;  // of `image` and `yuv`, or of the camera texture
   glm::mat4 camera_to_world{1.0f};
   Tracking tracking;
   LightEstimate light;

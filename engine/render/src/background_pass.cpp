@@ -3,12 +3,31 @@
 #include <camera/display.h>
 
 #include <algorithm>
+#include <cstring>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render_shaders.h"
 #include "shader_modes.h"
 
 namespace posable::render::detail {
+
+namespace {
+
+// GL_OES_EGL_image_external's target, which desktop GL headers need not define.
+constexpr GLenum texture_external = 0x8D65;
+
+bool has_extension(const Gl& gl, const char* name) {
+  GLint count = 0;
+  gl.GetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint i = 0; i < count; ++i) {
+    const auto* e =
+        reinterpret_cast<const char*>(gl.GetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+    if (e != nullptr && std::strcmp(e, name) == 0) return true;
+  }
+  return false;
+}
+
+}  // namespace
 
 std::string BackgroundPass::init(const Gl& gl) {
   gl_ = &gl;
@@ -21,6 +40,14 @@ std::string BackgroundPass::init(const Gl& gl) {
                                         shaders::background_yuv_frag, "background_yuv.frag");
       !e.empty()) {
     return e;
+  }
+  if (gl.gles && has_extension(gl, "GL_OES_EGL_image_external_essl3")) {
+    if (std::string e =
+            texture_program_.link(gl, shaders::fullscreen_vert, "fullscreen.vert",
+                                  shaders::background_texture_frag, "background_texture.frag");
+        !e.empty()) {
+      return e;
+    }
   }
   empty_vao_ = GlVertexArray(gl);
   for (PlaneTexture* p : {&rgb_, &y_, &chroma_a_, &chroma_b_}) {
@@ -97,7 +124,8 @@ bool BackgroundPass::upload_yuv(const YuvView& image) {
   return true;
 }
 
-void BackgroundPass::draw_quad(const PassContext& frame, Program& program, int width, int height) {
+std::array<glm::vec2, 4> BackgroundPass::corner_uv(const PassContext& frame, int width,
+                                                   int height) {
   // The view corners (edges of the corner pixels) mapped back into the image give the texture
   // coordinates; the mapping is affine, so interpolating them across the quad is exact.
   const camera::Camera& cam = frame.params.camera;
@@ -109,12 +137,17 @@ void BackgroundPass::draw_quad(const PassContext& frame, Program& program, int w
   const auto vh = static_cast<float>(cam.display.view_size.y);
   const glm::vec2 corners[4] = {
       {-0.5f, vh - 0.5f}, {vw - 0.5f, vh - 0.5f}, {-0.5f, -0.5f}, {vw - 0.5f, -0.5f}};
-  glm::vec2 uv[4];
+  std::array<glm::vec2, 4> uv;
   for (int i = 0; i < 4; ++i) {
     const glm::vec3 p = view_to_image * glm::vec3(corners[i], 1.0f);
     uv[i] =
         (glm::vec2(p) + 0.5f) / glm::vec2(static_cast<float>(width), static_cast<float>(height));
   }
+  return uv;
+}
+
+void BackgroundPass::draw_quad(const PassContext& frame, Program& program,
+                               const std::array<glm::vec2, 4>& uv) {
   const Gl& gl = *gl_;
   gl.UseProgram(program.id());
   gl.Uniform2fv(program["u_corner_uv"], 4, glm::value_ptr(uv[0]));
@@ -127,6 +160,16 @@ void BackgroundPass::draw_quad(const PassContext& frame, Program& program, int w
 
 void BackgroundPass::draw(const PassContext& frame) {
   const Gl& gl = *gl_;
+  if (frame.params.camera_texture && frame.params.camera_texture->texture != 0 &&
+      draws_camera_texture()) {
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(texture_external, frame.params.camera_texture->texture);
+    gl.UseProgram(texture_program_.id());
+    gl.Uniform1i(texture_program_["u_image"], 0);
+    draw_quad(frame, texture_program_, frame.params.camera_texture->corner_uv);
+    gl.BindTexture(texture_external, 0);
+    return;
+  }
   if (frame.params.background_yuv && upload_yuv(*frame.params.background_yuv)) {
     const YuvView& image = *frame.params.background_yuv;
     Program& p = yuv_program_;
@@ -137,7 +180,7 @@ void BackgroundPass::draw(const PassContext& frame) {
     gl.Uniform1i(p["u_chroma"], static_cast<int>(chroma_layout(image)));
     gl.Uniform1i(p["u_full_range"], image.full_range ? 1 : 0);
     gl.Uniform1i(p["u_bt709"], image.bt709 ? 1 : 0);
-    draw_quad(frame, p, image.y.width, image.y.height);
+    draw_quad(frame, p, corner_uv(frame, image.y.width, image.y.height));
     return;
   }
   if (!frame.params.background) return;
@@ -153,7 +196,7 @@ void BackgroundPass::draw(const PassContext& frame) {
          image.stride_bytes > 0 ? image.stride_bytes : image.width * image.channels);
   gl.UseProgram(program_.id());
   gl.Uniform1i(program_["u_image"], 0);
-  draw_quad(frame, program_, image.width, image.height);
+  draw_quad(frame, program_, corner_uv(frame, image.width, image.height));
 }
 
 }  // namespace posable::render::detail

@@ -14,6 +14,7 @@ namespace posable::render::detail {
 #define POSABLE_GL_FUNCTIONS(X)                                    \
   X(GetError, PFNGLGETERRORPROC)                                   \
   X(GetString, PFNGLGETSTRINGPROC)                                 \
+  X(GetStringi, PFNGLGETSTRINGIPROC)                               \
   X(GetIntegerv, PFNGLGETINTEGERVPROC)                             \
   X(Viewport, PFNGLVIEWPORTPROC)                                   \
   X(Scissor, PFNGLSCISSORPROC)                                     \

@@ -17,7 +17,15 @@ namespace {
 
 std::string compile(const Gl& gl, GLenum stage, const std::string& source, const char* name,
                     GLuint& out) {
-  const std::string text = shader_prologue(gl.gles) + source;
+  // #extension lines at the top of a source go right after the version, before any statement.
+  std::size_t body = 0;
+  while (source.compare(body, 10, "#extension") == 0) {
+    const std::size_t end = source.find('\n', body);
+    body = end == std::string::npos ? source.size() : end + 1;
+  }
+  std::string text = shader_prologue(gl.gles);
+  text.insert(text.find('\n') + 1, source, 0, body);
+  text.append(source, body);
   const char* ptr = text.c_str();
   out = gl.CreateShader(stage);
   gl.ShaderSource(out, 1, &ptr, nullptr);

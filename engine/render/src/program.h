@@ -1,7 +1,8 @@
 #pragma once
 // A linked GLSL program owned by the pass that draws with it, with its uniform locations looked up
-// once per name. Sources are GLSL ES 3.00 without a #version line: the prologue, written here
-// once for every shader, adds the version for the context (300 es or 330 core), default
+// once per name. Sources are GLSL ES 3.00 without a #version line (#extension lines at their top
+// are kept right after it): the prologue, written here once for every shader, adds the version
+// for the context (300 es or 330 core), default
 // precisions and the mode constants of shader_modes.h. Private to posable::render; GL thread only.
 
 #include <string>

@@ -267,9 +267,13 @@ void Shell::run_one(const mobile::Step& step) {
       make_camera_texture();
       break;
     case Action::AttachSource: {
-      // The CPU image's YCbCr planes as ARCore holds them; the renderer turns them into RGB in
-      // its shader (see ar/README.md for the external texture it could sample instead).
-      std::unique_ptr<ar::ArcoreSource> source = arcore_.make_source(ar::ImageDelivery::Yuv);
+      // The camera texture ARCore writes, at the display's resolution, sampled by the renderer
+      // with nothing copied; where the context cannot sample external textures, the CPU image's
+      // YCbCr planes (smaller), which the renderer turns into RGB in its shader.
+      const bool texture =
+          app_->renderer() != nullptr && app_->renderer()->can_draw_camera_texture();
+      std::unique_ptr<ar::ArcoreSource> source =
+          arcore_.make_source(texture ? ar::ImageDelivery::None : ar::ImageDelivery::Yuv);
       camera_ = source.get();
       app_->set_source(std::move(source));
       geometry_ = glm::ivec3(-1);
@@ -410,6 +414,7 @@ void Shell::draw() {
   input.time = now_seconds();
   input.pixels_per_mm = pixels_per_mm_;
   input.display_rotation = camera_ != nullptr ? camera_->display_rotation() : 0;
+  input.camera_texture = camera_texture_;
   const ARect& r = glue_->contentRect;
   input.safe_area = mobile::android_safe_area(size, {r.left, r.top, r.right, r.bottom});
   app_->frame(input);

@@ -9,6 +9,7 @@
 #include <ar/pose_source.h>
 #include <render/renderer.h>
 
+#include <cstdint>
 #include <functional>
 #include <glm/glm.hpp>
 #include <memory>
@@ -70,6 +71,10 @@ struct FrameInput {
   bool show_ui = true;  // draw the panel (and let it take touches)
   /// Desktop free camera: overrides the source's camera pose for this frame.
   std::optional<glm::mat4> camera_override;
+  /// The GL_TEXTURE_EXTERNAL_OES texture the platform's camera writes (Android: the one given to
+  /// ArSession_setCameraTextureName), drawn behind the model for the frames that say where it
+  /// shows (ar::CameraFrame::texture_corners) when the renderer can sample it; 0: none.
+  std::uint32_t camera_texture = 0;
 };
 
 }  // namespace posable::app

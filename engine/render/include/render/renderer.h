@@ -14,6 +14,7 @@
 #include <scene/model.h>
 #include <scene/skinning.h>
 
+#include <array>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <memory>
@@ -59,6 +60,17 @@ struct YuvView {
 /// True when the background pass can draw `image` as it is.
 bool can_draw_yuv(const YuvView& image);
 
+/// The camera image as a GPU texture the platform's camera writes (ARCore's
+/// GL_TEXTURE_EXTERNAL_OES, from ArSession_setCameraTextureName): nothing crosses the CPU. It is
+/// sampled at `corner_uv`, the texture coordinates the platform gives for the view's corners in
+/// the order bottom-left, bottom-right, top-left, top-right (ARCore: ArFrame_transformCoordinates2d
+/// from OpenGL normalized device coordinates to TEXTURE_NORMALIZED), so its crop and rotation are
+/// the platform's own.
+struct CameraTexture {
+  std::uint32_t texture = 0;  // a texture name of the renderer's context
+  std::array<glm::vec2, 4> corner_uv{};
+};
+
 /// The frame's light estimate (ARKit/ARCore style): intensity 1 is neutral, colour is a white
 /// balance tint. The directional part comes from `direction` (world, towards the light).
 struct Light {
@@ -85,6 +97,8 @@ struct FrameParams {
   glm::mat4 model_to_world{1.0f};         // placement of the model (may scale uniformly)
   std::optional<ImageView> background;    // none: clear to clear_color
   std::optional<YuvView> background_yuv;  // drawn instead of `background` when set and drawable
+  /// Drawn instead of both when set and can_draw_camera_texture().
+  std::optional<CameraTexture> camera_texture;
   glm::vec4 clear_color{0.12f, 0.12f, 0.14f, 1.0f};
   Light light;
   ShadeMode shade = ShadeMode::Lit;
@@ -175,6 +189,9 @@ class Renderer {
   std::string take_gl_error();
 
   [[nodiscard]] bool is_gles() const;
+  /// Whether FrameParams::camera_texture can be drawn: a GLES context with
+  /// GL_OES_EGL_image_external_essl3 (what Android's camera textures need).
+  [[nodiscard]] bool can_draw_camera_texture() const;
   [[nodiscard]] int max_joints() const;
   [[nodiscard]] const DrawStats& last_stats() const;
 
