@@ -44,9 +44,19 @@ Skeleton build_skeleton(const SphereMesh& mesh) {
       volume += r3;
     }
     centre /= volume;
+    // A sphere at a limb's tip is not the body, whatever its size (a robot's big head): the root
+    // is among the spheres holding the least prominent tip, none where the group has such
+    // spheres (where every sphere holds one, at few handles, the body is the one whose tip is a
+    // bump of it: an octopus's mantle, a stool's seat, not an arm or a foot).
+    const auto prominence = [&](int s) {
+      return mesh.tip_prominence.empty() ? 0.0 : mesh.tip_prominence[static_cast<std::size_t>(s)];
+    };
+    double least = std::numeric_limits<double>::infinity();
+    for (int s : group) least = std::min(least, prominence(s));
     int root = group.front();
     double best = -std::numeric_limits<double>::infinity();
     for (int s : group) {
+      if (prominence(s) != least) continue;
       const double score = mesh.spheres[s].radius - (mesh.spheres[s].center - centre).norm();
       if (score > best) {
         best = score;

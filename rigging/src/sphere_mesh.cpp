@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include "extremities.h"
 #include "parallel.h"
 #include "point_grid.h"
 #include "ray_scene.h"
@@ -22,6 +23,8 @@ struct Node {
   SphereQuadric quadric;
   double area = 0.0;
   double width_area = 0.0;  // sum of area * local half width over the merged vertices
+  int tips = 0;             // tips of protrusions among the merged vertices
+  int tip_term = -1;        // index of the merged tips' quadric, -1 where none
   std::vector<int> neighbors;
 };
 
@@ -331,8 +334,13 @@ std::vector<std::array<int, 2>> candidate_pairs(const PreparedMesh& mesh, double
 
 class Collapser {
  public:
-  explicit Collapser(std::vector<Node> nodes)
-      : nodes_(std::move(nodes)), version_(nodes_.size(), 0u) {}
+  Collapser(std::vector<Node> nodes, std::vector<SphereQuadric> tip_terms, double tip_weight,
+            double tip_protection)
+      : nodes_(std::move(nodes)),
+        version_(nodes_.size(), 0u),
+        tip_terms_(std::move(tip_terms)),
+        tip_weight_(tip_weight),
+        tip_protection_(tip_protection) {}
 
   // Queues every candidate at once: their costs are independent, so they are computed in
   // parallel, and the heap is built in linear time. The order collapses come out in is the same
@@ -388,10 +396,19 @@ class Collapser {
   [[nodiscard]] std::vector<Node>& nodes() { return nodes_; }
 
  private:
-  // The optimal sphere of two merged nodes and its quadric error.
-  static std::pair<Sphere, double> merged_sphere(const Node& na, const Node& nb) {
+  // The optimal sphere of two merged nodes and its quadric error. Where they hold tips, the tips'
+  // planes weigh tip_weight_ times the merged patch's area: the sphere keeps touching the limb's
+  // end, and a limb cannot merge into the body it joins without that weight times the limb's
+  // length squared.
+  [[nodiscard]] std::pair<Sphere, double> merged_sphere(const Node& na, const Node& nb) const {
     SphereQuadric q = na.quadric;
     q += nb.quadric;
+    if (na.tip_term >= 0 || nb.tip_term >= 0) {
+      SphereQuadric tips;
+      if (na.tip_term >= 0) tips += tip_terms_[na.tip_term];
+      if (nb.tip_term >= 0) tips += tip_terms_[nb.tip_term];
+      q += tips.scaled(tip_weight_ * (na.area + nb.area));
+    }
     // The radius is bounded by the merged patch's mean local half width.
     const double bound = (na.width_area + nb.width_area) / (na.area + nb.area);
     const Sphere s = optimal_sphere(q, bound);
@@ -403,8 +420,10 @@ class Collapser {
     if (a > b) std::swap(a, b);
     const Node& na = nodes_[a];
     const Node& nb = nodes_[b];
-    const auto [s, cost] = merged_sphere(na, nb);
-    if (!std::isfinite(cost) || !s.center.allFinite() || !std::isfinite(s.radius)) return false;
+    const auto [s, error] = merged_sphere(na, nb);
+    if (!std::isfinite(error) || !s.center.allFinite() || !std::isfinite(s.radius)) return false;
+    // Joining two tips' spheres loses a protrusion a person wants a handle on: it comes later.
+    const double cost = na.tips > 0 && nb.tips > 0 ? tip_protection_ * error : error;
     out = {std::max(cost, 0.0), a, b, version_[a], version_[b]};
     return true;
   }
@@ -421,6 +440,14 @@ class Collapser {
     a.quadric += b.quadric;
     a.area += b.area;
     a.width_area += b.width_area;
+    a.tips += b.tips;
+    if (b.tip_term >= 0) {
+      if (a.tip_term >= 0) {
+        tip_terms_[a.tip_term] += tip_terms_[b.tip_term];
+      } else {
+        a.tip_term = b.tip_term;
+      }
+    }
     ++version_[keep];
     ++version_[gone];
     std::erase(a.neighbors, gone);
@@ -438,7 +465,10 @@ class Collapser {
   }
 
   std::vector<Node> nodes_;
-  std::vector<unsigned> version_;  // per node, bumped when it changes or is merged away
+  std::vector<unsigned> version_;         // per node, bumped when it changes or is merged away
+  std::vector<SphereQuadric> tip_terms_;  // per group of merged tips: their planes, weight 1 each
+  double tip_weight_;
+  double tip_protection_;
   CandidateHeap queue_;
   std::size_t compacted_size_ = 0;  // queue size after the last dropping of stale entries
 };
@@ -504,7 +534,43 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const RayScene&
     nodes[b].neighbors.push_back(a);
   }
 
-  Collapser collapser(std::move(nodes));
+  // The tips of protrusions (see Collapser::merged_sphere for what they weigh).
+  ExtremityOptions extremity;
+  extremity.min_prominence = options.tip_prominence;
+  extremity.min_separation = options.tip_separation;
+  for (const Extremity& e : extremities(mesh, history.candidates, extremity)) {
+    history.tips.push_back(e.vertex);
+    history.tip_prominence.push_back(e.prominence);
+  }
+  // Each tip's planes, of total weight 1, kept apart from the node's quadric: the collapse weighs
+  // them by the area of the patch that holds the tip.
+  std::vector<SphereQuadric> tip_terms;
+  if (!history.tips.empty() && options.tip_weight > 0.0) {
+    std::vector<int> term_of(static_cast<std::size_t>(n), -1);
+    for (const int v : history.tips) {
+      term_of[v] = static_cast<int>(tip_terms.size());
+      nodes[v].tip_term = term_of[v];
+      tip_terms.emplace_back();
+    }
+    for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
+      const Eigen::Vector3d a = mesh.positions.row(mesh.triangles(t, 0));
+      const Eigen::Vector3d b = mesh.positions.row(mesh.triangles(t, 1));
+      const Eigen::Vector3d c = mesh.positions.row(mesh.triangles(t, 2));
+      const Eigen::Vector3d cross = (b - a).cross(c - a);
+      const double area = 0.5 * cross.norm();
+      if (!(area > 0.0)) continue;
+      for (int k = 0; k < 3; ++k) {
+        const int v = mesh.triangles(t, k);
+        if (term_of[v] < 0) continue;
+        // The triangle's share of the vertex's area.
+        tip_terms[term_of[v]] += SphereQuadric::plane(a, cross.normalized(), area / 3.0 / areas(v));
+      }
+    }
+  }
+  for (const int v : history.tips) nodes[v].tips = 1;
+
+  Collapser collapser(std::move(nodes), std::move(tip_terms), options.tip_weight,
+                      options.tip_protection);
   collapser.push_all(history.candidates, threads);
   const int target = std::max(options.stop_at, 1);
   history.steps.reserve(static_cast<std::size_t>(std::max(n - target, 0)));
@@ -563,6 +629,11 @@ SphereMesh sphere_mesh_at(const CollapseHistory& history, int count) {
   }
   std::sort(out.edges.begin(), out.edges.end());
   out.edges.erase(std::unique(out.edges.begin(), out.edges.end()), out.edges.end());
+  out.tip_prominence.assign(out.spheres.size(), 0.0);
+  for (std::size_t t = 0; t < history.tips.size(); ++t) {
+    double& held = out.tip_prominence[out.sphere_of[history.tips[t]]];
+    held = std::max(held, history.tip_prominence[t]);
+  }
   return out;
 }
 

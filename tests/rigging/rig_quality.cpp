@@ -63,13 +63,13 @@ struct NamedTip {
 // Limb tips of the sample models, read off each model by hand.
 const std::map<std::string, std::vector<NamedTip>>& known_tips() {
   static const std::map<std::string, std::vector<NamedTip>> tips = {
-      {"trex.glb",
-       {{"head", {0, 12.8345, 14.4278}},
-        {"tail", {0, 9.0054, -16.6017}},
+      {"trex.glb",  // where the file's pose holds them (the importer applies its skin)
+       {{"head", {-0.7261, 11.44, 14.11}},
+        {"tail", {1.519, 4.529, -16.44}},
         {"left foot", {2.909, 0.091, 2.963}},
-        {"right foot", {-2.909, 0.091, 2.963}},
-        {"left hand", {1.972, 5.726, 6.399}},
-        {"right hand", {-1.972, 5.726, 6.399}}}},
+        {"right foot", {-2.909, 0.091, 0.3106}},
+        {"left hand", {2.04, 5.56, 4.96}},
+        {"right hand", {-2.05, 5.5, 4.6}}}},
       {"fox.glb",
        {{"snout", {0, 53.72, 66.62}},
         {"tail", {0, 20.145, -88.095}},
@@ -93,8 +93,9 @@ const std::map<std::string, std::vector<NamedTip>>& known_tips() {
         {"right foot", {-0.1322, 0, 0.1779}}}},
       {"robot_expressive.glb",
        {{"head", {-0.0765, 4.4409, -0.0983}},
-        {"left hand", {3.3066, 2.4309, 0.4273}},
-        {"right hand", {-3.312, 2.4309, 0.4273}},
+        // Where the file's pose holds them: the importer applies the skin's bind matrices.
+        {"left hand", {1.524, 0.7957, 0.9904}},
+        {"right hand", {-1.443, 0.6303, 1.057}},
         {"left foot", {0.5, -0.02, 0.07}},
         {"right foot", {-0.886, -0.02, 0.16}}}},
       {"stool.glb",

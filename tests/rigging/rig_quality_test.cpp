@@ -38,11 +38,23 @@ std::vector<Creature> models_with_tips() {
   return out;
 }
 
-// Tips covered at N = 2 x tips where not all of them are (the target is all).
+// Tips covered at N = 2 x tips where not all of them are (the target is all, and every
+// model reaches it today).
 const std::map<std::string, int>& short_of_all() {
+  static const std::map<std::string, int> bars = {};
+  return bars;
+}
+
+// Tips covered at N = tips + 1 where not all of them are: the body and one sphere per limb is the
+// only rig that covers all, and these have more tips than limbs (a bump on the back, the top of
+// the mantle, the stool's seat corners and rungs), which take spheres too.
+const std::map<std::string, int>& short_at_one_more() {
   static const std::map<std::string, int> bars = {
-      {"horned quadruped", 6},      // both horns share the head's bone
-      {"robot_expressive.glb", 4},  // the head shares the body's root
+      {"horned quadruped", 7},      // the snout's sphere is the root
+      {"octopus", 7},               // one arm's sphere is the root
+      {"trex.glb", 4},              // a foot and a hand share a sphere
+      {"robot_expressive.glb", 4},  // the head is the largest sphere, holds no tip, and is the root
+      {"stool.glb", 1},             // 5 handles over 13 parts: three feet share two spheres
   };
   return bars;
 }
@@ -63,6 +75,32 @@ TEST(RigQuality, LimbTipsHaveABoneOfTheirOwnAtTwiceTheLimbCount) {
     EXPECT_GE(covered, wanted) << c.name << " at " << 2 * c.limbs()
                                << " handles, without:" << missing;
   }
+}
+
+TEST(RigQuality, AsManyTipsAsTheCountAllowsAtOneMoreThanTheLimbCount) {
+  for (const Creature& c : models_with_tips()) {
+    const auto rigger = rigger_of(c);
+    ASSERT_TRUE(rigger);
+    const Rig rig = rig_of(*rigger, c.limbs() + 1);
+    const std::vector<char> own = own_bones(rig, c);
+    const auto covered = static_cast<int>(std::count(own.begin(), own.end(), 1));
+    const auto bar = short_at_one_more().find(c.name);
+    EXPECT_GE(covered, bar == short_at_one_more().end() ? c.limbs() : bar->second)
+        << c.name << " at " << c.limbs() + 1 << " handles";
+  }
+}
+
+// The thesis's own bar: the sample stool at 10 handles has one handle per foot.
+TEST(RigQuality, EveryFootOfTheStoolHasAHandleAtTen) {
+  for (const Creature& c : sample_models()) {
+    if (c.name != "stool.glb") continue;
+    const auto rigger = rigger_of(c);
+    ASSERT_TRUE(rigger);
+    const std::vector<char> own = own_bones(rig_of(*rigger, 10), c);
+    EXPECT_EQ(std::count(own.begin(), own.end(), 1), 4);
+    return;
+  }
+  FAIL() << "stool.glb is not among the sample models";
 }
 
 TEST(RigQuality, GrowingTheCountByOneSplitsOneHandle) {

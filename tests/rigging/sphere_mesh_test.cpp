@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "shapes.h"
 
 namespace posable::rigging {
@@ -26,6 +30,43 @@ TEST(SphereMesh, FineSphereCollapsesToItself) {
   EXPECT_LT((c - centre).norm(), 0.01 * radius);
   EXPECT_NEAR(r, radius, 0.01 * radius);
   EXPECT_TRUE(one.edges.empty());
+}
+
+// The tips of a capsule are on its two caps: the farthest points from its middle, both standing
+// out by half its length. (Distances run along the mesh's edges, which are longer than the
+// surface's geodesics and wander off the pole by up to the cap's size.)
+TEST(SphereMesh, TheTipsOfACapsuleAreOnItsCaps) {
+  const double radius = 0.25;
+  const double length = 2.0;
+  const PreparedMesh mesh = prepared(test::capsule({0, 0, 0}, radius, length, 12, 32));
+  const CollapseHistory history = build_collapse_history(mesh);
+  ASSERT_EQ(history.tips.size(), 2u);
+  std::vector<double> heights;
+  for (const int v : history.tips) {
+    heights.push_back(mesh.to_input(mesh.positions.row(v).transpose()).y());
+  }
+  std::sort(heights.begin(), heights.end());
+  EXPECT_LT(heights[0], radius);
+  EXPECT_GT(heights[1], length + radius);
+  // The sphere holding a pole is where the capsule ends, at every count.
+  for (int count : {2, 3, 5}) {
+    const SphereMesh level = sphere_mesh_at(history, count);
+    int holding = 0;
+    for (const double h : level.tip_prominence) holding += h > 0.0 ? 1 : 0;
+    EXPECT_EQ(holding, 2) << count;
+  }
+}
+
+// With no prominence asked for, every maximum of the distance from the middle is a tip; above the
+// whole size, none is.
+TEST(SphereMesh, TipProminenceBoundsTheTips) {
+  const PreparedMesh mesh = prepared(test::capsule({0, 0, 0}, 0.25, 2.0, 12, 32));
+  SphereMeshOptions none;
+  none.tip_prominence = 2.0;
+  EXPECT_TRUE(build_collapse_history(mesh, none).tips.empty());
+  SphereMeshOptions all;
+  all.tip_prominence = 0.0;
+  EXPECT_GE(build_collapse_history(mesh, all).tips.size(), 2u);
 }
 
 TEST(SphereMesh, CapsuleSpheresLieOnItsAxis) {

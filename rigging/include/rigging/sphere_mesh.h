@@ -21,6 +21,24 @@ struct SphereMeshOptions {
   /// Vertices of different parts closer than this (relative to the bounding-box diagonal) become
   /// collapse candidates, so touching or nearly touching pieces join into one rig.
   double bridge_distance = 0.02;
+  /// Tips of protrusions (feet, hands, a head, horns, a tail's end, the legs of a stool) are the
+  /// maxima of the distance along the surface (and the bridges between parts) from the middle of
+  /// their group that stand out by at least this much, relative to the group's bounding-box
+  /// diagonal (their persistence). 0 takes every maximum; a value above 1 finds none.
+  double tip_prominence = 0.025;
+  /// Of tips closer together than this (relative to the same diagonal), only the most prominent
+  /// is kept: the toes of one foot make one tip, and a foot one handle.
+  double tip_separation = 0.08;
+  /// Weight of each tip's planes relative to the area of the patch whose sphere holds it. Small
+  /// limbs have little area, so the plain metric merges them into the body first; with their tips
+  /// this heavy, the sphere holding a tip keeps touching the limb's end (inside the cone of a
+  /// pointed tip or behind a blunt one, at any radius), and merging it into the body costs this
+  /// weight times the merged area times the limb's length squared. 0: the plain metric.
+  double tip_weight = 2.0;
+  /// How much later two spheres that each hold a tip merge: their error is multiplied by this in
+  /// the collapse order, so two limbs keep a sphere each while the body is simplified. 1: never
+  /// later.
+  double tip_protection = 100.0;
   /// Stop once this many spheres remain (1 records the whole history).
   int stop_at = 1;
   /// Threads for the ray queries and the first costs (0: one per hardware thread). The collapses
@@ -40,6 +58,8 @@ struct CollapseHistory {
   std::vector<Sphere> initial;                 // one per welded vertex
   std::vector<std::array<int, 2>> candidates;  // mesh edges and bridges, welded vertex pairs
   std::vector<CollapseStep> steps;             // in order
+  std::vector<int> tips;                       // welded vertices at the tips of protrusions
+  std::vector<double> tip_prominence;          // per tip, relative to its group's diagonal
   int bridges = 0;
   bool cancelled = false;
   std::string error;  // set (and the history empty) when the ray queries could not be set up
@@ -56,6 +76,9 @@ struct SphereMesh {
   std::vector<Sphere> spheres;
   std::vector<std::array<int, 2>> edges;  // sphere pairs, each once, smaller index first
   std::vector<int> sphere_of;             // welded vertex -> sphere
+  /// Per sphere: the prominence of the most prominent tip it holds (relative to its group's
+  /// diagonal), 0 where it holds none.
+  std::vector<double> tip_prominence;
 };
 
 /// Records the collapse history of a prepared mesh. Any thread; reports progress (on the calling

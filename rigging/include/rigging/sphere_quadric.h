@@ -29,6 +29,15 @@ struct SphereQuadric {
 
   [[nodiscard]] double evaluate(const Sphere& s) const;
 
+  /// This quadric with every weight multiplied by `factor`.
+  [[nodiscard]] SphereQuadric scaled(double factor) const {
+    SphereQuadric q;
+    q.A = factor * A;
+    q.b = factor * b;
+    q.c = factor * c;
+    return q;
+  }
+
   SphereQuadric& operator+=(const SphereQuadric& o) {
     A += o.A;
     b += o.b;

@@ -3,10 +3,11 @@
 // influence limit drops, and how many handles move when the count grows by one.
 //
 //   rig_quality_bench [--tips] [--weights] [--stability] [--influences [--step K]] [--deformation]
-//       [--reach R] [--find-tips] [MESH...]
+//       [--reach R] [--find-tips] [--explain MODEL N] [MESH...]
 //
 // --reach sets HeatOptions::reach for --influences and for the bounded solve of --deformation
-// (0: unbounded).
+// (0: unbounded). --explain lists one model's joints at N handles and the joint dominating each
+// of its tips.
 //
 // Models: the creatures the rigging tests build, the bundled T-rex and tests/data/meshes (with
 // their named tips), and every mesh file given (real scans: read where they lie; their tips are
@@ -463,11 +464,54 @@ void deformation_table(const std::vector<Creature>& models, double reach) {
   }
 }
 
+// One model at one count: its joints (position, radius, parent) and the joint dominating each tip.
+void explain(const std::vector<Creature>& models, const std::string& name, int handles) {
+  for (const Creature& c : models) {
+    if (c.name != name) continue;
+    const auto rigger = make_rigger(c);
+    if (!rigger) return;
+    const Rig rig = rig_at(*rigger, handles);
+    std::printf("\n%s at %d handles\n| joint | position | radius | parent |\n|---|---|---|---|\n",
+                c.name.c_str(), handles);
+    for (std::size_t j = 0; j < rig.parent.size(); ++j) {
+      const Eigen::Vector3d& p = rig.position[j];
+      std::printf("| %zu | %.4g %.4g %.4g | %.4g | %d |\n", j, p.x(), p.y(), p.z(), rig.radius[j],
+                  rig.parent[j]);
+    }
+    const auto prepared = posable::rigging::prepare_mesh(c.shape.positions, c.shape.triangles);
+    const auto history = posable::rigging::build_collapse_history(prepared.mesh);
+    std::printf("tips found:");
+    for (const int v : history.tips) {
+      const Eigen::Vector3d p =
+          prepared.mesh.positions.row(v).transpose() * prepared.mesh.scale + prepared.mesh.center;
+      std::printf(" (%.3g %.3g %.3g)", p.x(), p.y(), p.z());
+    }
+    std::printf("\ntips named (and how far their nearest vertex is):");
+    for (const Eigen::Vector3d& p : c.tips) {
+      const int v = posable::rigging::test::nearest_vertex(c.shape, p);
+      const Eigen::Vector3d q(c.shape.positions[3 * v], c.shape.positions[3 * v + 1],
+                              c.shape.positions[3 * v + 2]);
+      std::printf(" (%.3g %.3g %.3g; %.2g)", p.x(), p.y(), p.z(), (q - p).norm());
+    }
+    std::printf("\n");
+    const std::vector<int> dominant = posable::rigging::test::dominant_joints(rig, c);
+    const std::vector<char> own = posable::rigging::test::own_bones(rig, c);
+    for (std::size_t t = 0; t < dominant.size(); ++t) {
+      std::printf("%s: joint %d%s\n", c.tip_names[t].c_str(), dominant[t],
+                  own[t] ? "" : " (not its own)");
+    }
+    return;
+  }
+  std::fprintf(stderr, "no model named %s\n", name.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   bool tips = false, weights = false, stability = false, find = false, influences = false;
   bool deformation = false;
+  std::string explained;
+  int explained_at = 0;
   double reach = posable::rigging::HeatOptions{}.reach;
   int step = 1;
   std::vector<std::string> files;
@@ -488,17 +532,20 @@ int main(int argc, char** argv) {
       reach = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--step") && i + 1 < argc)
       step = std::max(1, std::atoi(argv[++i]));
-    else if (argv[i][0] != '-')
+    else if (!std::strcmp(argv[i], "--explain") && i + 2 < argc) {
+      explained = argv[++i];
+      explained_at = std::atoi(argv[++i]);
+    } else if (argv[i][0] != '-')
       files.emplace_back(argv[i]);
     else {
       std::fprintf(stderr,
                    "usage: rig_quality_bench [--tips] [--weights] [--stability]"
                    " [--influences [--step K]] [--deformation] [--reach R] [--find-tips]"
-                   " [MESH...]\n");
+                   " [--explain MODEL N] [MESH...]\n");
       return 2;
     }
   }
-  if (!tips && !weights && !stability && !find && !influences && !deformation)
+  if (!tips && !weights && !stability && !find && !influences && !deformation && explained.empty())
     tips = weights = stability = true;
   std::vector<Creature> models = posable::rigging::test::all_creatures();
   for (Creature& c : posable::rigging::test::sample_models()) models.push_back(std::move(c));
@@ -523,6 +570,7 @@ int main(int argc, char** argv) {
       std::printf("\n");
     }
   }
+  if (!explained.empty()) explain(models, explained, explained_at);
   if (tips) tips_table(models);
   if (weights) weights_table(models);
   if (stability) stability_table(models);
