@@ -496,8 +496,37 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const RayScene&
   Eigen::VectorXd areas;
   vertex_normals_and_areas(mesh.positions, mesh.triangles, normals, areas);
 
-  // Each vertex's quadric: a third of every incident triangle's plane quadric, area-weighted.
+  const std::vector<double> widths = local_half_widths(mesh, normals, rays, threads);
+  const std::vector<double> part_size = part_half_diagonals(mesh);
+  const auto widths_done = std::chrono::steady_clock::now();
+  history.candidates = candidate_pairs(mesh, options.bridge_distance, history.bridges);
+  // The tips of protrusions (see Collapser::merged_sphere for what they weigh).
+  ExtremityOptions extremity;
+  extremity.min_prominence = options.tip_prominence;
+  extremity.min_separation = options.tip_separation;
+  for (const Extremity& e : extremities(mesh, history.candidates, extremity)) {
+    history.tips.push_back(e.vertex);
+    history.tip_prominence.push_back(e.prominence);
+  }
+  const auto tips_done = std::chrono::steady_clock::now();
+
   std::vector<Node> nodes(static_cast<std::size_t>(n));
+  for (const auto& [a, b] : history.candidates) {
+    nodes[a].neighbors.push_back(b);
+    nodes[b].neighbors.push_back(a);
+  }
+  // Each tip's planes, of total weight 1, kept apart from the node's quadric: the collapse weighs
+  // them by the area of the patch that holds the tip.
+  std::vector<SphereQuadric> tip_terms;
+  for (const int v : history.tips) {
+    nodes[v].tips = 1;
+    if (options.tip_weight > 0.0) {
+      nodes[v].tip_term = static_cast<int>(tip_terms.size());
+      tip_terms.emplace_back();
+    }
+  }
+  // Each vertex's quadric: a third of every incident triangle's plane quadric, area-weighted; a
+  // tip's own term takes the triangle's share of the tip's area.
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
     const Eigen::Vector3d a = mesh.positions.row(mesh.triangles(t, 0));
     const Eigen::Vector3d b = mesh.positions.row(mesh.triangles(t, 1));
@@ -505,15 +534,20 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const RayScene&
     const Eigen::Vector3d cross = (b - a).cross(c - a);
     const double area = 0.5 * cross.norm();
     if (!(area > 0.0)) continue;
-    const SphereQuadric q = SphereQuadric::plane(a, cross.normalized(), area / 3.0);
-    for (int k = 0; k < 3; ++k) nodes[mesh.triangles(t, k)].quadric += q;
+    const Eigen::Vector3d normal = cross.normalized();
+    const SphereQuadric q = SphereQuadric::plane(a, normal, area / 3.0);
+    for (int k = 0; k < 3; ++k) {
+      const int v = mesh.triangles(t, k);
+      nodes[v].quadric += q;
+      if (nodes[v].tip_term >= 0) {
+        tip_terms[nodes[v].tip_term] += SphereQuadric::plane(a, normal, area / 3.0 / areas(v));
+      }
+    }
   }
   // Each vertex also pulls its sphere gently towards the middle of its inner chord (the medial
   // point below it), weighted by its area: the planes alone leave a sphere free to slide along a
   // cylinder or to shrink onto a strip of surface, and the pull settles that the way a medial
   // axis would. Open surfaces pull towards the surface itself.
-  const std::vector<double> widths = local_half_widths(mesh, normals, rays, threads);
-  const std::vector<double> part_size = part_half_diagonals(mesh);
   history.initial.resize(static_cast<std::size_t>(n));
   for (int v = 0; v < n; ++v) {
     Node& node = nodes[v];
@@ -526,48 +560,11 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const RayScene&
     node.width_area = areas(v) * (closed ? widths[v] : std::min(part_size[v], open_half_width));
     history.initial[v] = {p, 0.0};
   }
-  const auto widths_done = std::chrono::steady_clock::now();
-  history.width_seconds = std::chrono::duration<double>(widths_done - start).count();
-  history.candidates = candidate_pairs(mesh, options.bridge_distance, history.bridges);
-  for (const auto& [a, b] : history.candidates) {
-    nodes[a].neighbors.push_back(b);
-    nodes[b].neighbors.push_back(a);
-  }
-
-  // The tips of protrusions (see Collapser::merged_sphere for what they weigh).
-  ExtremityOptions extremity;
-  extremity.min_prominence = options.tip_prominence;
-  extremity.min_separation = options.tip_separation;
-  for (const Extremity& e : extremities(mesh, history.candidates, extremity)) {
-    history.tips.push_back(e.vertex);
-    history.tip_prominence.push_back(e.prominence);
-  }
-  // Each tip's planes, of total weight 1, kept apart from the node's quadric: the collapse weighs
-  // them by the area of the patch that holds the tip.
-  std::vector<SphereQuadric> tip_terms;
-  if (!history.tips.empty() && options.tip_weight > 0.0) {
-    std::vector<int> term_of(static_cast<std::size_t>(n), -1);
-    for (const int v : history.tips) {
-      term_of[v] = static_cast<int>(tip_terms.size());
-      nodes[v].tip_term = term_of[v];
-      tip_terms.emplace_back();
-    }
-    for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-      const Eigen::Vector3d a = mesh.positions.row(mesh.triangles(t, 0));
-      const Eigen::Vector3d b = mesh.positions.row(mesh.triangles(t, 1));
-      const Eigen::Vector3d c = mesh.positions.row(mesh.triangles(t, 2));
-      const Eigen::Vector3d cross = (b - a).cross(c - a);
-      const double area = 0.5 * cross.norm();
-      if (!(area > 0.0)) continue;
-      for (int k = 0; k < 3; ++k) {
-        const int v = mesh.triangles(t, k);
-        if (term_of[v] < 0) continue;
-        // The triangle's share of the vertex's area.
-        tip_terms[term_of[v]] += SphereQuadric::plane(a, cross.normalized(), area / 3.0 / areas(v));
-      }
-    }
-  }
-  for (const int v : history.tips) nodes[v].tips = 1;
+  const auto quadrics_done = std::chrono::steady_clock::now();
+  const auto seconds = [](auto from, auto to) {
+    return std::chrono::duration<double>(to - from).count();
+  };
+  history.width_seconds = seconds(start, widths_done) + seconds(tips_done, quadrics_done);
 
   Collapser collapser(std::move(nodes), std::move(tip_terms), options.tip_weight,
                       options.tip_protection);
@@ -584,7 +581,7 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const RayScene&
     }
   }
   history.collapse_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - widths_done).count();
+      seconds(widths_done, tips_done) + seconds(quadrics_done, std::chrono::steady_clock::now());
   return history;
 }
 
