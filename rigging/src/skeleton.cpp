@@ -1,7 +1,6 @@
 #include <rigging/skeleton.h>
 
 #include <algorithm>
-#include <cmath>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -21,7 +20,9 @@ Skeleton build_skeleton(const SphereMesh& mesh) {
     groups.unite(a, b);
   }
 
-  // Members of each group, and the group's volume-weighted centre.
+  // Members of each group, and the group's centre weighted by radius: a sphere counts for the
+  // length of body it spans, so one big sphere (a robot's head) does not pull the centre onto
+  // itself the way its volume would, and the root stays on the trunk between the limbs.
   std::vector<std::vector<int>> members(static_cast<std::size_t>(n));
   for (int s = 0; s < n; ++s) members[groups.find(s)].push_back(s);
   std::vector<int> group_roots;
@@ -37,13 +38,13 @@ Skeleton build_skeleton(const SphereMesh& mesh) {
   for (int g : group_roots) {
     const std::vector<int>& group = members[g];
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    double volume = 0.0;
+    double weight = 0.0;
     for (int s : group) {
-      const double r3 = std::pow(std::max(mesh.spheres[s].radius, 1e-9), 3);
-      centre += r3 * mesh.spheres[s].center;
-      volume += r3;
+      const double r = std::max(mesh.spheres[s].radius, 1e-9);
+      centre += r * mesh.spheres[s].center;
+      weight += r;
     }
-    centre /= volume;
+    centre /= weight;
     // A sphere at a limb's tip is not the body, whatever its size (a robot's big head): the root
     // is among the spheres holding the least prominent tip, none where the group has such
     // spheres (where every sphere holds one, at few handles, the body is the one whose tip is a

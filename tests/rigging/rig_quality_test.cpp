@@ -90,6 +90,24 @@ TEST(RigQuality, AsManyTipsAsTheCountAllowsAtOneMoreThanTheLimbCount) {
   }
 }
 
+// With handles to spare every tip keeps its bone: at 10, 20 and 40 handles on every model with
+// named tips (a robot's big head, which holds no tip of its own, is not taken for the body).
+TEST(RigQuality, EveryTipHasABoneOfItsOwnAtTenTwentyAndForty) {
+  for (const Creature& c : models_with_tips()) {
+    const auto rigger = rigger_of(c);
+    ASSERT_TRUE(rigger);
+    for (const int handles : {10, 20, 40}) {
+      const std::vector<char> own = own_bones(rig_of(*rigger, handles), c);
+      std::string missing;
+      for (std::size_t t = 0; t < own.size(); ++t) {
+        if (!own[t]) missing += " " + c.tip_names[t] + ";";
+      }
+      EXPECT_TRUE(missing.empty())
+          << c.name << " at " << handles << " handles, without:" << missing;
+    }
+  }
+}
+
 // The thesis's own bar: the sample stool at 10 handles has one handle per foot.
 TEST(RigQuality, EveryFootOfTheStoolHasAHandleAtTen) {
   for (const Creature& c : sample_models()) {

@@ -17,10 +17,11 @@ struct Skeleton {
 };
 
 /// Builds the forest: in each connected group, the root maximizes radius minus distance to the
-/// group's volume-weighted centre among the spheres that hold no protrusion's tip, or, where every
-/// sphere holds one, among those whose tip is least prominent (so a big head or a foot is never
-/// the body); the tree is the minimum spanning tree by centre distance (so chains follow limbs);
-/// joints are numbered breadth-first, the largest group first. Deterministic.
+/// group's centre (the spheres' centres weighted by radius) among the spheres that hold no
+/// protrusion's tip, or, where every sphere holds one, among those whose tip is least prominent
+/// (so a big head or a foot is never the body); the tree is the minimum spanning tree by centre
+/// distance (so chains follow limbs); joints are numbered breadth-first, the largest group first.
+/// Deterministic.
 Skeleton build_skeleton(const SphereMesh& spheres);
 
 }  // namespace posable::rigging

@@ -480,11 +480,12 @@ void explain(const std::vector<Creature>& models, const std::string& name, int h
     }
     const auto prepared = posable::rigging::prepare_mesh(c.shape.positions, c.shape.triangles);
     const auto history = posable::rigging::build_collapse_history(prepared.mesh);
-    std::printf("tips found:");
-    for (const int v : history.tips) {
+    std::printf("tips found (and their prominence):");
+    for (std::size_t t = 0; t < history.tips.size(); ++t) {
+      const int v = history.tips[t];
       const Eigen::Vector3d p =
           prepared.mesh.positions.row(v).transpose() * prepared.mesh.scale + prepared.mesh.center;
-      std::printf(" (%.3g %.3g %.3g)", p.x(), p.y(), p.z());
+      std::printf(" (%.3g %.3g %.3g; %.3g)", p.x(), p.y(), p.z(), history.tip_prominence[t]);
     }
     std::printf("\ntips named (and how far their nearest vertex is):");
     for (const Eigen::Vector3d& p : c.tips) {
