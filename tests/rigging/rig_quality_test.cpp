@@ -53,7 +53,7 @@ const std::map<std::string, int>& short_at_one_more() {
       {"horned quadruped", 7},      // the snout's sphere is the root
       {"octopus", 7},               // one arm's sphere is the root
       {"trex.glb", 4},              // a foot and a hand share a sphere
-      {"robot_expressive.glb", 4},  // the head is the largest sphere, holds no tip, and is the root
+      {"robot_expressive.glb", 4},  // the head and the trunk are one sphere, the root
       {"stool.glb", 1},             // 5 handles over 13 parts: three feet share two spheres
   };
   return bars;

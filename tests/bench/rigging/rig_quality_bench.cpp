@@ -6,8 +6,9 @@
 //       [--reach R] [--find-tips] [--explain MODEL N] [MESH...]
 //
 // --reach sets HeatOptions::reach for --influences and for the bounded solve of --deformation
-// (0: unbounded). --explain lists one model's joints at N handles and the joint dominating each
-// of its tips.
+// (0: unbounded). --explain lists one model's joints at N handles, its spheres with the
+// prominence of the tip each holds, the tips found with theirs, and the joint dominating each
+// named tip.
 //
 // Models: the creatures the rigging tests build, the bundled T-rex and tests/data/meshes (with
 // their named tips), and every mesh file given (real scans: read where they lie; their tips are
@@ -486,6 +487,14 @@ void explain(const std::vector<Creature>& models, const std::string& name, int h
       const Eigen::Vector3d p =
           prepared.mesh.positions.row(v).transpose() * prepared.mesh.scale + prepared.mesh.center;
       std::printf(" (%.3g %.3g %.3g; %.3g)", p.x(), p.y(), p.z(), history.tip_prominence[t]);
+    }
+    const auto level = posable::rigging::sphere_mesh_at(history, handles);
+    std::printf("\nspheres (radius; prominence of the tip they hold):");
+    for (std::size_t k = 0; k < level.spheres.size(); ++k) {
+      const Eigen::Vector3d p =
+          level.spheres[k].center * prepared.mesh.scale + prepared.mesh.center;
+      std::printf(" (%.3g %.3g %.3g r %.3g; %.3g)", p.x(), p.y(), p.z(),
+                  level.spheres[k].radius * prepared.mesh.scale, level.tip_prominence[k]);
     }
     std::printf("\ntips named (and how far their nearest vertex is):");
     for (const Eigen::Vector3d& p : c.tips) {
