@@ -97,32 +97,91 @@ Eigen::SparseMatrix<double> cotangent_stiffness(const Eigen::MatrixX3d& v,
   return stiffness;
 }
 
-// Solves L Lᵀ x = b for a block of right-hand sides stored row by row (one row per vertex), so
-// that each entry of the factor is read once per block and applied to all columns at once.
-// `x` holds the permuted right-hand sides on entry and the permuted solutions on return.
+// A block of right-hand sides stored row by row (one row per vertex).
 template <int Width>
 using RowBlock = Eigen::Matrix<double, Eigen::Dynamic, Width, Eigen::RowMajor>;
 
-template <class Rows>
-void solve_block(const Eigen::SparseMatrix<double>& factor, Rows& x) {
-  const auto n = factor.cols();
+template <int Width>
+bool row_is_zero(const double* row) {
+  bool zero = true;
+  for (int c = 0; c < Width; ++c) zero &= row[c] == 0.0;  // -0 too, as Eigen's isZero(0); NaN not
+  return zero;
+}
+
+// Solves L Lᵀ x = b for a block of right-hand sides, so that each entry of the factor is read
+// once per block and applied to all columns at once. `x` holds the permuted right-hand sides on
+// entry and the permuted solutions on return. Every operation is lane by lane, in the order of
+// the scalar code, so the compiler's vectors (of whatever width) give the very same values; the
+// row being finished is kept in a local copy, which stays in registers (the compiler cannot know
+// that the rows it updates are other rows).
+//
+// On x86-64 processors with AVX the same code is also compiled for it (vectors of 4 doubles
+// rather than SSE2's 2) and chosen at run time: multiplications and subtractions lane by lane
+// round the same in either, and neither fuses them, so only the speed differs.
+#if defined(__GNUC__)
+#define POSABLE_INLINE inline __attribute__((always_inline))
+#else
+#define POSABLE_INLINE inline
+#endif
+
+template <int Width>
+POSABLE_INLINE void solve_block_rows(const Eigen::SparseMatrix<double>& factor,
+                                     RowBlock<Width>& x) {
+  const auto n = static_cast<int>(factor.cols());
   const int* outer = factor.outerIndexPtr();
   const int* inner = factor.innerIndexPtr();
   const double* value = factor.valuePtr();
-  for (Eigen::Index j = 0; j < n; ++j) {  // L y = b, column by column
+  double* rows = x.data();
+  for (int j = 0; j < n; ++j) {  // L y = b, column by column
     // A block's bones heat only their own vertices, so most of y stays zero until the columns
     // near the root: a zero row changes nothing below it (every value is +0, never -0, and
     // finite, so x - v * 0 is x), and skipping it gives the very same y.
-    if (x.row(j).isZero(0.0)) continue;
+    double* xj = rows + static_cast<std::ptrdiff_t>(j) * Width;
+    if (row_is_zero<Width>(xj)) continue;
     const int first = outer[j];
-    x.row(j) /= value[first];  // the diagonal comes first in each column
-    for (int p = first + 1; p < outer[j + 1]; ++p) x.row(inner[p]) -= value[p] * x.row(j);
+    const double diagonal = value[first];  // the diagonal comes first in each column
+    double r[Width];
+    for (int c = 0; c < Width; ++c) xj[c] = r[c] = xj[c] / diagonal;
+    for (int p = first + 1; p < outer[j + 1]; ++p) {
+      double* xi = rows + static_cast<std::ptrdiff_t>(inner[p]) * Width;
+      const double v = value[p];
+      for (int c = 0; c < Width; ++c) xi[c] -= v * r[c];
+    }
   }
-  for (Eigen::Index j = n - 1; j >= 0; --j) {  // Lᵀ x = y
+  for (int j = n - 1; j >= 0; --j) {  // Lᵀ x = y
     const int first = outer[j];
-    for (int p = first + 1; p < outer[j + 1]; ++p) x.row(j) -= value[p] * x.row(inner[p]);
-    x.row(j) /= value[first];
+    double* xj = rows + static_cast<std::ptrdiff_t>(j) * Width;
+    double r[Width];
+    for (int c = 0; c < Width; ++c) r[c] = xj[c];
+    for (int p = first + 1; p < outer[j + 1]; ++p) {
+      const double* xi = rows + static_cast<std::ptrdiff_t>(inner[p]) * Width;
+      const double v = value[p];
+      for (int c = 0; c < Width; ++c) r[c] -= v * xi[c];
+    }
+    const double diagonal = value[first];
+    for (int c = 0; c < Width; ++c) xj[c] = r[c] / diagonal;
   }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define POSABLE_SOLVE_AVX 1
+template <int Width>
+__attribute__((target("avx"))) void solve_block_avx(const Eigen::SparseMatrix<double>& factor,
+                                                    RowBlock<Width>& x) {
+  solve_block_rows<Width>(factor, x);
+}
+#endif
+
+template <int Width>
+void solve_block(const Eigen::SparseMatrix<double>& factor, RowBlock<Width>& x) {
+#ifdef POSABLE_SOLVE_AVX
+  static const bool avx = __builtin_cpu_supports("avx");
+  if (avx) {
+    solve_block_avx<Width>(factor, x);
+    return;
+  }
+#endif
+  solve_block_rows<Width>(factor, x);
 }
 
 using Metis = Eigen::MetisOrdering<int>;
@@ -866,22 +925,32 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
   constexpr int grain = 2048;
   std::vector<double> sum_error(static_cast<std::size_t>(chunk_count(n, grain)), 0.0);
   parallel_chunks(n, grain, s.threads, [&](int chunk, int begin, int end) {
-    for (int i = begin; i < end; ++i) {
-      double sum = 0.0;
-      double clamped = 0.0;
+    // A row's sums go in column order, each addition waiting on the last: four rows are summed
+    // side by side, each in its own order, so that the waits overlap.
+    constexpr int side = 4;
+    for (int i = begin; i < end; i += side) {
+      const int rows = std::min(side, end - i);
+      std::array<const float*, side> row{};
+      for (int r = 0; r < side; ++r) row[r] = out.weights.row(i + std::min(r, rows - 1)).data();
+      std::array<double, side> sum{};
+      std::array<double, side> clamped{};
       for (int j = 0; j < b; ++j) {
-        const double x = out.weights(i, j);
-        sum += x;
-        clamped += std::max(x, 0.0);
+        for (int r = 0; r < side; ++r) {
+          const double x = row[r][j];
+          sum[r] += x;
+          clamped[r] += std::max(x, 0.0);
+        }
       }
-      sum_error[chunk] = std::max(sum_error[chunk], std::abs(sum - 1.0));
-      if (!(clamped > 0.0)) {  // cannot happen for an SPD solve, but never divide by zero
-        out.weights.row(i).setZero();
-        out.weights(i, first_bone[i]) = 1.0f;
-        continue;
-      }
-      for (int j = 0; j < b; ++j) {
-        out.weights(i, j) = static_cast<float>(std::max<double>(out.weights(i, j), 0.0) / clamped);
+      for (int r = 0; r < rows; ++r) {
+        sum_error[chunk] = std::max(sum_error[chunk], std::abs(sum[r] - 1.0));
+        float* w = out.weights.row(i + r).data();
+        if (!(clamped[r] > 0.0)) {  // cannot happen for an SPD solve, but never divide by zero
+          std::fill(w, w + b, 0.0f);
+          w[first_bone[i + r]] = 1.0f;
+          continue;
+        }
+        const double c = clamped[r];
+        for (int j = 0; j < b; ++j) w[j] = static_cast<float>(std::max<double>(w[j], 0.0) / c);
       }
     }
   });

@@ -63,6 +63,7 @@ struct Rigger::State {
   PreparedMesh mesh;
   CollapseHistory history;
   std::unique_ptr<const HeatSolver> heat;
+  std::vector<std::array<int, 2>> edges;  // of the welded mesh, each once, for the skin
   int threads = 1;
 };
 
@@ -141,6 +142,7 @@ RiggerResult Rigger::create_unguarded(const RigInput& input, const Progress& pro
   report.collapse_seconds = state->history.collapse_seconds;
   report.bridges = state->history.bridges;
   report.groups = state->history.min_count();
+  state->edges = unique_edges(state->mesh.triangles);
   report.preprocess_seconds = seconds_since(start);
   if (progress) progress(1.0);
   result.rigger.reset(new Rigger(std::move(state)));
@@ -198,7 +200,7 @@ RigResult Rigger::rig_unguarded(int handles, const Progress& progress) const {
 
   start = std::chrono::steady_clock::now();
   const PreparedMesh& mesh = state_->mesh;
-  Skin skin = limited_skin(std::move(heat.weights), mesh.triangles, mesh.part_of, mesh.welded_of,
+  Skin skin = limited_skin(std::move(heat.weights), state_->edges, mesh.part_of, mesh.welded_of,
                            report.weights, state_->threads);
   Rig& rig = result.rig;
   rig.joints = std::move(skin.joints);

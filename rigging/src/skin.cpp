@@ -12,7 +12,48 @@ namespace posable::rigging {
 // Heat reaches every vertex a little; weights below this do not count as influences.
 constexpr float significant_weight = 1e-3f;
 
+std::vector<std::array<int, 2>> unique_edges(const Eigen::MatrixX3i& triangles) {
+  const int n = triangles.size() > 0 ? triangles.maxCoeff() + 1 : 0;
+  // Bucketed by the lower end, then each bucket sorted and made unique.
+  std::vector<int> first(static_cast<std::size_t>(n) + 1, 0);
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
+    for (int e = 0; e < 3; ++e) {
+      ++first[std::min(triangles(t, e), triangles(t, (e + 1) % 3)) + 1];
+    }
+  }
+  for (int v = 0; v < n; ++v) first[v + 1] += first[v];
+  std::vector<int> upper(static_cast<std::size_t>(first[n]));
+  {
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
+      for (int e = 0; e < 3; ++e) {
+        const int a = triangles(t, e);
+        const int c = triangles(t, (e + 1) % 3);
+        upper[fill[std::min(a, c)]++] = std::max(a, c);
+      }
+    }
+  }
+  std::vector<std::array<int, 2>> edges;
+  edges.reserve(upper.size() / 2 + 1);
+  for (int v = 0; v < n; ++v) {
+    const auto begin = upper.begin() + first[v];
+    const auto end = upper.begin() + first[v + 1];
+    std::sort(begin, end);
+    for (auto c = begin; c != end; ++c) {
+      if ((c == begin || *c != *(c - 1)) && *c != v) edges.push_back({v, *c});
+    }
+  }
+  return edges;
+}
+
 Skin limited_skin(WeightMatrix weights, const Eigen::MatrixX3i& triangles,
+                  const std::vector<int>& part_of, const std::vector<int>& welded_of,
+                  WeightStats& stats, int threads) {
+  return limited_skin(std::move(weights), unique_edges(triangles), part_of, welded_of, stats,
+                      threads);
+}
+
+Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& edges,
                   const std::vector<int>& part_of, const std::vector<int>& welded_of,
                   WeightStats& stats, int threads) {
   assert(weights.cols() <= 65536);
@@ -28,19 +69,45 @@ Skin limited_skin(WeightMatrix weights, const Eigen::MatrixX3i& triangles,
   std::vector<int> more_than_4(static_cast<std::size_t>(chunks), 0);
   std::vector<int> over_limit(static_cast<std::size_t>(chunks), 0);
   parallel_chunks(n, grain, threads, [&](int chunk, int begin, int end) {
-    for (int i = begin; i < end; ++i) {
-      // Insertion into a sorted top k; ties keep the lower joint index first.
-      std::array<int, k_max>& ids = id[i];
-      ids.fill(0);
-      SkinWeights& w = top[i];
-      w.fill(0.0f);
-      int significant = 0;
+    // Each row's total is a sum in column order, which waits on each addition in turn: four rows
+    // are summed side by side, each in its own order, so that the waits overlap.
+    int i = begin;
+    for (; i + 4 <= end; i += 4) {
+      const float* r0 = weights.row(i).data();
+      const float* r1 = weights.row(i + 1).data();
+      const float* r2 = weights.row(i + 2).data();
+      const float* r3 = weights.row(i + 3).data();
+      double t0 = 0.0, t1 = 0.0, t2 = 0.0, t3 = 0.0;
       for (int j = 0; j < b; ++j) {
-        const float x = weights(i, j);
-        total[i] += x;
-        if (x <= 0.0f) continue;
-        if (x >= significant_weight) ++significant;
-        if (x <= w[k_max - 1]) continue;
+        t0 += r0[j];
+        t1 += r1[j];
+        t2 += r2[j];
+        t3 += r3[j];
+      }
+      total[i] = t0;
+      total[i + 1] = t1;
+      total[i + 2] = t2;
+      total[i + 3] = t3;
+    }
+    for (; i < end; ++i) {
+      const float* row = weights.row(i).data();
+      double t = 0.0;
+      for (int j = 0; j < b; ++j) t += row[j];
+      total[i] = t;
+    }
+    for (i = begin; i < end; ++i) {
+      // Insertion into a sorted top k; ties keep the lower joint index first. The smallest kept
+      // weight is never below 0, so what is not above it is either not positive or would not
+      // rank.
+      const float* row = weights.row(i).data();
+      std::array<int, k_max> ids{};
+      SkinWeights w{};
+      int significant = 0;
+      float floor = 0.0f;
+      for (int j = 0; j < b; ++j) {
+        const float x = row[j];
+        significant += x >= significant_weight ? 1 : 0;
+        if (x <= floor) continue;
         int k = k_max - 1;
         while (k > 0 && x > w[k - 1]) {
           w[k] = w[k - 1];
@@ -49,7 +116,10 @@ Skin limited_skin(WeightMatrix weights, const Eigen::MatrixX3i& triangles,
         }
         w[k] = x;
         ids[k] = j;
+        floor = w[k_max - 1];
       }
+      id[i] = ids;
+      top[i] = w;
       if (significant > 4) ++more_than_4[chunk];
       if (significant > k_max) ++over_limit[chunk];
     }
@@ -68,25 +138,22 @@ Skin limited_skin(WeightMatrix weights, const Eigen::MatrixX3i& triangles,
   for (int v = 0; v < n; ++v) {
     for (int k = 0; k < k_max; ++k) used[v][k] = top[v][k] > 0.0f ? id[v][k] : -1;
   }
-  for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
-    for (int e = 0; e < 3; ++e) {
-      const int a = triangles(t, e);
-      const int c = triangles(t, (e + 1) % 3);
-      const std::array<int, k_max>& from = used[a];
-      const std::array<int, k_max>& to = used[c];
-      for (int k = 0; k < k_max; ++k) {
-        if (from[k] < 0) continue;
-        // Neighbours mostly rank their joints alike, so the same slot is tried first (a joint
-        // has one slot per vertex at most, so it is the one the search would find).
-        if (to[k] == from[k]) {
-          pieces.unite(a * k_max + k, c * k_max + k);
-          continue;
-        }
-        for (int m = 0; m < k_max; ++m) {
-          if (to[m] == from[k]) {
-            pieces.unite(a * k_max + k, c * k_max + m);
-            break;
-          }
+  // Each edge once: joining the slots of a to those of c joins the same pairs as c to a.
+  for (const auto& [a, c] : edges) {
+    const std::array<int, k_max>& from = used[a];
+    const std::array<int, k_max>& to = used[c];
+    for (int k = 0; k < k_max; ++k) {
+      if (from[k] < 0) continue;
+      // Neighbours mostly rank their joints alike, so the same slot is tried first (a joint
+      // has one slot per vertex at most, so it is the one the search would find).
+      if (to[k] == from[k]) {
+        pieces.unite(a * k_max + k, c * k_max + k);
+        continue;
+      }
+      for (int m = 0; m < k_max; ++m) {
+        if (to[m] == from[k]) {
+          pieces.unite(a * k_max + k, c * k_max + m);
+          break;
         }
       }
     }

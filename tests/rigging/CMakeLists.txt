@@ -1,6 +1,6 @@
 posable_add_test(rigging_tests
   SOURCES prepare_test.cpp sphere_quadric_test.cpp sphere_mesh_test.cpp skeleton_test.cpp
-          heat_weights_test.cpp rig_test.cpp ray_scene_test.cpp shapes.cpp
+          heat_weights_test.cpp skin_test.cpp rig_test.cpp ray_scene_test.cpp shapes.cpp
   LIBS posable::rigging)
 # The ray queries are the library's own, not its interface.
 target_include_directories(rigging_tests PRIVATE ${PROJECT_SOURCE_DIR}/rigging/src)

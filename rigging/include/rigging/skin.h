@@ -38,4 +38,13 @@ Skin limited_skin(WeightMatrix weights, const Eigen::MatrixX3i& triangles,
                   const std::vector<int>& part_of, const std::vector<int>& welded_of,
                   WeightStats& stats, int threads = 1);
 
+/// limited_skin() with the edges of the welded mesh's triangles given (unique_edges()), so that a
+/// caller skinning the same mesh again and again finds them once.
+Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& edges,
+                  const std::vector<int>& part_of, const std::vector<int>& welded_of,
+                  WeightStats& stats, int threads = 1);
+
+/// Each edge of `triangles` once, as (a, b) with a < b, in ascending order.
+std::vector<std::array<int, 2>> unique_edges(const Eigen::MatrixX3i& triangles);
+
 }  // namespace posable::rigging

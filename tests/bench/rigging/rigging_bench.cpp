@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -153,6 +154,8 @@ RigTimes time_rig(const Rigger& rigger, int handles, int repeats) {
 
 // Threads the in-process tables rig with (--threads; 0: one per hardware thread).
 int bench_threads = 0;
+// Handle counts of the slider table (--counts 2,10,100).
+std::vector<int> slider_counts = {2, 5, 8, 10, 15, 20, 30, 40, 60, 100};
 
 std::unique_ptr<Rigger> make_rigger(const FlatMesh& mesh, double* seconds) {
   const auto start = Clock::now();
@@ -278,7 +281,7 @@ void slider_rows(const std::string& name, const FlatMesh& mesh, int repeats) {
     }
     return result;
   };
-  for (int handles : {2, 5, 8, 10, 15, 20, 30, 40, 60, 100}) {
+  for (int handles : slider_counts) {
     std::vector<double> rig, nearest, factor, solve, post, total, jump_factor, jump_total;
     int got = 0;
     for (int r = 0; r < repeats; ++r) {
@@ -469,7 +472,7 @@ void end_to_end_table(const std::vector<std::string>& scans, int repeats) {
 }  // namespace
 
 int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape): a tool may end on one
-  bool models = false, scaling = false, slider = false;
+  bool models = false, scaling = false, slider = false, end_to_end = false;
   int repeats = 5;
   std::vector<std::string> scans;
   for (int i = 1; i < argc; ++i) {
@@ -479,17 +482,27 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape): a tool 
       scaling = true;
     else if (!std::strcmp(argv[i], "--slider"))
       slider = true;
-    else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
+    else if (!std::strcmp(argv[i], "--end-to-end"))
+      end_to_end = true;
+    else if (!std::strcmp(argv[i], "--counts") && i + 1 < argc) {
+      slider_counts.clear();
+      for (const char* c = argv[++i]; *c != '\0';) {
+        char* next = nullptr;
+        const long count = std::strtol(c, &next, 10);
+        if (next == c) break;
+        if (count > 0) slider_counts.push_back(static_cast<int>(count));
+        c = *next == ',' ? next + 1 : next;
+      }
+    } else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
       repeats = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
       bench_threads = std::max(0, std::atoi(argv[++i]));
     else if (argv[i][0] != '-')
       scans.emplace_back(argv[i]);
     else {
-      std::fprintf(
-          stderr,
-          "usage: rigging_bench [--models] [--scaling] [--slider] [--repeats N] [--threads N]"
-          " [MESH...]\n");
+      std::fprintf(stderr,
+                   "usage: rigging_bench [--models] [--scaling] [--slider [--counts N,N,...]]"
+                   " [--end-to-end] [--repeats N] [--threads N] [MESH...]\n");
       return 2;
     }
   }
@@ -498,6 +511,10 @@ int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape): a tool 
   if (slider) slider_table(repeats, scans);
   if (models) models_table(repeats);
   if (scaling) scaling_table(std::max(1, repeats / 2));
-  if (!scans.empty()) end_to_end_table(scans, repeats);
+  // Scans given alone are run end to end; with --slider they get a slider table of their own (and
+  // the end-to-end table only with --end-to-end).
+  if (!scans.empty() && (end_to_end || (!models && !scaling && !slider))) {
+    end_to_end_table(scans, repeats);
+  }
   return 0;
 }
