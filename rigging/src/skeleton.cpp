@@ -46,18 +46,27 @@ Skeleton build_skeleton(const SphereMesh& mesh) {
     }
     centre /= weight;
     // A sphere at a limb's tip is not the body, whatever its size (a robot's big head): the root
-    // is among the spheres holding the least prominent tip, none where the group has such
-    // spheres (where every sphere holds one, at few handles, the body is the one whose tip is a
-    // bump of it: an octopus's mantle, a stool's seat, not an arm or a foot).
+    // is among the spheres that hold no tip. Where every sphere holds one, at few handles, the
+    // body is the sphere where the most limbs meet, the one with the most neighbours (a table's
+    // top, a stool's seat, a robot's hips, not a foot), and among those the one whose tip is a
+    // bump of it, the least prominent.
     const auto prominence = [&](int s) {
       return mesh.tip_prominence.empty() ? 0.0 : mesh.tip_prominence[static_cast<std::size_t>(s)];
     };
     double least = std::numeric_limits<double>::infinity();
     for (int s : group) least = std::min(least, prominence(s));
+    std::size_t most = 0;  // neighbours a candidate needs
+    if (least > 0.0) {
+      for (int s : group) most = std::max(most, adjacent[s].size());
+      least = std::numeric_limits<double>::infinity();
+      for (int s : group) {
+        if (adjacent[s].size() == most) least = std::min(least, prominence(s));
+      }
+    }
     int root = group.front();
     double best = -std::numeric_limits<double>::infinity();
     for (int s : group) {
-      if (prominence(s) != least) continue;
+      if (adjacent[s].size() < most || prominence(s) != least) continue;
       const double score = mesh.spheres[s].radius - (mesh.spheres[s].center - centre).norm();
       if (score > best) {
         best = score;

@@ -54,7 +54,7 @@ const std::map<std::string, int>& short_at_one_more() {
       {"octopus", 7},               // one arm's sphere is the root
       {"trex.glb", 4},              // a foot and a hand share a sphere
       {"robot_expressive.glb", 4},  // the head and the trunk are one sphere, the root
-      {"stool.glb", 1},             // 5 handles over 13 parts: three feet share two spheres
+      {"stool.glb", 2},             // 5 handles over 13 parts: two feet share their rung's sphere
   };
   return bars;
 }

@@ -54,6 +54,36 @@ TEST(Skeleton, RootIsTheCentralLargeSphere) {
   EXPECT_EQ(s.sphere_of[s.parent[s.joint_of[4]]], 3);
 }
 
+// A big sphere at one end (a robot's head, which holds no tip: its face does) does not pull the
+// centre the root is chosen by onto itself; the trunk between the limbs is the root.
+TEST(Skeleton, ABigHeadIsNotTheRoot) {
+  SphereMesh m;
+  m.spheres = {{{0, 3, 0}, 0.9},   {{0, 1.2, 0}, 0.5},     {{-0.5, 0, 0}, 0.2},
+               {{0.5, 0, 0}, 0.2}, {{-1.2, 1.5, 0}, 0.15}, {{1.2, 1.5, 0}, 0.15}};
+  m.edges = {{0, 1}, {1, 2}, {1, 3}, {1, 4}, {1, 5}};
+  m.tip_prominence = {0.0, 0.0, 0.3, 0.3, 0.3, 0.3};
+  const Skeleton s = build_skeleton(m);
+  EXPECT_EQ(s.sphere_of[0], 1);
+  expect_forest(s, m, 1);
+}
+
+// Where every sphere holds a tip, the body is where the limbs meet, even where its own tip (the
+// top of a mantle, a stool's seat) stands out more than the limbs' and the limbs' spheres are
+// larger.
+TEST(Skeleton, WhereEverySphereHoldsATipTheRootIsWhereTheLimbsMeet) {
+  SphereMesh m;
+  m.spheres = {{{0, 0, 0}, 0.3},
+               {{1, 0, 0}, 0.35},
+               {{-1, 0, 0}, 0.35},
+               {{0, 1, 0}, 0.35},
+               {{0, -1, 0}, 0.35}};
+  m.edges = {{0, 1}, {0, 2}, {0, 3}, {0, 4}};
+  m.tip_prominence = {0.5, 0.2, 0.2, 0.2, 0.2};
+  const Skeleton s = build_skeleton(m);
+  EXPECT_EQ(s.sphere_of[0], 0);
+  expect_forest(s, m, 1);
+}
+
 TEST(Skeleton, IsDeterministic) {
   const test::Shape shape = test::bent_tube(0.2, 1.0, 8, 12);
   PrepareResult p = prepare_mesh(shape.positions, shape.triangles);

@@ -18,8 +18,9 @@ struct Skeleton {
 
 /// Builds the forest: in each connected group, the root maximizes radius minus distance to the
 /// group's centre (the spheres' centres weighted by radius) among the spheres that hold no
-/// protrusion's tip, or, where every sphere holds one, among those whose tip is least prominent
-/// (so a big head or a foot is never the body); the tree is the minimum spanning tree by centre
+/// protrusion's tip, or, where every sphere holds one, among those with the most neighbours
+/// (where the limbs meet) and of them those whose tip is least prominent (so a big head or a foot
+/// is never the body); the tree is the minimum spanning tree by centre
 /// distance (so chains follow limbs); joints are numbered breadth-first, the largest group first.
 /// Deterministic.
 Skeleton build_skeleton(const SphereMesh& spheres);

@@ -71,7 +71,8 @@ void tips_table(const std::vector<Creature>& models) {
       " root), covered / tips\n");
   std::printf(
       "| model | vertices | tips | N = tips + 1 | N = 2 x tips | N = 10 | N = 20 | N = 40 |"
-      " uncovered at 2 x tips |\n|---|---|---|---|---|---|---|---|---|\n");
+      " uncovered at 2 x tips | counts from tips + 1 to 40 short of all (covered) |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Creature& c : models) {
     if (c.tips.empty()) continue;
     const auto rigger = make_rigger(c);
@@ -90,7 +91,17 @@ void tips_table(const std::vector<Creature>& models) {
         }
       }
     }
-    std::printf(" %s |\n", missing.empty() ? "-" : missing.c_str());
+    std::printf(" %s |", missing.empty() ? "-" : missing.c_str());
+    std::string short_counts;
+    for (int n = c.limbs() + 1; n <= 40; ++n) {
+      const std::vector<char> own = posable::rigging::test::own_bones(rig_at(*rigger, n), c);
+      const auto covered = std::count(own.begin(), own.end(), 1);
+      if (covered < c.limbs()) {
+        short_counts += (short_counts.empty() ? "" : ", ") + std::to_string(n) + " (" +
+                        std::to_string(covered) + ")";
+      }
+    }
+    std::printf(" %s |\n", short_counts.empty() ? "-" : short_counts.c_str());
     std::fflush(stdout);
   }
 }
