@@ -12,6 +12,12 @@
 #include "shader_modes.h"
 
 namespace posable::render::detail {
+namespace {
+
+// Most of the on-screen gap to the nearest other handle that the on-screen minimum radius takes.
+constexpr float handle_gap_share = 0.35f;
+
+}  // namespace
 
 std::string HandlePass::init(const Gl& gl) {
   gl_ = &gl;
@@ -78,14 +84,30 @@ void HandlePass::spheres(const PassContext& frame, std::vector<glm::vec4>& out) 
   const float scale = uniform_scale(params.model_to_world);
   const std::vector<float> radii = scene::handle_radii(frame.model.skeleton());
   const std::vector<glm::vec3>& positions = frame.model.joint_positions();
-  for (std::size_t j = 0; j < radii.size() && j < positions.size(); ++j) {
+  const std::size_t count = std::min(radii.size(), positions.size());
+  // Where each handle is on screen (view pixels at unit depth, times the depth's inverse).
+  std::vector<glm::vec3> at(count);  // x, y on screen; depth
+  for (std::size_t j = 0; j < count; ++j) {
     const glm::vec3 c = glm::vec3(params.model_to_world * glm::vec4(positions[j], 1.0f));
-    const float depth = -(view * glm::vec4(c, 1.0f)).z;
-    float r = radii[j] * scale;
-    if (depth > 0.0f && pixels_per_metre > 0.0f) {
-      r = std::max(r, min_px * depth / pixels_per_metre);
+    const glm::vec3 v = glm::vec3(view * glm::vec4(c, 1.0f));
+    at[j] = {v.x, v.y, -v.z};
+    out.emplace_back(c, radii[j] * scale);
+  }
+  if (!(pixels_per_metre > 0.0f)) return;
+  for (std::size_t j = 0; j < count; ++j) {
+    const float depth = at[j].z;
+    if (!(depth > 0.0f)) continue;
+    // The minimum keeps a far handle in sight, but where the model is small on screen it would
+    // merge the handles into one blob over it: it gives way to a share of the gap to the
+    // nearest other handle on screen (picking keeps its own, larger target).
+    float px = min_px;
+    const glm::vec2 p = glm::vec2(at[j]) * (pixels_per_metre / depth);
+    for (std::size_t k = 0; k < count; ++k) {
+      if (k == j || !(at[k].z > 0.0f)) continue;
+      const glm::vec2 q = glm::vec2(at[k]) * (pixels_per_metre / at[k].z);
+      px = std::min(px, handle_gap_share * glm::length(p - q));
     }
-    out.emplace_back(c, r);
+    out[j].w = std::max(out[j].w, px * depth / pixels_per_metre);
   }
 }
 

@@ -111,7 +111,8 @@ struct FrameParams {
   bool draw_handles = false;
   int selected_handle = -1;
   /// On-screen minimum radius, via camera.pixels_per_mm. Smaller than posing's 9 mm touch target
-  /// on purpose: it keeps a far handle visible without covering the model.
+  /// on purpose: it keeps a far handle visible without covering the model. Where handles crowd on
+  /// screen (a small or far model) it gives way to a share of the gap to the nearest other one.
   float handle_min_radius_mm = 1.5f;
   /// Ground shadow: one soft blob per handle (or one for an unrigged model) on this plane,
   /// darkening what is behind by up to `shadow_strength`, fading with height above the plane.

@@ -3,7 +3,8 @@
 // joint's sphere-mesh sphere, shrunk so that neighbours do not overlap, and is capped at a small
 // share of the skeleton's extent, so that the big spheres of a body (the root's, most often) do
 // not hide the model; which handle is the root is shown by colour, not by size. On screen the
-// renderer keeps a few millimetres at least and picking a 9 mm target (posing/handle_pick.h).
+// renderer keeps a few millimetres at least where handles have room, and picking a 9 mm target
+// (posing/handle_pick.h).
 // Thread-safe: pure functions over plain data.
 
 #include <vector>
