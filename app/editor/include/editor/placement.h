@@ -37,6 +37,6 @@ float fit_scale(const scene::Model& model, float size_metres);
 /// display's rotation and crop; the image's own field of view when the camera has no view size.
 Placement placement_in_view(const scene::Model& model, const glm::vec3& ground,
                             const camera::Camera& camera, glm::vec2 free_size = {},
-                            float view_share = 0.25f);
+                            float view_share = 0.35f);
 
 }  // namespace posable::editor
