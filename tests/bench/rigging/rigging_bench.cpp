@@ -307,6 +307,16 @@ void slider_rows(const std::string& name, const FlatMesh& mesh, int repeats) {
                 1e3 * median(jump_total));
   }
   std::printf("slowest count: %.2f ms a step, %.2f ms a jump\n", 1e3 * worst, 1e3 * worst_jump);
+  // The refactored rigs are exact: the same, bit for bit, as a fresh rigger's first rig.
+  int same = 0;
+  for (int handles : slider_counts) {
+    const auto a = timed(std::max(handles - 1, 1), handles);
+    const auto b = make_rigger(mesh, nullptr)->rig(handles);
+    same += b.ok() && a.rig.joints == b.rig.joints && a.rig.weights == b.rig.weights &&
+            a.rig.parent == b.rig.parent && a.rig.position == b.rig.position;
+  }
+  std::printf("rigs the same as a fresh rigger's, bit for bit: %d of %zu counts\n", same,
+              slider_counts.size());
   std::fflush(stdout);
 }
 
