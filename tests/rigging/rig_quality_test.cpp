@@ -90,20 +90,42 @@ TEST(RigQuality, AsManyTipsAsTheCountAllowsAtOneMoreThanTheLimbCount) {
   }
 }
 
-// With handles to spare every tip keeps its bone: at 10, 20 and 40 handles on every model with
-// named tips (a robot's big head, which holds no tip of its own, is not taken for the body).
-TEST(RigQuality, EveryTipHasABoneOfItsOwnAtTenTwentyAndForty) {
+// Counts from limbs + 1 to 40 where a model keeps fewer than all its tips' bones, and how many
+// it keeps there: what the rig reaches today (the quality bench's --tips lists them). At every
+// other count every tip has a bone of its own; a robot's big head, which holds no tip of its own,
+// is not taken for the body.
+const std::map<std::string, std::map<int, int>>& short_counts() {
+  static const std::map<std::string, std::map<int, int>> bars = {
+      {"horned quadruped", {{9, 7}}},
+      {"octopus", {{9, 7}}},
+      {"trex.glb", {{7, 4}, {8, 4}}},
+      {"robot_expressive.glb", {{6, 4}, {14, 4}}},
+      {"stool.glb", {{5, 2}}},
+      // A low-poly table whose legs' weights reach across: at 18 each foot's largest weight is
+      // another foot's joint.
+      {"table.glb", {{9, 3}, {17, 2}, {18, 0}, {19, 2}}},
+  };
+  return bars;
+}
+
+TEST(RigQuality, EveryTipKeepsItsBoneFromOneMoreThanTheLimbsToForty) {
   for (const Creature& c : models_with_tips()) {
     const auto rigger = rigger_of(c);
     ASSERT_TRUE(rigger);
-    for (const int handles : {10, 20, 40}) {
+    const auto exceptions = short_counts().find(c.name);
+    for (int handles = c.limbs() + 1; handles <= 40; ++handles) {
       const std::vector<char> own = own_bones(rig_of(*rigger, handles), c);
+      const auto covered = static_cast<int>(std::count(own.begin(), own.end(), 1));
+      int wanted = c.limbs();
+      if (exceptions != short_counts().end()) {
+        const auto bar = exceptions->second.find(handles);
+        if (bar != exceptions->second.end()) wanted = bar->second;
+      }
       std::string missing;
       for (std::size_t t = 0; t < own.size(); ++t) {
         if (!own[t]) missing += " " + c.tip_names[t] + ";";
       }
-      EXPECT_TRUE(missing.empty())
-          << c.name << " at " << handles << " handles, without:" << missing;
+      EXPECT_GE(covered, wanted) << c.name << " at " << handles << " handles, without:" << missing;
     }
   }
 }
