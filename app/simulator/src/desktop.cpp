@@ -19,7 +19,9 @@ namespace {
 constexpr float free_camera_speed = 0.3f;  // metres per second at full key
 constexpr float free_camera_turn = 1.0f;   // radians per second at full key
 
-// A 6.1-inch phone: 460 pixels per inch, with a notch at the top and a home bar at the bottom.
+// A 6.1-inch phone: 1170 x 2532 pixels at 460 pixels per inch, with a notch at the top and a home
+// bar at the bottom (pixels, portrait).
+constexpr float phone_short_side = 1170.0f;
 constexpr float phone_pixels_per_mm = 460.0f / 25.4f;
 constexpr float phone_notch = 141.0f;
 constexpr float phone_home_bar = 102.0f;
@@ -74,11 +76,17 @@ std::vector<std::string> bundled_sessions() {
 app::FrameInput phone_input(glm::ivec2 view_size) {
   app::FrameInput input;
   input.view_size = view_size;
-  input.pixels_per_mm = phone_pixels_per_mm;
+  // A view of another size shows the phone scaled to it: at its short side's share of the
+  // phone's, so that a desktop window lays out what the phone's screen would, only smaller.
+  const float short_side = static_cast<float>(std::max(1, std::min(view_size.x, view_size.y)));
+  const float scale = short_side / phone_short_side;
+  input.pixels_per_mm = phone_pixels_per_mm * scale;
+  const float notch = phone_notch * scale;
+  const float home_bar = phone_home_bar * scale;
   if (view_size.y >= view_size.x) {
-    input.safe_area = {phone_notch, 0.0f, phone_home_bar, 0.0f};
+    input.safe_area = {notch, 0.0f, home_bar, 0.0f};
   } else {
-    input.safe_area = {0.0f, phone_notch, 0.6f * phone_home_bar, phone_notch};
+    input.safe_area = {0.0f, notch, 0.6f * home_bar, notch};
   }
   return input;
 }

@@ -25,7 +25,8 @@ struct DeviceMotion {
   glm::vec2 turn{0.0f};
 };
 
-/// What a phone of the simulated kind reports: density and safe areas (a 6.1-inch phone).
+/// What a phone of the simulated kind reports: density and safe areas (a 6.1-inch phone, 1170 x
+/// 2532 pixels). A view of another size is that phone scaled to the view's short side.
 app::FrameInput phone_input(glm::ivec2 view_size);
 
 class Desktop {
