@@ -213,6 +213,13 @@ void subtract_scaled(double* y, const double* x, int count, double a) {
 // entry.
 constexpr int min_run = 8;
 
+// What the last solve's rays from each vertex to its closest bone found: a slider step keeps most
+// spheres as they were, and a ray to the same centre from the same vertex meets the same faces.
+struct RayCache {
+  std::vector<Eigen::Vector3d> centre;  // per vertex; NaN where no ray has been cast
+  std::vector<char> blocked;
+};
+
 using Metis = Eigen::MetisOrdering<int>;
 using SimplicialLLT = Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Metis>;
 
@@ -537,6 +544,7 @@ struct HeatSolver::Impl {
   // solve at a time holds the mutex.
   std::mutex mutex;
   ParallelLLT solver;
+  RayCache ray_cache;
 
   Impl(const PreparedMesh& m, std::shared_ptr<const RayScene> r, const HeatOptions& o)
       : mesh(m), options(o), threads(resolve_threads(o.threads)), rays(std::move(r)) {
@@ -596,7 +604,7 @@ std::vector<NearestBones> nearest_visible_bones(const Eigen::MatrixX3d& v,
                                                 const std::vector<int>& centre_shells,
                                                 const std::vector<BoneSegment>& segments_of_bones,
                                                 const RayScene& rays, int max_tests,
-                                                bool walk_centres, int threads) {
+                                                bool walk_centres, int threads, RayCache& cache) {
   constexpr int grain = 1024;
   const auto n = static_cast<int>(v.rows());
   const auto b = static_cast<int>(bones.size());
@@ -604,6 +612,11 @@ std::vector<NearestBones> nearest_visible_bones(const Eigen::MatrixX3d& v,
   const int tests = std::min(b, std::max(max_tests, 1));
   const int segment_tests = std::min(bs, segments_tried);
   std::vector<NearestBones> out(static_cast<std::size_t>(n));
+  if (cache.centre.size() != static_cast<std::size_t>(n)) {
+    cache.centre.assign(static_cast<std::size_t>(n),
+                        Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+    cache.blocked.assign(static_cast<std::size_t>(n), 0);
+  }
   // The bones' centres and radii as columns, so that the gaps of a vertex to all of them are
   // computed a packet at a time (sqrt is exact in SIMD as in scalar code: the same gaps).
   Eigen::ArrayXd cx(b), cy(b), cz(b), radius(b);
@@ -630,6 +643,8 @@ std::vector<NearestBones> nearest_visible_bones(const Eigen::MatrixX3d& v,
     // Most vertices see their closest bone, alone: one ray and no sorting. Those rays go to
     // Embree as one stream; the other vertices take the sorted search below.
     std::vector<int> closest_of(static_cast<std::size_t>(end - begin));
+    // A segment's index in the stream; -1 none (no ray needed), `cached` the cache's answer.
+    constexpr int cached = -2;
     std::vector<int> segment_of(static_cast<std::size_t>(end - begin), -1);
     std::vector<char> alone(static_cast<std::size_t>(end - begin), 0);
     std::vector<RayScene::Segment> segments;
@@ -644,12 +659,26 @@ std::vector<NearestBones> nearest_visible_bones(const Eigen::MatrixX3d& v,
       const Eigen::Vector3d to = bones[closest].center - p;
       const double length = to.norm();
       if (alone[local] && length > 1e-9) {
-        segment_of[local] = static_cast<int>(segments.size());
-        segments.push_back({p, to / length, 1e-5, length * (1.0 - 1e-6)});
+        if (cache.centre[i] == bones[closest].center) {
+          segment_of[local] = cached;
+        } else {
+          segment_of[local] = static_cast<int>(segments.size());
+          segments.push_back({p, to / length, 1e-5, length * (1.0 - 1e-6)});
+        }
       }
     }
     std::vector<char> blocked(segments.size());
     rays.occluded(segments, blocked);
+    for (int i = begin; i < end; ++i) {
+      const int local = i - begin;
+      if (segment_of[local] < 0) continue;
+      cache.centre[i] = bones[closest_of[local]].center;
+      cache.blocked[i] = blocked[segment_of[local]];
+    }
+    const auto blocked_way = [&](int local) {
+      const int at = segment_of[local];
+      return at == cached ? cache.blocked[begin + local] != 0 : at >= 0 && blocked[at] != 0;
+    };
 
     // A bone centre is visible from inside when nothing is in the way, or (on a model of
     // overlapping shells, for the nearest few) when the way to it stays inside their union.
@@ -664,7 +693,7 @@ std::vector<NearestBones> nearest_visible_bones(const Eigen::MatrixX3d& v,
       const int local = i - begin;
       NearestBones& near = out[i];
       const Eigen::Vector3d p = v.row(i);
-      if (alone[local] && (segment_of[local] < 0 || !blocked[segment_of[local]])) {
+      if (alone[local] && !blocked_way(local)) {
         near.bone[near.count++] = closest_of[local];
       } else {
         gaps_to(p);
@@ -821,9 +850,9 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
     seg.walked = s.rays->crossings(bones[parent[j]].center, bones[j].center, seg.crossings);
     segments.push_back(std::move(seg));
   }
-  std::vector<NearestBones> nearest =
-      nearest_visible_bones(v, bones, centre_shells, segments, *s.rays,
-                            s.options.max_visibility_tests, s.mesh.part_count > 1, s.threads);
+  std::vector<NearestBones> nearest = nearest_visible_bones(
+      v, bones, centre_shells, segments, *s.rays, s.options.max_visibility_tests,
+      s.mesh.part_count > 1, s.threads, s.ray_cache);
   if (std::any_of(nearest.begin(), nearest.end(), [](const NearestBones& x) { return !x.seen; })) {
     out.stats.reached_vertices = reach_along_surface(s.mesh.triangles, nearest);
   }
