@@ -12,7 +12,7 @@ constexpr float phone_pixels_per_mm = 460.0f / 25.4f;
 TEST(PhoneView, ThePhonesOwnSizeHasItsDensityAndSafeAreas) {
   const app::FrameInput portrait = phone_input({1170, 2532});
   EXPECT_FLOAT_EQ(portrait.pixels_per_mm, phone_pixels_per_mm);
-  EXPECT_FLOAT_EQ(portrait.safe_area.top, 141.0f);  // the notch, at the top
+  EXPECT_FLOAT_EQ(portrait.safe_area.top, 141.0f);     // the notch, at the top
   EXPECT_FLOAT_EQ(portrait.safe_area.bottom, 102.0f);  // the home bar, at the bottom
   const app::FrameInput landscape = phone_input({2532, 1170});
   EXPECT_FLOAT_EQ(landscape.pixels_per_mm, phone_pixels_per_mm);
