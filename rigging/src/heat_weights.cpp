@@ -184,35 +184,6 @@ void solve_block(const Eigen::SparseMatrix<double>& factor, RowBlock<Width>& x) 
   solve_block_rows<Width>(factor, x);
 }
 
-// y[t] -= x[t] * a for t < count, element by element (the factorization's update of a run of
-// consecutive rows), in AVX's vectors where the processor has them, as the block solves.
-POSABLE_INLINE void subtract_scaled_rows(double* __restrict y, const double* __restrict x,
-                                         int count, double a) {
-  for (int t = 0; t < count; ++t) y[t] -= x[t] * a;
-}
-
-#ifdef POSABLE_SOLVE_AVX
-__attribute__((target("avx"))) void subtract_scaled_avx(double* y, const double* x, int count,
-                                                        double a) {
-  subtract_scaled_rows(y, x, count, a);
-}
-#endif
-
-void subtract_scaled(double* y, const double* x, int count, double a) {
-#ifdef POSABLE_SOLVE_AVX
-  static const bool avx = __builtin_cpu_supports("avx");
-  if (avx) {
-    subtract_scaled_avx(y, x, count, a);
-    return;
-  }
-#endif
-  subtract_scaled_rows(y, x, count, a);
-}
-
-// Runs of consecutive rows in a column of the factor shorter than this are updated entry by
-// entry.
-constexpr int min_run = 8;
-
 // What the last solve's rays from each vertex to its closest bone found: a slider step keeps most
 // spheres as they were, and a ray to the same centre from the same vertex meets the same faces.
 struct RayCache {
@@ -384,26 +355,6 @@ class ParallelLLT : public SimplicialLLT {
     m_info = ok ? Eigen::Success : Eigen::NumericalIssue;
     m_factorizationIsOk = true;
     if (ok) factored_d_.assign(d.data(), d.data() + n);
-    if (ok && run_from_.empty()) find_runs();
-  }
-
-  // The runs of at least min_run consecutive rows in each column of the factor, below the
-  // diagonal (the pattern is the same for every factorization, and known after the first).
-  void find_runs() {
-    const auto n = static_cast<int>(m_matrix.cols());
-    const int* lp = m_matrix.outerIndexPtr();
-    const int* li = m_matrix.innerIndexPtr();
-    run_from_.assign(static_cast<std::size_t>(n) + 1, 0);
-    runs_.clear();
-    for (int c = 0; c < n; ++c) {
-      for (int p = lp[c] + 1; p < lp[c + 1];) {
-        int q = p + 1;
-        while (q < lp[c + 1] && li[q] == li[q - 1] + 1) ++q;
-        if (q - p >= min_run) runs_.push_back({p, q});
-        p = q;
-      }
-      run_from_[c + 1] = static_cast<int>(runs_.size());
-    }
   }
 
   // Row k of L, as Eigen's factorize_preordered computes it (LLT, no shift).
@@ -444,18 +395,6 @@ class ParallelLLT : public SimplicialLLT {
       const double l_ki = yi = yi / lx[lp[i]];
       const int p2 = lp[i] + m_nonZerosPerCol[i];
       int p = lp[i] + 1;
-      if (!run_from_.empty()) {
-        // A column's rows ascend, and those of the separators above it mostly follow one
-        // another: over its runs of consecutive rows y is updated in vectors, each entry as the
-        // loop below would.
-        for (int r = run_from_[i]; r < run_from_[i + 1] && runs_[r][0] < p2; ++r) {
-          const int start = runs_[r][0];
-          const int end = std::min(runs_[r][1], p2);
-          for (; p < start; ++p) y[li[p]] -= lx[p] * yi;
-          subtract_scaled(y + li[start], lx + start, end - start, yi);
-          p = end;
-        }
-      }
       for (; p < p2; ++p) y[li[p]] -= lx[p] * yi;
       d -= l_ki * yi;
       li[p] = k;
@@ -526,8 +465,6 @@ class ParallelLLT : public SimplicialLLT {
   std::vector<double> base_;                // P a Pᵀ's values
   std::vector<Eigen::Index> diagonal_;      // where each vertex's diagonal lies in permuted_
   std::vector<double> factored_d_;          // d of the factor in place; empty if there is none
-  std::vector<int> run_from_;               // per column, its first run in runs_ (empty: none)
-  std::vector<std::array<int, 2>> runs_;    // [first, end) entries of consecutive rows
 };
 
 }  // namespace
