@@ -139,7 +139,7 @@ Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& e
     for (int k = 0; k < k_max; ++k) used[v][k] = top[v][k] > 0.0f ? id[v][k] : -1;
   }
   // Each edge once: joining the slots of a to those of c joins the same pairs as c to a.
-  for (const auto& [a, c] : edges) {
+  const auto join = [&](int a, int c) {
     const std::array<int, k_max>& from = used[a];
     const std::array<int, k_max>& to = used[c];
     for (int k = 0; k < k_max; ++k) {
@@ -157,6 +157,25 @@ Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& e
         }
       }
     }
+  };
+  // The pieces are the same whatever order the edges come in (each set's root is its lowest
+  // slot), so the vertices are cut into ranges, one per thread: the edges within a range are
+  // joined side by side (the sets of a range reach no slot outside it), then those between
+  // ranges.
+  const int ranges = std::clamp(threads, 1, std::max(1, n / 4096));
+  const auto range_of = [&](int v) { return static_cast<int>(std::int64_t{v} * ranges / n); };
+  std::vector<std::size_t> edges_from(static_cast<std::size_t>(ranges) + 1, edges.size());
+  for (std::size_t e = 0, r = 0; r < static_cast<std::size_t>(ranges); ++r) {
+    while (e < edges.size() && range_of(edges[e][0]) < static_cast<int>(r)) ++e;
+    edges_from[r] = e;
+  }
+  parallel_chunks(ranges, 1, threads, [&](int r, int, int) {
+    for (std::size_t e = edges_from[r]; e < edges_from[r + 1]; ++e) {
+      if (range_of(edges[e][1]) == r) join(edges[e][0], edges[e][1]);
+    }
+  });
+  for (const auto& [a, c] : edges) {
+    if (range_of(a) != range_of(c)) join(a, c);
   }
   // Each piece's largest weight, and each (joint, part)'s: a piece is kept when its largest
   // weight is at least island_share of the joint's largest in the part (a joint whose heat

@@ -18,11 +18,12 @@ TEST(Skin, UniqueEdgesTakeEachEdgeOnceLowerEndFirst) {
   EXPECT_EQ(unique_edges(triangles), expected);
 }
 
-TEST(Skin, GivenEdgesMakeTheSameSkinAsTheTriangles) {
+TEST(Skin, SameSkinFromEdgesOrTrianglesOnAnyThreads) {
   // A sphere with random weights for 30 joints, sparse as heat weights are, so that islands form
-  // and are cut.
-  const test::Shape s = test::uv_sphere({0, 0, 0}, 1.0, 16, 24);
+  // and are cut; over 8192 vertices, so that two threads join the pieces of two ranges of them.
+  const test::Shape s = test::uv_sphere({0, 0, 0}, 1.0, 80, 128);
   const int n = s.vertex_count();
+  ASSERT_GT(n, 8192);
   Eigen::MatrixX3i triangles(static_cast<Eigen::Index>(s.triangles.size() / 3), 3);
   for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
     for (int k = 0; k < 3; ++k) triangles(t, k) = static_cast<int>(s.triangles[3 * t + k]);
