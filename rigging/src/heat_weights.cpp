@@ -9,6 +9,7 @@
 #include <memory>
 #include <mutex>
 #include <numeric>
+#include <thread>
 
 #include <Eigen/Geometry>
 #include <iostream>  // Eigen's METIS support reports through std::cerr
@@ -917,17 +918,22 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
     }
     return lowest;
   };
-  // Each block's most negative value, combined in block order afterwards; blocks are run in
-  // rounds of one per thread so progress can be reported (and a cancel seen) between rounds.
+  // Each block's most negative value, combined in block order afterwards. Each thread takes the
+  // next block as it comes free (a block's columns are the same whoever solves them), into its
+  // own workspace; the calling thread reports progress after each block it solves, and a cancel
+  // stops the blocks not yet taken.
   std::vector<double> lowest(blocks.size(), 0.0);
-  const int round = tree ? 1 : std::max(1, s.threads);
-  // One workspace per slot of a round for the widest blocks (a map over one buffer shared with
-  // the narrower ones was slower: Eigen then knows less about the rows).
-  std::vector<RowBlock<16>> workspace(static_cast<std::size_t>(round));
-  for (int first = 0; first < static_cast<int>(blocks.size()); first += round) {
-    const int count = std::min<int>(round, static_cast<int>(blocks.size()) - first);
-    parallel_chunks(count, 1, tree ? 1 : s.threads, [&](int slot, int, int) {
-      const int k = first + slot;
+  const auto block_count = static_cast<int>(blocks.size());
+  const int workers = tree ? 1 : std::clamp(s.threads, 1, block_count);
+  // One workspace per worker for the widest blocks (a map over one buffer shared with the
+  // narrower ones was slower: Eigen then knows less about the rows).
+  std::vector<RowBlock<16>> workspace(static_cast<std::size_t>(workers));
+  std::atomic<int> next{0};
+  std::atomic<int> solved_columns{0};
+  std::atomic<bool> cancelled{false};
+  const std::thread::id caller = std::this_thread::get_id();
+  parallel_chunks(workers, 1, workers, [&](int slot, int, int) {
+    for (int k = next++; k < block_count && !cancelled; k = next++) {
       const Block& block = blocks[k];
       RowBlock<16>& w = workspace[slot];
       if (block.width > 8) {
@@ -940,12 +946,16 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
         RowBlock<4> x(n, 4);
         lowest[k] = solve_bones(k, x);
       }
-    });
-    const int done = blocks[first + count - 1].first + blocks[first + count - 1].width;
-    if (progress && !progress(0.3 + 0.7 * done / b)) {
-      out.cancelled = true;
-      return out;
+      const int solved = solved_columns += block.width;
+      if (progress && solved < b && std::this_thread::get_id() == caller &&
+          !progress(0.3 + 0.7 * solved / b)) {
+        cancelled = true;
+      }
     }
+  });
+  if (cancelled || (progress && !progress(1.0))) {
+    out.cancelled = true;
+    return out;
   }
   for (double l : lowest) out.stats.min_weight = std::min(out.stats.min_weight, l);
 
