@@ -17,6 +17,7 @@
 #include <rigging/skin.h>
 #include <rigging/sphere_mesh.h>
 
+#include "inside_centres.h"
 #include "parallel.h"
 #include "ray_scene.h"
 #include "sphere_mesh_internal.h"
@@ -63,6 +64,7 @@ struct Rigger::State {
   PreparedMesh mesh;
   CollapseHistory history;
   std::unique_ptr<const HeatSolver> heat;
+  std::shared_ptr<const RayScene> rays;   // the solver's too
   std::vector<std::array<int, 2>> edges;  // of the welded mesh, each once, for the skin
   int threads = 1;
 };
@@ -143,6 +145,7 @@ RiggerResult Rigger::create_unguarded(const RigInput& input, const Progress& pro
   report.bridges = state->history.bridges;
   report.groups = state->history.min_count();
   state->edges = unique_edges(state->mesh.triangles);
+  state->rays = std::move(rays);
   report.preprocess_seconds = seconds_since(start);
   if (progress) progress(1.0);
   result.rigger.reset(new Rigger(std::move(state)));
@@ -169,7 +172,8 @@ RigResult Rigger::rig_unguarded(int handles, const Progress& progress) const {
   }
 
   auto start = std::chrono::steady_clock::now();
-  const SphereMesh spheres = sphere_mesh_at(state_->history, count);
+  SphereMesh spheres = sphere_mesh_at(state_->history, count);
+  move_centres_inside(spheres, state_->history, state_->mesh.part_of, *state_->rays);
   const Skeleton skeleton = build_skeleton(spheres);
   report.handles = static_cast<int>(skeleton.joints.size());
   report.roots = skeleton.roots;

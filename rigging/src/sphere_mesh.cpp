@@ -549,12 +549,15 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const RayScene&
   // cylinder or to shrink onto a strip of surface, and the pull settles that the way a medial
   // axis would. Open surfaces pull towards the surface itself.
   history.initial.resize(static_cast<std::size_t>(n));
+  history.medial.resize(static_cast<std::size_t>(n));
   for (int v = 0; v < n; ++v) {
     Node& node = nodes[v];
     const Eigen::Vector3d p = mesh.positions.row(v);
     const bool closed = std::isfinite(widths[v]);
     const double depth = closed ? widths[v] : 0.0;
     const Sphere medial{p - depth * normals.row(v).transpose(), depth};
+    history.medial[v] =
+        closed ? medial.center : Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
     node.quadric += SphereQuadric::pull(medial, options.regularization * areas(v));
     node.area = areas(v);
     node.width_area = areas(v) * (closed ? widths[v] : std::min(part_size[v], open_half_width));

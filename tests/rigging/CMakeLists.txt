@@ -8,5 +8,6 @@ target_include_directories(rigging_tests PRIVATE ${PROJECT_SOURCE_DIR}/rigging/s
 posable_add_test(rigging_oom_tests SOURCES out_of_memory_test.cpp shapes.cpp LIBS posable::rigging)
 # Rig quality on built creatures and the sample models (tips, stability, visibility).
 posable_add_test(rig_quality_tests
-  SOURCES rig_quality_test.cpp creatures.cpp rig_quality.cpp shapes.cpp
+  SOURCES rig_quality_test.cpp inside_joints_test.cpp creatures.cpp rig_quality.cpp shapes.cpp
   LIBS posable::rigging posable::scene)
+target_include_directories(rig_quality_tests PRIVATE ${PROJECT_SOURCE_DIR}/rigging/src)

@@ -52,7 +52,6 @@ const std::map<std::string, int>& short_at_one_more() {
   static const std::map<std::string, int> bars = {
       {"horned quadruped", 7},      // the snout's sphere is the root
       {"octopus", 7},               // one arm's sphere is the root
-      {"trex.glb", 4},              // a foot and a hand share a sphere
       {"robot_expressive.glb", 4},  // the head and the trunk are one sphere, the root
       {"stool.glb", 2},             // 5 handles over 13 parts: two feet share their rung's sphere
   };
@@ -98,12 +97,8 @@ const std::map<std::string, std::map<int, int>>& short_counts() {
   static const std::map<std::string, std::map<int, int>> bars = {
       {"horned quadruped", {{9, 7}}},
       {"octopus", {{9, 7}}},
-      {"trex.glb", {{7, 4}, {8, 4}}},
       {"robot_expressive.glb", {{6, 4}, {14, 4}}},
       {"stool.glb", {{5, 2}}},
-      // A low-poly table whose legs' weights reach across: at 18 each foot's largest weight is
-      // another foot's joint.
-      {"table.glb", {{9, 3}, {17, 2}, {18, 0}, {19, 2}}},
   };
   return bars;
 }

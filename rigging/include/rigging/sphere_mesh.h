@@ -60,6 +60,9 @@ struct CollapseHistory {
   std::vector<CollapseStep> steps;             // in order
   std::vector<int> tips;                       // welded vertices at the tips of protrusions
   std::vector<double> tip_prominence;          // per tip, relative to its group's diagonal
+  /// Per welded vertex: the middle of its inner chord (the centre of the largest ball inside the
+  /// shape touching the surface there), non-finite where the width rays leave an open surface.
+  std::vector<Eigen::Vector3d> medial;
   int bridges = 0;
   bool cancelled = false;
   std::string error;  // set (and the history empty) when the ray queries could not be set up
