@@ -34,15 +34,8 @@ std::vector<std::uint8_t> draw_row(testing::Gpu& gpu, int count, float gap_px) {
     model.skeleton.joints.push_back({std::to_string(i), -1, {x, 0.0f, 0.0f}, 0.0f});
   }
   EXPECT_EQ(gpu.renderer->upload(model), "");
-  FrameParams params;
-  params.camera = front_camera();
-  params.camera.pixels_per_mm = 1.0f;
-  params.handle_min_radius_mm = 4.0f;
-  params.clear_color = glm::vec4(0.0f);
-  params.draw_model = false;
-  params.draw_handles = true;
   std::vector<std::uint8_t> rgba;
-  EXPECT_EQ(gpu.renderer->draw_to_image(params, rgba), "");
+  EXPECT_EQ(gpu.renderer->draw_to_image(testing::handles_only(front_camera(), 4.0f), rgba), "");
   EXPECT_EQ(gpu.renderer->take_gl_error(), "");
   return rgba;
 }

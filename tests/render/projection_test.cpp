@@ -39,13 +39,7 @@ TEST_P(Projection, HandleCentresMatchOpenCvProjectPoints) {
     model.skeleton.joints.push_back({std::to_string(i), -1, world[i], 0.0f});
   }
   ASSERT_EQ(gpu.renderer->upload(model), "");
-  FrameParams params;
-  params.camera = camera;
-  params.camera.pixels_per_mm = 1.0f;
-  params.handle_min_radius_mm = 4.0f;
-  params.clear_color = glm::vec4(0.0f);
-  params.draw_model = false;
-  params.draw_handles = true;
+  const FrameParams params = testing::handles_only(camera, 4.0f);
   std::vector<std::uint8_t> rgba;
   ASSERT_EQ(gpu.renderer->draw_to_image(params, rgba), "");
   EXPECT_EQ(gpu.renderer->take_gl_error(), "");

@@ -14,6 +14,17 @@ Gpu make_gpu(ContextApi api) {
   return gpu;
 }
 
+FrameParams handles_only(const camera::Camera& camera, float min_radius_px) {
+  FrameParams params;
+  params.camera = camera;
+  params.camera.pixels_per_mm = 1.0f;
+  params.handle_min_radius_mm = min_radius_px;
+  params.clear_color = glm::vec4(0.0f);
+  params.draw_model = false;
+  params.draw_handles = true;
+  return params;
+}
+
 camera::Camera look_at_camera(const glm::vec3& eye, const glm::vec3& target,
                               const camera::Intrinsics& intrinsics,
                               const camera::DisplayTransform& display) {

@@ -34,6 +34,10 @@ camera::Camera look_at_camera(const glm::vec3& eye, const glm::vec3& target,
                               const camera::Intrinsics& intrinsics,
                               const camera::DisplayTransform& display);
 
+/// A frame of only the model's handles, on black, through `camera`, each at least
+/// `min_radius_px` view pixels in radius (its pixels_per_mm is set to 1).
+FrameParams handles_only(const camera::Camera& camera, float min_radius_px);
+
 /// A horizontal gradient with a few coloured bars, RGB8, as a camera image.
 std::vector<std::uint8_t> make_background(int width, int height);
 
