@@ -10,6 +10,7 @@
 #include <mutex>
 #include <numeric>
 #include <thread>
+#include <type_traits>
 
 #include <Eigen/Geometry>
 #include <iostream>  // Eigen's METIS support reports through std::cerr
@@ -112,27 +113,47 @@ bool row_is_zero(const double* row) {
 // Solves L Lᵀ x = b for a block of right-hand sides, so that each entry of the factor is read
 // once per block and applied to all columns at once. `x` holds the permuted right-hand sides on
 // entry and the permuted solutions on return. Every operation is lane by lane, in the order of
-// the scalar code, so the compiler's vectors (of whatever width) give the very same values; the
-// row being finished is kept in a local copy, which stays in registers (the compiler cannot know
-// that the rows it updates are other rows).
+// the scalar code (a multiplication, then a subtraction, each rounded: the build never fuses
+// them), so vectors of any width give the very same values. A row is handled as packs of
+// `Lanes` doubles in the compiler's vector types; the row being finished stays in registers.
 //
-// On x86-64 processors with AVX the same code is also compiled for it (vectors of 4 doubles
-// rather than SSE2's 2) and chosen at run time: multiplications and subtractions lane by lane
-// round the same in either, and neither fuses them, so only the speed differs.
+// On x86-64 the code is compiled for SSE2 (packs of 2), AVX (4) and AVX-512 (8), and the widest
+// the processor has is chosen at run time: only the speed differs.
 #if defined(__GNUC__)
 #define POSABLE_INLINE inline __attribute__((always_inline))
 #else
 #define POSABLE_INLINE inline
 #endif
 
-template <int Width>
-POSABLE_INLINE void solve_block_rows(const Eigen::SparseMatrix<double>& factor,
-                                     RowBlock<Width>& x) {
+template <int Lanes>
+struct Pack;
+template <>
+struct Pack<2> {
+  typedef double type __attribute__((vector_size(16), aligned(8)));
+};
+template <>
+struct Pack<4> {
+  typedef double type __attribute__((vector_size(32), aligned(8)));
+};
+template <>
+struct Pack<8> {
+  typedef double type __attribute__((vector_size(64), aligned(8)));
+};
+
+template <int Width, int Lanes>
+POSABLE_INLINE void solve_block_packs(const Eigen::SparseMatrix<double>& factor, double* rows) {
+  using P = typename Pack<(Width < Lanes ? Width : Lanes)>::type;
+  constexpr int lanes = Width < Lanes ? Width : Lanes;
+  constexpr int packs = Width / lanes;
+  static_assert(packs * lanes == Width);
   const auto n = static_cast<int>(factor.cols());
   const int* outer = factor.outerIndexPtr();
   const int* inner = factor.innerIndexPtr();
   const double* value = factor.valuePtr();
-  double* rows = x.data();
+  // Unaligned loads and stores, by reference (a vector returned by value would be passed in
+  // another way than code for narrower vectors expects).
+  const auto load = [](P& p, const double* from) { __builtin_memcpy(&p, from, sizeof(P)); };
+  const auto store = [](double* to, const P& p) { __builtin_memcpy(to, &p, sizeof(P)); };
   for (int j = 0; j < n; ++j) {  // L y = b, column by column
     // A block's bones heat only their own vertices, so most of y stays zero until the columns
     // near the root: a zero row changes nothing below it (every value is +0, never -0, and
@@ -141,48 +162,141 @@ POSABLE_INLINE void solve_block_rows(const Eigen::SparseMatrix<double>& factor,
     if (row_is_zero<Width>(xj)) continue;
     const int first = outer[j];
     const double diagonal = value[first];  // the diagonal comes first in each column
-    double r[Width];
-    for (int c = 0; c < Width; ++c) xj[c] = r[c] = xj[c] / diagonal;
+    P r[packs];
+    for (int k = 0; k < packs; ++k) {
+      load(r[k], xj + k * lanes);
+      r[k] = r[k] / diagonal;
+      store(xj + k * lanes, r[k]);
+    }
     for (int p = first + 1; p < outer[j + 1]; ++p) {
       double* xi = rows + static_cast<std::ptrdiff_t>(inner[p]) * Width;
       const double v = value[p];
-      for (int c = 0; c < Width; ++c) xi[c] -= v * r[c];
+      for (int k = 0; k < packs; ++k) {
+        P y;
+        load(y, xi + k * lanes);
+        const P product = v * r[k];
+        y = y - product;
+        store(xi + k * lanes, y);
+      }
     }
   }
   for (int j = n - 1; j >= 0; --j) {  // Lᵀ x = y
     const int first = outer[j];
     double* xj = rows + static_cast<std::ptrdiff_t>(j) * Width;
-    double r[Width];
-    for (int c = 0; c < Width; ++c) r[c] = xj[c];
+    P r[packs];
+    for (int k = 0; k < packs; ++k) load(r[k], xj + k * lanes);
     for (int p = first + 1; p < outer[j + 1]; ++p) {
       const double* xi = rows + static_cast<std::ptrdiff_t>(inner[p]) * Width;
       const double v = value[p];
-      for (int c = 0; c < Width; ++c) r[c] -= v * xi[c];
+      for (int k = 0; k < packs; ++k) {
+        P y;
+        load(y, xi + k * lanes);
+        const P product = v * y;
+        r[k] = r[k] - product;
+      }
     }
     const double diagonal = value[first];
-    for (int c = 0; c < Width; ++c) xj[c] = r[c] / diagonal;
+    for (int k = 0; k < packs; ++k) {
+      r[k] = r[k] / diagonal;
+      store(xj + k * lanes, r[k]);
+    }
   }
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
-#define POSABLE_SOLVE_AVX 1
+#define POSABLE_SOLVE_X86 1
 template <int Width>
 __attribute__((target("avx"))) void solve_block_avx(const Eigen::SparseMatrix<double>& factor,
-                                                    RowBlock<Width>& x) {
-  solve_block_rows<Width>(factor, x);
+                                                    double* rows) {
+  solve_block_packs<Width, 4>(factor, rows);
+}
+template <int Width>
+__attribute__((target("avx512f"))) void solve_block_avx512(
+    const Eigen::SparseMatrix<double>& factor, double* rows) {
+  solve_block_packs<Width, 8>(factor, rows);
 }
 #endif
 
 template <int Width>
 void solve_block(const Eigen::SparseMatrix<double>& factor, RowBlock<Width>& x) {
-#ifdef POSABLE_SOLVE_AVX
+#ifdef POSABLE_SOLVE_X86
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
   static const bool avx = __builtin_cpu_supports("avx");
+  if (avx512) {
+    solve_block_avx512<Width>(factor, x.data());
+    return;
+  }
   if (avx) {
-    solve_block_avx<Width>(factor, x);
+    solve_block_avx<Width>(factor, x.data());
     return;
   }
 #endif
-  solve_block_rows<Width>(factor, x);
+  solve_block_packs<Width, 2>(factor, x.data());
+}
+
+// Clamps the negative weights of rows [begin, end) of `weights` (`b` floats a row) to zero and
+// scales each row to sum to one (a row with nothing positive goes wholly to its first bone);
+// returns the largest |sum - 1| before. A row's sums go in column order, each addition waiting
+// on the last: four rows are summed side by side, each in its own order, so that the waits
+// overlap. The scaling of a row is lane by lane (a division of each weight, rounded as in
+// scalar code), so wider vectors give the same floats.
+POSABLE_INLINE double normalise_rows_as(float* weights, int b, int begin, int end,
+                                        const int* first_bone) {
+  constexpr int side = 4;
+  double error = 0.0;
+  for (int i = begin; i < end; i += side) {
+    const int rows = std::min(side, end - i);
+    std::array<const float*, side> row{};
+    for (int r = 0; r < side; ++r) {
+      row[r] = weights + static_cast<std::ptrdiff_t>(i + std::min(r, rows - 1)) * b;
+    }
+    std::array<double, side> sum{};
+    std::array<double, side> clamped{};
+    for (int j = 0; j < b; ++j) {
+      for (int r = 0; r < side; ++r) {
+        const double x = row[r][j];
+        sum[r] += x;
+        clamped[r] += std::max(x, 0.0);
+      }
+    }
+    for (int r = 0; r < rows; ++r) {
+      error = std::max(error, std::abs(sum[r] - 1.0));
+      float* w = weights + static_cast<std::ptrdiff_t>(i + r) * b;
+      if (!(clamped[r] > 0.0)) {  // cannot happen for an SPD solve, but never divide by zero
+        std::fill(w, w + b, 0.0f);
+        w[first_bone[i + r]] = 1.0f;
+        continue;
+      }
+      const double c = clamped[r];
+      for (int j = 0; j < b; ++j) {
+        const double x = w[j];
+        const double y = x < 0.0 ? 0.0 : x;  // std::max(x, 0.0), in a form that vectorizes
+        w[j] = static_cast<float>(y / c);
+      }
+    }
+  }
+  return error;
+}
+
+#ifdef POSABLE_SOLVE_X86
+__attribute__((target("avx"))) double normalise_rows_avx(float* weights, int b, int begin, int end,
+                                                         const int* first_bone) {
+  return normalise_rows_as(weights, b, begin, end, first_bone);
+}
+__attribute__((target("avx512f"))) double normalise_rows_avx512(float* weights, int b, int begin,
+                                                                int end, const int* first_bone) {
+  return normalise_rows_as(weights, b, begin, end, first_bone);
+}
+#endif
+
+double normalise_rows(float* weights, int b, int begin, int end, const int* first_bone) {
+#ifdef POSABLE_SOLVE_X86
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  static const bool avx = __builtin_cpu_supports("avx");
+  if (avx512) return normalise_rows_avx512(weights, b, begin, end, first_bone);
+  if (avx) return normalise_rows_avx(weights, b, begin, end, first_bone);
+#endif
+  return normalise_rows_as(weights, b, begin, end, first_bone);
 }
 
 // What the last solve's rays from each vertex to its closest bone found: a slider step keeps most
@@ -907,15 +1021,22 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
     } else {
       solve_block(factor, x);
     }
-    double lowest = 0.0;
+    // The most negative value, kept column by column so that the comparisons do not wait on
+    // each other, then over the columns. Only a value below the starting +0 replaces it (NaN and
+    // -0 never do), so the minimum is the same in any order. The columns past the block's
+    // width have zero right-hand sides, so their solution is zero and changes nothing.
+    constexpr int width = std::remove_reference_t<decltype(x)>::ColsAtCompileTime;
+    std::array<double, width> low{};
     const int* bone = order.data() + block.first;
+    const double* solved = x.data();
     for (int i = 0; i < n; ++i) {
-      const auto row = x.row(permutation.indices()(i));
-      for (int j = 0; j < block.width; ++j) {
-        out.weights(i, bone[j]) = static_cast<float>(row(j));
-        lowest = std::min(lowest, row(j));
-      }
+      const double* row = solved + static_cast<std::ptrdiff_t>(permutation.indices()(i)) * width;
+      float* w = out.weights.row(i).data();
+      for (int j = 0; j < block.width; ++j) w[bone[j]] = static_cast<float>(row[j]);
+      for (int j = 0; j < width; ++j) low[j] = row[j] < low[j] ? row[j] : low[j];
     }
+    double lowest = 0.0;
+    for (const double l : low) lowest = std::min(lowest, l);
     return lowest;
   };
   // Each block's most negative value, combined in block order afterwards. Each thread takes the
@@ -964,34 +1085,7 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
   constexpr int grain = 2048;
   std::vector<double> sum_error(static_cast<std::size_t>(chunk_count(n, grain)), 0.0);
   parallel_chunks(n, grain, s.threads, [&](int chunk, int begin, int end) {
-    // A row's sums go in column order, each addition waiting on the last: four rows are summed
-    // side by side, each in its own order, so that the waits overlap.
-    constexpr int side = 4;
-    for (int i = begin; i < end; i += side) {
-      const int rows = std::min(side, end - i);
-      std::array<const float*, side> row{};
-      for (int r = 0; r < side; ++r) row[r] = out.weights.row(i + std::min(r, rows - 1)).data();
-      std::array<double, side> sum{};
-      std::array<double, side> clamped{};
-      for (int j = 0; j < b; ++j) {
-        for (int r = 0; r < side; ++r) {
-          const double x = row[r][j];
-          sum[r] += x;
-          clamped[r] += std::max(x, 0.0);
-        }
-      }
-      for (int r = 0; r < rows; ++r) {
-        sum_error[chunk] = std::max(sum_error[chunk], std::abs(sum[r] - 1.0));
-        float* w = out.weights.row(i + r).data();
-        if (!(clamped[r] > 0.0)) {  // cannot happen for an SPD solve, but never divide by zero
-          std::fill(w, w + b, 0.0f);
-          w[first_bone[i + r]] = 1.0f;
-          continue;
-        }
-        const double c = clamped[r];
-        for (int j = 0; j < b; ++j) w[j] = static_cast<float>(std::max<double>(w[j], 0.0) / c);
-      }
-    }
+    sum_error[chunk] = normalise_rows(out.weights.data(), b, begin, end, first_bone.data());
   });
   for (double e : sum_error) out.stats.max_sum_error = std::max(out.stats.max_sum_error, e);
   out.times.solve = seconds_since(start);
