@@ -177,22 +177,15 @@ Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& e
   for (const auto& [a, c] : edges) {
     if (range_of(a) != range_of(c)) join(a, c);
   }
-  // Each piece's largest weight, and each (joint, part)'s: a piece is kept when its largest
-  // weight is at least island_share of the joint's largest in the part (a joint whose heat
-  // cell is itself in two pieces keeps both). Cutting more would drop more of the weight solved
-  // at some vertices (a tenth: 15.6% at the worst vertex of the beast scan at 100 handles).
-  constexpr float island_share = 0.05f;
+  // A joint's region keeps, in each part of the mesh, the pieces that hold some of its own
+  // territory (vertices where it is the largest weight: its bone reaches them through the inside,
+  // as both faces of a thin slab or both flanks of a body, which the surface alone does not
+  // join), and drops the others: tails of its heat that rank among a vertex's 8 largest again
+  // beyond a neighbour's territory, away from the bone. Where a joint is the largest nowhere in a
+  // part, its piece there with the largest weight stays.
   std::vector<int> piece(static_cast<std::size_t>(n) * k_max, -1);
   std::vector<float> piece_weight(static_cast<std::size_t>(n) * k_max, 0.0f);
-  // Per (joint, part) in a table where that is small (one part, or few), else in a map.
-  const int parts = part_of.empty() ? 1 : 1 + *std::max_element(part_of.begin(), part_of.end());
-  const bool table = static_cast<std::int64_t>(b) * parts <= (std::int64_t{1} << 22);
-  std::vector<float> best_table(table ? static_cast<std::size_t>(b) * parts : 0, 0.0f);
-  std::unordered_map<std::int64_t, float> best_map;
-  const auto best = [&](int joint, int v) -> float& {
-    const std::int64_t key = static_cast<std::int64_t>(joint) * parts + part_of[v];
-    return table ? best_table[static_cast<std::size_t>(key)] : best_map[key];
-  };
+  std::vector<char> piece_owned(static_cast<std::size_t>(n) * k_max, 0);
   for (int v = 0; v < n; ++v) {
     for (int k = 0; k < k_max; ++k) {
       if (!(top[v][k] > 0.0f)) continue;
@@ -200,20 +193,47 @@ Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& e
       piece[static_cast<std::size_t>(v) * k_max + k] = p;
       float& pw = piece_weight[static_cast<std::size_t>(p)];
       pw = std::max(pw, top[v][k]);
-      float& q = best(id[v][k], v);
-      q = std::max(q, top[v][k]);
+      if (k == 0) piece_owned[static_cast<std::size_t>(p)] = 1;  // the largest comes first
     }
   }
-
+  // Per (joint, part): whether a piece there is owned, else its heaviest piece (the lowest slot
+  // among equals, so that the choice does not depend on the order of the vertices). In a table
+  // where that is small (one part, or few), else in a map.
+  struct Region {
+    bool owned = false;
+    float weight = 0.0f;  // of the heaviest piece
+    int heaviest = -1;
+  };
+  const int parts = part_of.empty() ? 1 : 1 + *std::max_element(part_of.begin(), part_of.end());
+  const bool table = static_cast<std::int64_t>(b) * parts <= (std::int64_t{1} << 22);
+  std::vector<Region> region_table(table ? static_cast<std::size_t>(b) * parts : 0);
+  std::unordered_map<std::int64_t, Region> region_map;
+  const auto key_of = [&](int joint, int v) {
+    return static_cast<std::int64_t>(joint) * parts + (part_of.empty() ? 0 : part_of[v]);
+  };
+  for (int v = 0; v < n; ++v) {
+    for (int k = 0; k < k_max; ++k) {
+      const int p = piece[static_cast<std::size_t>(v) * k_max + k];
+      if (p < 0) continue;
+      const std::int64_t key = key_of(id[v][k], v);
+      Region& r = table ? region_table[static_cast<std::size_t>(key)] : region_map[key];
+      r.owned = r.owned || piece_owned[static_cast<std::size_t>(p)] != 0;
+      const float pw = piece_weight[static_cast<std::size_t>(p)];
+      if (pw > r.weight || (pw == r.weight && p < r.heaviest)) {
+        r.weight = pw;
+        r.heaviest = p;
+      }
+    }
+  }
   // Looks up without inserting, so that threads may share the map.
-  const auto best_of = [&](int joint, int v) {
-    const std::int64_t key = static_cast<std::int64_t>(joint) * parts + part_of[v];
-    if (table) return best_table[static_cast<std::size_t>(key)];
-    const auto it = best_map.find(key);
-    return it == best_map.end() ? 0.0f : it->second;
+  const auto region_of = [&](int joint, int v) -> const Region& {
+    const std::int64_t key = key_of(joint, v);
+    if (table) return region_table[static_cast<std::size_t>(key)];
+    return region_map.find(key)->second;
   };
   std::vector<SkinJoints> joints(static_cast<std::size_t>(n));
   std::vector<double> dropped_of(static_cast<std::size_t>(n), 0.0);
+  std::vector<double> cut_of(static_cast<std::size_t>(n), 0.0);
   parallel_chunks(n, grain, threads, [&](int, int begin, int end) {
     for (int v = begin; v < end; ++v) {
       SkinWeights& w = top[v];
@@ -222,16 +242,22 @@ Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& e
       SkinWeights sorted{};
       std::array<int, k_max> sorted_ids{};
       int kept_slots = 0;
+      double limited = 0.0;
       for (int k = 0; k < k_max; ++k) {
         if (!(w[k] > 0.0f)) continue;
+        limited += w[k];
         const int p = piece[static_cast<std::size_t>(v) * k_max + k];
-        if (piece_weight[static_cast<std::size_t>(p)] < island_share * best_of(ids[k], v)) continue;
+        const Region& r = region_of(ids[k], v);
+        if (r.owned ? !piece_owned[static_cast<std::size_t>(p)] : p != r.heaviest) continue;
         sorted[kept_slots] = w[k];
         sorted_ids[kept_slots++] = ids[k];
       }
       double kept = 0.0;
       for (const float x : sorted) kept += x;
-      dropped_of[v] = total[v] > 0.0 ? std::max(0.0, 1.0 - kept / total[v]) : 0.0;
+      if (total[v] > 0.0) {
+        dropped_of[v] = std::max(0.0, 1.0 - limited / total[v]);
+        cut_of[v] = std::max(0.0, (limited - kept) / total[v]);
+      }
       for (int k = 0; k < k_max; ++k) {
         w[k] = kept > 0.0 ? static_cast<float>(sorted[k] / kept) : (k == 0 ? 1.0f : 0.0f);
         // Unused slots point at the first joint with zero weight, as glTF expects.
@@ -239,12 +265,15 @@ Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& e
       }
     }
   });
-  double dropped_sum = 0.0;  // in vertex order, whatever the threads
+  double dropped_sum = 0.0, cut_sum = 0.0;  // in vertex order, whatever the threads
   for (int v = 0; v < n; ++v) {
     stats.max_dropped = std::max(stats.max_dropped, dropped_of[v]);
     dropped_sum += dropped_of[v];
+    stats.max_cut_as_islands = std::max(stats.max_cut_as_islands, cut_of[v]);
+    cut_sum += cut_of[v];
   }
   stats.mean_dropped = n > 0 ? dropped_sum / n : 0.0;
+  stats.mean_cut_as_islands = n > 0 ? cut_sum / n : 0.0;
 
   Skin skin;
   skin.joints.resize(welded_of.size());

@@ -1,10 +1,14 @@
 #include "rig_quality.h"
 
+#include <rigging/prepare.h>
 #include <scene/import.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <map>
+#include <numeric>
+#include <set>
 
 namespace posable::rigging::test {
 
@@ -41,6 +45,66 @@ int moved_joints(const Rig& a, const Rig& b, double tolerance) {
     moved += kept ? 0 : 1;
   }
   return moved;
+}
+
+int split_regions(const Rig& rig, const Shape& shape, bool join_own) {
+  const int n = shape.vertex_count();
+  const PrepareResult prepared = prepare_mesh(shape.positions, shape.triangles);
+  if (!prepared.ok()) return 0;
+  const std::vector<int>& welded_of = prepared.mesh.welded_of;
+  std::vector<int> root(static_cast<std::size_t>(n));
+  const auto find = [&](int i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  const auto unite = [&](int a, int b) { root[find(a)] = find(b); };
+  // Joins the vertices in `in` along edges and welds.
+  const auto join = [&](const std::function<bool(int)>& in) {
+    std::iota(root.begin(), root.end(), 0);
+    std::vector<int> first(prepared.mesh.positions.rows(), -1);
+    for (int i = 0; i < n; ++i) {
+      if (!in(i)) continue;
+      int& f = first[static_cast<std::size_t>(welded_of[i])];
+      if (f < 0)
+        f = i;
+      else
+        unite(i, f);
+    }
+    for (std::size_t t = 0; t + 2 < shape.triangles.size(); t += 3) {
+      for (int e = 0; e < 3; ++e) {
+        const auto a = static_cast<int>(shape.triangles[t + e]);
+        const auto b = static_cast<int>(shape.triangles[t + (e + 1) % 3]);
+        if (in(a) && in(b)) unite(a, b);
+      }
+    }
+  };
+  join([](int) { return true; });
+  std::vector<int> part(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) part[i] = find(i);
+  int split = 0;
+  for (int joint = 0; joint < static_cast<int>(rig.parent.size()); ++joint) {
+    const auto has = [&](int v) {
+      for (std::size_t k = 0; k < rig.weights[v].size(); ++k) {
+        if (rig.joints[v][k] == joint && rig.weights[v][k] > 0.0f) return true;
+      }
+      return false;
+    };
+    join(has);
+    std::set<int> owned;  // pieces where the joint is the largest weight somewhere
+    for (int i = 0; i < n; ++i) {
+      if (join_own && rig.joints[i][0] == joint && rig.weights[i][0] > 0.0f) owned.insert(find(i));
+    }
+    std::set<std::pair<int, int>> pieces;  // (part, piece), the owned pieces of a part as one
+    std::set<int> parts;
+    for (int i = 0; i < n; ++i) {
+      if (!has(i)) continue;
+      const int r = find(i);
+      pieces.emplace(part[i], owned.count(r) ? -1 : r);
+      parts.insert(part[i]);
+    }
+    split += pieces.size() > parts.size() ? 1 : 0;
+  }
+  return split;
 }
 
 namespace {

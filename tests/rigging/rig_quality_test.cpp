@@ -1,5 +1,6 @@
 // Rig quality on the creatures the tests build and on the sample models: limb tips with a bone of
-// their own, handles that stay put as the count grows, vertices that see a bone from inside.
+// their own, handles that stay put as the count grows, vertices that see a bone from inside, a
+// skin that keeps the weights solved with no stray islands.
 // The bars below are what the rig reaches today where it falls short of every tip, so that a
 // change that loses ground fails; tests/bench/rigging/rig_quality_bench prints the full tables.
 
@@ -7,6 +8,7 @@
 
 #include <gtest/gtest.h>
 #include <rigging/rig.h>
+#include <rigging/skin.h>
 
 #include <algorithm>
 #include <array>
@@ -212,73 +214,107 @@ TEST(RigQuality, VerticesThatSeeOnlyABoneSegmentRigTheSameOnAnyThreadCount) {
   }
 }
 
-// Pieces of the set of vertices where `joint` has weight in the skin, joined along triangle edges
-// (vertices at the same place count as one: the creatures' parts are welded by position).
-int regions_of(const Rig& rig, const Shape& shape, int joint) {
-  const int n = shape.vertex_count();
-  std::vector<int> root(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) root[i] = i;
-  const auto find = [&](int i) {
-    while (root[i] != i) i = root[i] = root[root[i]];
-    return i;
-  };
-  const auto has = [&](int v) {
-    for (std::size_t k = 0; k < rig.weights[v].size(); ++k) {
-      if (rig.joints[v][k] == joint && rig.weights[v][k] > 0.0f) return true;
+// The bars of the skin at one rig: the 8-influence limit drops at most 1% of the weight mass on
+// average and 10% at any vertex (the heat's reach is bounded by the bone spacing where bones lie
+// closer than the limb is thick), weights stay a partition of unity (to 1e-5) and non-negative,
+// the cut of stray islands takes at most 2% on average (0.9% at most today, the T-rex), and no
+// joint keeps a stray island (split_regions: in each part, the pieces of its region where it is
+// nowhere the largest weight, apart from its own).
+void expect_the_weights_solved(const Creature& c, const Rig& rig, int handles) {
+  const WeightStats& w = rig.report.weights;
+  EXPECT_LE(w.mean_dropped, 0.01) << c.name << " at " << handles;
+  EXPECT_LE(w.max_dropped, 0.10) << c.name << " at " << handles;
+  EXPECT_LE(w.mean_cut_as_islands, 0.02) << c.name << " at " << handles;
+  for (const auto& weights : rig.weights) {
+    float total = 0.0f;
+    for (const float x : weights) {
+      ASSERT_GE(x, 0.0f) << c.name << " at " << handles;
+      total += x;
     }
-    return false;
-  };
-  std::map<std::array<float, 3>, int> at;
-  for (int i = 0; i < n; ++i) {
-    if (!has(i)) continue;
-    const std::array<float, 3> p = {shape.positions[3 * i], shape.positions[3 * i + 1],
-                                    shape.positions[3 * i + 2]};
-    const auto [it, inserted] = at.emplace(p, i);
-    if (!inserted) root[find(i)] = find(it->second);
+    ASSERT_NEAR(total, 1.0f, 1e-5f) << c.name << " at " << handles;
   }
-  for (std::size_t t = 0; t + 2 < shape.triangles.size(); t += 3) {
-    for (int e = 0; e < 3; ++e) {
-      const auto a = static_cast<int>(shape.triangles[t + e]);
-      const auto b = static_cast<int>(shape.triangles[t + (e + 1) % 3]);
-      if (has(a) && has(b)) root[find(a)] = find(b);
-    }
-  }
-  int regions = 0;
-  for (int i = 0; i < n; ++i) regions += has(i) && find(i) == i ? 1 : 0;
-  return regions;
+  EXPECT_EQ(split_regions(rig, c.shape), 0)
+      << c.name << " at " << handles << ": joints with a stray island";
 }
 
-// The skin the GPU draws is the heat solve's: the 8-influence limit drops at most 1% of the
-// weight mass on average and 10% at any vertex (the heat's reach is bounded by the bone spacing
-// where bones lie closer than the limb is thick), weights stay a partition of unity, and on a
-// closed surface each joint's region is one piece. The bench's --influences table sweeps every N up
-// to 100.
-TEST(RigQuality, TheSkinKeepsTheWeightsSolved) {
-  for (const Creature& c : {biped_with_tiny_arms(), octopus(), chair()}) {
+// Every 7th count from 2 to 100, the bench's counts, and those where stray islands were once
+// kept most (the horned quadruped at 18, the octopus at 23, the T-rex at 43, the milk truck at
+// 89); the bench's --regions table takes every count.
+std::vector<int> skin_counts() {
+  std::vector<int> counts = {10, 18, 20, 40, 43, 60, 89};
+  for (int n = 2; n <= 100; n += 7) counts.push_back(n);
+  std::sort(counts.begin(), counts.end());
+  return counts;
+}
+
+TEST(RigQuality, TheSkinKeepsTheWeightsSolvedOnTheCreatures) {
+  for (const Creature& c : all_creatures()) {
     const auto rigger = rigger_of(c);
     ASSERT_TRUE(rigger);
-    for (int handles : {10, 40, 100}) {
-      const Rig rig = rig_of(*rigger, handles);
-      const WeightStats& w = rig.report.weights;
-      EXPECT_LE(w.mean_dropped, 0.01) << c.name << " at " << handles;
-      EXPECT_LE(w.max_dropped, 0.10) << c.name << " at " << handles;
-      for (const auto& weights : rig.weights) {
-        float total = 0.0f;
-        for (const float x : weights) {
-          EXPECT_GE(x, 0.0f);
-          total += x;
-        }
-        ASSERT_NEAR(total, 1.0f, 1e-5f) << c.name;
-      }
-      int split = 0;
-      for (int j = 0; j < static_cast<int>(rig.parent.size()); ++j) {
-        split += regions_of(rig, c.shape, j) > 1 ? 1 : 0;
-      }
-      if (c.name != chair().name) {  // one closed surface (the chair's parts are apart)
-        EXPECT_EQ(split, 0) << c.name << " at " << handles << ": joints whose region is in pieces";
-      }
+    for (int handles : skin_counts()) {
+      if (handles > rigger->max_handles()) break;
+      expect_the_weights_solved(c, rig_of(*rigger, handles), handles);
     }
   }
+}
+
+TEST(RigQuality, TheSkinKeepsTheWeightsSolvedOnTheSampleModels) {
+  for (const Creature& c : sample_models()) {
+    const auto rigger = rigger_of(c);
+    ASSERT_TRUE(rigger);
+    for (int handles : skin_counts()) {
+      if (handles > rigger->max_handles()) break;
+      expect_the_weights_solved(c, rig_of(*rigger, handles), handles);
+    }
+  }
+}
+
+// A strip of ten columns of two vertices with weights set by hand: joint 0 owns columns 0-1 and
+// 4-5 (two pieces, as both faces of a slab: both stay), joint 1 owns 2-3 and 6-7, joint 2 owns
+// 8-9 and reaches back over 4-7, but also holds a fifth of columns 0-1, apart, where it is nowhere
+// the largest: that island is cut and what it held goes to joint 0.
+TEST(RigQuality, TheSkinCutsStrayIslandsAndKeepsEveryPieceAJointOwns) {
+  constexpr int columns = 10;
+  Eigen::MatrixX3i triangles(2 * (columns - 1), 3);
+  for (int i = 0; i + 1 < columns; ++i) {
+    triangles.row(2 * i) << i, i + 1, i + columns;
+    triangles.row(2 * i + 1) << i + 1, i + 1 + columns, i + columns;
+  }
+  const auto weights_at = [](int column) -> std::array<float, 3> {
+    if (column < 2) return {0.8f, 0.0f, 0.2f};
+    if (column < 4) return {0.0f, 1.0f, 0.0f};
+    if (column < 6) return {0.8f, 0.0f, 0.2f};
+    if (column < 8) return {0.0f, 0.7f, 0.3f};
+    return {0.0f, 0.0f, 1.0f};
+  };
+  WeightMatrix weights(2 * columns, 3);
+  for (int v = 0; v < 2 * columns; ++v) {
+    const std::array<float, 3> w = weights_at(v % columns);
+    for (int j = 0; j < 3; ++j) weights(v, j) = w[static_cast<std::size_t>(j)];
+  }
+  std::vector<int> part_of(2 * columns, 0), welded_of(2 * columns);
+  for (int v = 0; v < 2 * columns; ++v) welded_of[static_cast<std::size_t>(v)] = v;
+  WeightStats stats;
+  const Skin skin = limited_skin(weights, triangles, part_of, welded_of, stats);
+  const auto weight = [&](int v, int joint) {
+    for (int k = 0; k < max_influences; ++k) {
+      if (skin.joints[v][k] == joint && skin.weights[v][k] > 0.0f) return skin.weights[v][k];
+    }
+    return 0.0f;
+  };
+  for (int v = 0; v < 2 * columns; ++v) {
+    const int column = v % columns;
+    const std::array<float, 3> solved = weights_at(column);
+    const std::array<float, 3> expected =
+        column < 2 ? std::array<float, 3>{1.0f, 0.0f, 0.0f} : solved;
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_FLOAT_EQ(weight(v, j), expected[static_cast<std::size_t>(j)])
+          << "vertex " << v << ", joint " << j;
+    }
+  }
+  EXPECT_DOUBLE_EQ(stats.max_dropped, 0.0);  // three joints fit the limit
+  EXPECT_NEAR(stats.max_cut_as_islands, 0.2, 1e-6);
+  EXPECT_NEAR(stats.mean_cut_as_islands, 0.2 * 4 / 20, 1e-6);
 }
 
 }  // namespace

@@ -36,6 +36,11 @@ struct WeightStats {
   double min_weight = 0.0;     // most negative solver value before clamping
   double max_dropped = 0.0;    // largest weight mass lost by keeping 8 per vertex (the skin)
   double mean_dropped = 0.0;
+  // Weight mass cut from a joint's stray islands (pieces of its region, in a part of the mesh,
+  // where it is nowhere the largest weight, apart from those where it is), after the limit: the
+  // largest at a vertex, and the mean over the welded vertices.
+  double max_cut_as_islands = 0.0;
+  double mean_cut_as_islands = 0.0;
   int vertices_with_more_than_4 = 0;  // with more than 4 weights of at least 0.001
   int vertices_over_limit = 0;        // with more than 8 weights of at least 0.001
   int reached_vertices = 0;  // saw no bone from inside; took a seen vertex's along the surface

@@ -25,15 +25,16 @@ struct Skin {
 };
 
 /// Keeps the max_influences largest weights of every welded vertex, renormalized, and hands them
-/// to every input vertex through `welded_of`. Islands are cut: where a joint's weight ranks among
-/// a vertex's largest only in a piece (joined along `triangles`, the welded mesh's) whose largest
-/// weight for it is under a twentieth of its largest in that part of the mesh (`part_of`, welded
-/// vertex -> part), the piece is dropped, so a joint's region does not scatter. Records what the
-/// limit cost in `stats` (the weights the heat solve gives are all but sparse enough,
-/// HeatOptions::reach). Weight columns are joint indices (at most 65536 joints); the matrix is
-/// taken by value and freed once read, so a caller done with it moves it in. Deterministic:
-/// the same skin and stats on any number of `threads` (the calling thread and up to threads - 1
-/// of its own).
+/// to every input vertex through `welded_of`. Stray islands are cut: a joint's region (where it
+/// keeps weight) falls into pieces joined along `triangles` (the welded mesh's); in each part of
+/// the mesh (`part_of`, welded vertex -> part) it keeps the pieces where it is the largest weight
+/// at some vertex (its own territory, which may lie on both faces of a thin slab), or where it is
+/// nowhere the largest, its piece with the largest weight, and drops the rest, so that a joint
+/// moves no patch away from its bone. Records in `stats` what the limit cost and, apart, what the
+/// cut took (the weights the heat solve gives are all but sparse enough, HeatOptions::reach).
+/// Weight columns are joint indices (at most 65536 joints); the matrix is taken by value and
+/// freed once read, so a caller done with it moves it in. Deterministic: the same skin and stats
+/// on any number of `threads` (the calling thread and up to threads - 1 of its own).
 Skin limited_skin(WeightMatrix weights, const Eigen::MatrixX3i& triangles,
                   const std::vector<int>& part_of, const std::vector<int>& welded_of,
                   WeightStats& stats, int threads = 1);

@@ -12,10 +12,10 @@ target_compile_definitions(rigging_bench PRIVATE POSABLE_SOURCE_DIR="${PROJECT_S
 add_dependencies(rigging_bench posable-rig)
 
 # rig_quality_bench: tips with a bone of their own, fallback share, weight mass dropped by the
-# influence limit and handle stability, per model and handle count (the creatures of the rigging
-# tests, the sample models, and mesh files given as arguments).
-#   build/<preset>/tests/bench/rigging/rig_quality_bench [--tips] [--weights] [--stability] [--influences]
-#       [--find-tips] [MESH...]
+# influence limit, stray islands of joints' regions and handle stability, per model and handle
+# count (the creatures of the rigging tests, the sample models, and mesh files given as arguments).
+#   build/<preset>/tests/bench/rigging/rig_quality_bench [--tips] [--weights] [--stability]
+#       [--influences] [--regions] [--find-tips] [--explain-regions MODEL N] [MESH...]
 add_executable(rig_quality_bench rig_quality_bench.cpp
   ${PROJECT_SOURCE_DIR}/tests/rigging/creatures.cpp ${PROJECT_SOURCE_DIR}/tests/rigging/shapes.cpp
   ${PROJECT_SOURCE_DIR}/tests/rigging/rig_quality.cpp)

@@ -2,13 +2,16 @@
 // vertices see no bone from inside and fall back to their nearest one, how much weight mass the
 // influence limit drops, and how many handles move when the count grows by one.
 //
-//   rig_quality_bench [--tips] [--weights] [--stability] [--influences [--step K]] [--deformation]
-//       [--reach R] [--find-tips] [--explain MODEL N] [MESH...]
+//   rig_quality_bench [--tips] [--weights] [--stability] [--influences [--step K]]
+//       [--regions [--step K]] [--deformation] [--reach R] [--find-tips] [--explain MODEL N]
+//       [--explain-regions MODEL N] [MESH...]
 //
 // --reach sets HeatOptions::reach for --influences and for the bounded solve of --deformation
-// (0: unbounded). --explain lists one model's joints at N handles, its spheres with the
-// prominence of the tip each holds, the tips found with theirs, and the joint dominating each
-// named tip.
+// (0: unbounded). --regions sweeps every count to 100 (every --step) for stray islands and what
+// the skin drops; --explain-regions lists the pieces of each joint's region that is in pieces
+// along the surface at one model and count. --explain lists one model's joints at N handles, its
+// spheres with the prominence of the tip each holds, the tips found with theirs, and the joint
+// dominating each named tip.
 //
 // Models: the creatures the rigging tests build, the bundled T-rex and tests/data/meshes (with
 // their named tips), and every mesh file given (real scans: read where they lie; their tips are
@@ -106,66 +109,6 @@ void tips_table(const std::vector<Creature>& models) {
   }
 }
 
-// Joints of `rig` whose region (the vertices where the skin gives them weight) falls into more
-// pieces than the parts of the mesh it touches, pieces joined along triangle edges and through
-// vertices at the same place.
-int split_regions(const Rig& rig, const posable::rigging::test::Shape& shape) {
-  const int n = shape.vertex_count();
-  std::vector<int> root(static_cast<std::size_t>(n));
-  const auto find = [&](int i) {
-    while (root[i] != i) i = root[i] = root[root[i]];
-    return i;
-  };
-  const auto unite = [&](int a, int b) { root[find(a)] = find(b); };
-  // The parts: triangles and shared positions.
-  std::iota(root.begin(), root.end(), 0);
-  std::map<std::array<float, 3>, int> at;
-  for (int i = 0; i < n; ++i) {
-    const std::array<float, 3> p = {shape.positions[3 * i], shape.positions[3 * i + 1],
-                                    shape.positions[3 * i + 2]};
-    const auto [it, inserted] = at.emplace(p, i);
-    if (!inserted) unite(i, it->second);
-  }
-  for (std::size_t t = 0; t + 2 < shape.triangles.size(); t += 3) {
-    for (int e = 0; e < 3; ++e) unite(shape.triangles[t + e], shape.triangles[t + (e + 1) % 3]);
-  }
-  std::vector<int> part(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) part[i] = find(i);
-  int split = 0;
-  for (int joint = 0; joint < static_cast<int>(rig.parent.size()); ++joint) {
-    const auto has = [&](int v) {
-      for (std::size_t k = 0; k < rig.weights[v].size(); ++k) {
-        if (rig.joints[v][k] == joint && rig.weights[v][k] > 0.0f) return true;
-      }
-      return false;
-    };
-    std::iota(root.begin(), root.end(), 0);
-    std::map<std::array<float, 3>, int> first;
-    for (int i = 0; i < n; ++i) {
-      if (!has(i)) continue;
-      const std::array<float, 3> p = {shape.positions[3 * i], shape.positions[3 * i + 1],
-                                      shape.positions[3 * i + 2]};
-      const auto [it, inserted] = first.emplace(p, i);
-      if (!inserted) unite(i, it->second);
-    }
-    for (std::size_t t = 0; t + 2 < shape.triangles.size(); t += 3) {
-      for (int e = 0; e < 3; ++e) {
-        const auto a = static_cast<int>(shape.triangles[t + e]);
-        const auto b = static_cast<int>(shape.triangles[t + (e + 1) % 3]);
-        if (has(a) && has(b)) unite(a, b);
-      }
-    }
-    std::set<int> pieces, parts;
-    for (int i = 0; i < n; ++i) {
-      if (!has(i)) continue;
-      pieces.insert(find(i));
-      parts.insert(part[i]);
-    }
-    split += pieces.size() > parts.size() ? 1 : 0;
-  }
-  return split;
-}
-
 void weights_table(const std::vector<Creature>& models) {
   const std::vector<int> counts = {10, 20, 40, 60, 100};
   std::printf(
@@ -174,15 +117,17 @@ void weights_table(const std::vector<Creature>& models) {
       " weight mass dropped by the influence limit (mean / worst vertex), in %%\n");
   std::printf("| model | welded |");
   for (int n : counts) std::printf(" N = %d |", n);
-  std::printf(" rig ms at 100 | joints whose region is in pieces, per N |\n|---|---|");
+  std::printf(
+      " rig ms at 100 | joints whose region is in pieces, per N | cut as stray islands, mean /"
+      " worst vertex, worst of these N |\n|---|---|");
   for (std::size_t k = 0; k < counts.size(); ++k) std::printf("---|");
-  std::printf("---|---|\n");
+  std::printf("---|---|---|\n");
   for (const Creature& c : models) {
     const auto rigger = make_rigger(c);
     if (!rigger) continue;
     const int welded = rigger->preparation().welded_vertices;
     std::printf("| %s | %d |", c.name.c_str(), welded);
-    double ms = 0.0;
+    double ms = 0.0, cut_mean = 0.0, cut_max = 0.0;
     std::string split;
     for (int n : counts) {
       const auto start = std::chrono::steady_clock::now();
@@ -191,9 +136,62 @@ void weights_table(const std::vector<Creature>& models) {
       const auto& w = rig.report.weights;
       std::printf(" %.2f ; %.2f / %.1f |", 100.0 * w.unseen_vertices / welded,
                   100.0 * w.mean_dropped, 100.0 * w.max_dropped);
-      split += (split.empty() ? "" : " / ") + std::to_string(split_regions(rig, c.shape));
+      split += (split.empty() ? "" : " / ") +
+               std::to_string(posable::rigging::test::split_regions(rig, c.shape));
+      cut_mean = std::max(cut_mean, w.mean_cut_as_islands);
+      cut_max = std::max(cut_max, w.max_cut_as_islands);
     }
-    std::printf(" %.0f | %s |\n", ms, split.c_str());
+    std::printf(" %.0f | %s | %.2f / %.1f |\n", ms, split.c_str(), 100.0 * cut_mean,
+                100.0 * cut_max);
+    std::fflush(stdout);
+  }
+}
+
+// Every count from 2 to 100 (every `step`-th): the joints whose region keeps a stray island
+// (posable::rigging::test::split_regions) and the worst count, those whose region is in pieces
+// along the surface alone (both faces of a thin slab: the bone joins them), the weight mass the
+// influence limit drops and what the skin cuts as stray islands (mean / worst vertex, in %, each
+// the worst over the counts), and the counts where the limit's bars (1% mean, 10% at a vertex)
+// fail.
+void regions_table(const std::vector<Creature>& models, int step) {
+  std::printf(
+      "\nOver N = 2..100 (every %d): joints whose region is in pieces (most, at N; counts with"
+      " any), weight mass dropped by the influence limit and cut as stray islands (mean / worst"
+      " vertex in %%, worst over N), counts over the limit's bars\n",
+      step);
+  std::printf(
+      "| model | joints in pieces, most (N) | counts with any | joints in pieces along the"
+      " surface alone, most (N) | dropped by the limit | cut as islands | counts over 1%% mean or"
+      " 10%% at a vertex |\n|---|---|---|---|---|---|---|\n");
+  for (const Creature& c : models) {
+    const auto rigger = make_rigger(c);
+    if (!rigger) continue;
+    int most = 0, most_at = 0, with_any = 0, over = 0, surface = 0, surface_at = 0;
+    double dropped_mean = 0.0, dropped_max = 0.0, cut_mean = 0.0, cut_max = 0.0;
+    const int last = std::min(100, rigger->max_handles());
+    for (int n = std::max(2, rigger->min_handles()); n <= last; n += step) {
+      const Rig rig = rig_at(*rigger, n);
+      const int split = posable::rigging::test::split_regions(rig, c.shape);
+      if (split > most) {
+        most = split;
+        most_at = n;
+      }
+      with_any += split > 0 ? 1 : 0;
+      const int apart = posable::rigging::test::split_regions(rig, c.shape, false);
+      if (apart > surface) {
+        surface = apart;
+        surface_at = n;
+      }
+      const auto& w = rig.report.weights;
+      dropped_mean = std::max(dropped_mean, w.mean_dropped);
+      dropped_max = std::max(dropped_max, w.max_dropped);
+      cut_mean = std::max(cut_mean, w.mean_cut_as_islands);
+      cut_max = std::max(cut_max, w.max_cut_as_islands);
+      over += w.mean_dropped > 0.01 || w.max_dropped > 0.10 ? 1 : 0;
+    }
+    std::printf("| %s | %d (%d) | %d | %d (%d) | %.2f / %.1f | %.2f / %.1f | %d |\n",
+                c.name.c_str(), most, most_at, with_any, surface, surface_at, 100.0 * dropped_mean,
+                100.0 * dropped_max, 100.0 * cut_mean, 100.0 * cut_max, over);
     std::fflush(stdout);
   }
 }
@@ -526,13 +524,105 @@ void explain(const std::vector<Creature>& models, const std::string& name, int h
   std::fprintf(stderr, "no model named %s\n", name.c_str());
 }
 
+// Why a joint's region is in pieces: each joint of one model at N handles whose region is in more
+// pieces along the surface (edges and welds) than the parts it touches, with its pieces: the part
+// each lies in, its vertices (and welded ones), those where the joint is the largest weight, its
+// largest and summed weight, and its bounding box. A piece the joint is nowhere the largest in is
+// a stray island; pieces it is the largest in are its own (both faces of a thin slab).
+void explain_regions(const std::vector<Creature>& models, const std::string& name, int handles) {
+  for (const Creature& c : models) {
+    if (c.name != name) continue;
+    const auto rigger = make_rigger(c);
+    if (!rigger) return;
+    const Rig rig = rig_at(*rigger, handles);
+    const auto prepared = posable::rigging::prepare_mesh(c.shape.positions, c.shape.triangles);
+    const std::vector<int>& welded_of = prepared.mesh.welded_of;
+    const posable::rigging::test::Shape& shape = c.shape;
+    const int n = shape.vertex_count();
+    std::vector<int> root(static_cast<std::size_t>(n));
+    const auto find = [&](int i) {
+      while (root[i] != i) i = root[i] = root[root[i]];
+      return i;
+    };
+    const auto join = [&](const std::function<bool(int)>& in) {
+      std::iota(root.begin(), root.end(), 0);
+      std::vector<int> first(static_cast<std::size_t>(prepared.mesh.positions.rows()), -1);
+      for (int i = 0; i < n; ++i) {
+        if (!in(i)) continue;
+        int& f = first[static_cast<std::size_t>(welded_of[i])];
+        if (f < 0) {
+          f = i;
+        } else {
+          root[find(i)] = find(f);
+        }
+      }
+      for (std::size_t t = 0; t + 2 < shape.triangles.size(); t += 3) {
+        for (int e = 0; e < 3; ++e) {
+          const auto a = static_cast<int>(shape.triangles[t + e]);
+          const auto b = static_cast<int>(shape.triangles[t + (e + 1) % 3]);
+          if (in(a) && in(b)) root[find(a)] = find(b);
+        }
+      }
+    };
+    join([](int) { return true; });
+    std::vector<int> part(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) part[i] = find(i);
+    std::printf("\n%s at %d: %d input vertices, %d welded, %d parts\n", c.name.c_str(), handles, n,
+                static_cast<int>(prepared.mesh.positions.rows()), prepared.mesh.part_count);
+    for (int joint = 0; joint < static_cast<int>(rig.parent.size()); ++joint) {
+      const auto weight = [&](int v) {
+        for (std::size_t k = 0; k < rig.weights[v].size(); ++k) {
+          if (rig.joints[v][k] == joint && rig.weights[v][k] > 0.0f) return rig.weights[v][k];
+        }
+        return 0.0f;
+      };
+      join([&](int v) { return weight(v) > 0.0f; });
+      struct Piece {
+        int part = 0, vertices = 0, largest_at = 0;
+        float max = 0.0f;
+        double sum = 0.0;
+        std::set<int> welded;
+        Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e30), hi = Eigen::Vector3d::Constant(-1e30);
+      };
+      std::map<int, Piece> pieces;
+      std::set<int> parts;
+      for (int i = 0; i < n; ++i) {
+        const float w = weight(i);
+        if (!(w > 0.0f)) continue;
+        Piece& p = pieces[find(i)];
+        p.part = part[i];
+        ++p.vertices;
+        p.largest_at += rig.joints[i][0] == joint ? 1 : 0;
+        p.max = std::max(p.max, w);
+        p.sum += w;
+        p.welded.insert(welded_of[i]);
+        p.lo = p.lo.cwiseMin(shape.vertex(i));
+        p.hi = p.hi.cwiseMax(shape.vertex(i));
+        parts.insert(part[i]);
+      }
+      if (pieces.size() <= parts.size()) continue;
+      std::printf("joint %d (parent %d): %zu pieces over %zu parts\n", joint, rig.parent[joint],
+                  pieces.size(), parts.size());
+      for (const auto& [r, p] : pieces) {
+        std::printf(
+            "  part %d: %d vertices (%zu welded), largest at %d, max %.4g, sum %.4g,"
+            " box %.3g %.3g %.3g .. %.3g %.3g %.3g\n",
+            p.part, p.vertices, p.welded.size(), p.largest_at, p.max, p.sum, p.lo.x(), p.lo.y(),
+            p.lo.z(), p.hi.x(), p.hi.y(), p.hi.z());
+      }
+    }
+    return;
+  }
+  std::fprintf(stderr, "no model named %s\n", name.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   bool tips = false, weights = false, stability = false, find = false, influences = false;
-  bool deformation = false;
-  std::string explained;
-  int explained_at = 0;
+  bool deformation = false, regions_sweep = false;
+  std::string explained, regions;
+  int explained_at = 0, regions_at = 0;
   double reach = posable::rigging::HeatOptions{}.reach;
   int step = 1;
   std::vector<std::string> files;
@@ -547,6 +637,8 @@ int main(int argc, char** argv) {
       find = true;
     else if (!std::strcmp(argv[i], "--influences"))
       influences = true;
+    else if (!std::strcmp(argv[i], "--regions"))
+      regions_sweep = true;
     else if (!std::strcmp(argv[i], "--deformation"))
       deformation = true;
     else if (!std::strcmp(argv[i], "--reach") && i + 1 < argc)
@@ -556,17 +648,21 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--explain") && i + 2 < argc) {
       explained = argv[++i];
       explained_at = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--explain-regions") && i + 2 < argc) {
+      regions = argv[++i];
+      regions_at = std::atoi(argv[++i]);
     } else if (argv[i][0] != '-')
       files.emplace_back(argv[i]);
     else {
       std::fprintf(stderr,
                    "usage: rig_quality_bench [--tips] [--weights] [--stability]"
-                   " [--influences [--step K]] [--deformation] [--reach R] [--find-tips]"
-                   " [--explain MODEL N] [MESH...]\n");
+                   " [--influences [--step K]] [--regions [--step K]] [--deformation] [--reach R]"
+                   " [--find-tips] [--explain MODEL N] [--explain-regions MODEL N] [MESH...]\n");
       return 2;
     }
   }
-  if (!tips && !weights && !stability && !find && !influences && !deformation && explained.empty())
+  if (!tips && !weights && !stability && !find && !influences && !deformation && !regions_sweep &&
+      explained.empty() && regions.empty())
     tips = weights = stability = true;
   std::vector<Creature> models = posable::rigging::test::all_creatures();
   for (Creature& c : posable::rigging::test::sample_models()) models.push_back(std::move(c));
@@ -592,10 +688,12 @@ int main(int argc, char** argv) {
     }
   }
   if (!explained.empty()) explain(models, explained, explained_at);
+  if (!regions.empty()) explain_regions(models, regions, regions_at);
   if (tips) tips_table(models);
   if (weights) weights_table(models);
   if (stability) stability_table(models);
   if (influences) influences_table(models, reach, step);
+  if (regions_sweep) regions_table(models, step);
   if (deformation) deformation_table(models, reach);
   return 0;
 }
