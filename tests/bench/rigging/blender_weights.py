@@ -13,7 +13,12 @@ import sys
 import time
 
 import bpy
+import numpy
 from mathutils import Vector
+
+# Debian's Blender 3.4 glTF importer still uses numpy.bool, which numpy 1.24 removed.
+if "bool" not in numpy.__dict__:
+    numpy.bool = bool
 
 args = sys.argv[sys.argv.index("--") + 1:]
 mesh_path, report_path = args[0], args[1]
