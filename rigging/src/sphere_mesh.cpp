@@ -125,8 +125,7 @@ std::vector<double> local_half_widths(const PreparedMesh& mesh, const Eigen::Mat
                                       const RayScene& rays, int threads) {
   constexpr int cone_rays = 6;
   constexpr double cone_angle = 0.6;  // radians from the inward normal
-  constexpr int rays_per_vertex = cone_rays + 1;
-  constexpr int grain = 512;  // vertices per chunk
+  constexpr int grain = 512;          // vertices per chunk
   const double inf = std::numeric_limits<double>::infinity();
   const auto count = static_cast<int>(mesh.positions.rows());
   std::vector<double> widths(static_cast<std::size_t>(count), inf);
@@ -136,32 +135,25 @@ std::vector<double> local_half_widths(const PreparedMesh& mesh, const Eigen::Mat
     const double phi = 2.0 * 3.14159265358979323846 * k / cone_rays;
     cone[k] = {std::cos(phi), std::sin(phi), 0.0};
   }
+  // A cone ray bounds the width only where it hits before 2 r cos(a) for the smallest r so far,
+  // so it looks no further (and a hair more, against rounding): the minimum is the one over
+  // whole rays, and the traversal stops early.
+  const double cone_factor = 2.0 * std::cos(cone_angle);
+  const double reach = 1.0 + 1e-9;
   parallel_chunks(count, grain, threads, [&](int, int begin, int end) {
-    std::vector<RayScene::Segment> segments;
-    segments.reserve(static_cast<std::size_t>(rays_per_vertex) *
-                     static_cast<std::size_t>(end - begin));
     for (int v = begin; v < end; ++v) {
       const Eigen::Vector3d n = normals.row(v);
       if (!(n.squaredNorm() > 0.0)) continue;
       const Eigen::Vector3d p = mesh.positions.row(v);
       const Eigen::Vector3d u = n.unitOrthogonal();
       const Eigen::Vector3d w = n.cross(u);
-      segments.push_back({p, -n, 1e-6, inf});
+      double best = 0.5 * rays.first_hit(p, -n, 1e-6, inf);
       for (const Eigen::Vector3d& c : cone) {
         const Eigen::Vector3d d =
             (-std::cos(cone_angle) * n + std::sin(cone_angle) * (c.x() * u + c.y() * w))
                 .normalized();
-        segments.push_back({p, d, 1e-6, inf});
-      }
-    }
-    std::vector<double> t(segments.size());
-    rays.first_hits(segments, t);
-    std::size_t k = 0;
-    for (int v = begin; v < end; ++v) {
-      if (!(normals.row(v).squaredNorm() > 0.0)) continue;
-      double best = 0.5 * t[k++];
-      for (int c = 0; c < cone_rays; ++c) {
-        best = std::min(best, t[k++] / (2.0 * std::cos(cone_angle)));
+        const double t = rays.first_hit(p, d, 1e-6, best * cone_factor * reach);
+        best = std::min(best, t / cone_factor);
       }
       widths[v] = best;
     }
