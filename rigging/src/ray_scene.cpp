@@ -346,14 +346,6 @@ bool RayScene::crossings(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
               });
 }
 
-void RayScene::first_hits(std::span<const Segment> segments, std::span<double> distance) const {
-  assert(segments.size() == distance.size());
-  for (std::size_t k = 0; k < segments.size(); ++k) {
-    const Segment& s = segments[k];
-    distance[k] = first_hit(s.origin, s.direction, s.t_near, s.t_far);
-  }
-}
-
 void RayScene::occluded(std::span<const Segment> segments, std::span<char> blocked) const {
   assert(segments.size() == blocked.size());
   if (impl_->scene == nullptr) {

@@ -63,9 +63,6 @@ class RayScene {
   bool crossings(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                  std::vector<std::pair<double, int>>& out, int max_crossings = 32) const;
 
-  /// first_hit() of every segment: distance[k] for segments[k]. Sizes must match.
-  void first_hits(std::span<const Segment> segments, std::span<double> distance) const;
-
   /// occluded() of every segment: blocked[k] for segments[k]. Sizes must match.
   void occluded(std::span<const Segment> segments, std::span<char> blocked) const;
 
