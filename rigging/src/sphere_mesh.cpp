@@ -61,22 +61,32 @@ class CandidateHeap {
   }
 
   void push(const Candidate& c) {
-    std::size_t hole = items_.size();
     items_.push_back(c);
-    while (hole > 0) {
-      const std::size_t parent = (hole - 1) / 4;
-      if (!earlier(c, items_[parent])) break;
-      items_[hole] = items_[parent];
-      hole = parent;
-    }
-    items_[hole] = c;
+    sift_up(items_.size() - 1, c);
   }
 
+  // The hole left at the top goes down to a leaf along the earliest children, and the last entry
+  // rises from there: the last entry belongs near the bottom, so this takes about a third fewer
+  // comparisons than sinking it from the top.
   Candidate pop() {
     const Candidate top = items_.front();
     const Candidate last = items_.back();
     items_.pop_back();
-    if (!items_.empty()) sift_down(0, last);
+    const std::size_t n = items_.size();
+    if (n == 0) return top;
+    std::size_t hole = 0;
+    for (;;) {
+      const std::size_t first = 4 * hole + 1;
+      if (first >= n) break;
+      std::size_t best = first;
+      const std::size_t end = std::min(first + 4, n);
+      for (std::size_t k = first + 1; k < end; ++k) {
+        if (earlier(items_[k], items_[best])) best = k;
+      }
+      items_[hole] = items_[best];
+      hole = best;
+    }
+    sift_up(hole, last);
     return top;
   }
 
@@ -91,6 +101,17 @@ class CandidateHeap {
   void heapify() {
     if (items_.size() < 2) return;
     for (std::size_t i = (items_.size() - 2) / 4 + 1; i-- > 0;) sift_down(i, items_[i]);
+  }
+
+  // Places `c` at `hole` or above it.
+  void sift_up(std::size_t hole, const Candidate c) {
+    while (hole > 0) {
+      const std::size_t parent = (hole - 1) / 4;
+      if (!earlier(c, items_[parent])) break;
+      items_[hole] = items_[parent];
+      hole = parent;
+    }
+    items_[hole] = c;
   }
 
   // Places `c` at `hole` or below it.
