@@ -109,7 +109,8 @@ RiggerResult Rigger::create_unguarded(const RigInput& input, const Progress& pro
 
   // The collapse history (on this thread, which reports progress) and the heat solver's
   // analysis (METIS on the Laplacian's pattern) need nothing from each other: with two threads
-  // or more they run side by side.
+  // or more they run side by side. The history is the shorter, so the skin's edge list follows
+  // it there.
   SphereMeshOptions history_options;
   history_options.threads = state->threads;
   HeatOptions heat_options;
@@ -119,6 +120,7 @@ RiggerResult Rigger::create_unguarded(const RigInput& input, const Progress& pro
       [&] {
         state->history = build_collapse_history(state->mesh, *rays, history_options,
                                                 sub_progress(progress, 0.05, 0.9));
+        state->edges = unique_edges(state->mesh.triangles);
       },
       [&] {
         const auto solver_start = std::chrono::steady_clock::now();
@@ -144,7 +146,6 @@ RiggerResult Rigger::create_unguarded(const RigInput& input, const Progress& pro
   report.collapse_seconds = state->history.collapse_seconds;
   report.bridges = state->history.bridges;
   report.groups = state->history.min_count();
-  state->edges = unique_edges(state->mesh.triangles);
   state->rays = std::move(rays);
   report.preprocess_seconds = seconds_since(start);
   if (progress) progress(1.0);
