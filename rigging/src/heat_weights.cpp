@@ -600,7 +600,6 @@ struct HeatSolver::Impl {
 
   Impl(const PreparedMesh& m, std::shared_ptr<const RayScene> r, const HeatOptions& o)
       : mesh(m), options(o), threads(resolve_threads(o.threads)), rays(std::move(r)) {
-    if (!rays) rays = std::make_shared<const RayScene>(m.positions, m.triangles);
     Eigen::MatrixX3d normals;
     vertex_normals_and_areas(m.positions, m.triangles, normals, areas);
     const Eigen::SparseMatrix<double> stiffness = cotangent_stiffness(m.positions, m.triangles);
@@ -618,6 +617,8 @@ HeatSolver::HeatSolver(const PreparedMesh& mesh, std::shared_ptr<const RayScene>
     : impl_(std::make_unique<Impl>(mesh, std::move(rays), options)) {}
 
 HeatSolver::~HeatSolver() = default;
+
+void HeatSolver::share_rays(std::shared_ptr<const RayScene> rays) { impl_->rays = std::move(rays); }
 
 namespace {
 
@@ -881,6 +882,7 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
     out.error = "no bones to weight";
     return out;
   }
+  if (!s.rays) s.rays = std::make_shared<const RayScene>(s.mesh.positions, s.mesh.triangles);
   if (!s.rays->ok()) {
     out.error = s.rays->error();
     return out;

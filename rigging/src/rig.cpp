@@ -98,19 +98,12 @@ RiggerResult Rigger::create_unguarded(const RigInput& input, const Progress& pro
     return result;
   }
 
-  // One BVH serves the inner widths and the heat solver's visibility rays.
-  auto phase = std::chrono::steady_clock::now();
-  auto rays = std::make_shared<const RayScene>(state->mesh.positions, state->mesh.triangles);
-  report.scene_seconds = seconds_since(phase);
-  if (!rays->ok()) {
-    result.error = rays->error();
-    return result;
-  }
-
   // The collapse history (on this thread, which reports progress) and the heat solver's
   // analysis (METIS on the Laplacian's pattern) need nothing from each other: with two threads
-  // or more they run side by side. The history is the shorter, so the skin's edge list follows
-  // it there.
+  // or more they run side by side. The history is the shorter, so the BVH (one serves the inner
+  // widths and the heat solver's visibility rays) and the skin's edge list go with it.
+  std::shared_ptr<const RayScene> rays;
+  std::unique_ptr<HeatSolver> heat;
   SphereMeshOptions history_options;
   history_options.threads = state->threads;
   HeatOptions heat_options;
@@ -118,13 +111,17 @@ RiggerResult Rigger::create_unguarded(const RigInput& input, const Progress& pro
   run_both(
       state->threads,
       [&] {
+        const auto phase = std::chrono::steady_clock::now();
+        rays = std::make_shared<const RayScene>(state->mesh.positions, state->mesh.triangles);
+        report.scene_seconds = seconds_since(phase);
+        if (!rays->ok()) return;
         state->history = build_collapse_history(state->mesh, *rays, history_options,
                                                 sub_progress(progress, 0.05, 0.9));
         state->edges = unique_edges(state->mesh.triangles);
       },
       [&] {
         const auto solver_start = std::chrono::steady_clock::now();
-        state->heat = std::make_unique<const HeatSolver>(state->mesh, rays, heat_options);
+        heat = std::make_unique<HeatSolver>(state->mesh, nullptr, heat_options);
         report.solver_seconds = seconds_since(solver_start);
       });
   // What the analysis and the collapses freed (METIS's graphs, the collapse queue) stays
@@ -134,6 +131,12 @@ RiggerResult Rigger::create_unguarded(const RigInput& input, const Progress& pro
 #ifdef __GLIBC__
   malloc_trim(0);
 #endif
+  if (!rays->ok()) {
+    result.error = rays->error();
+    return result;
+  }
+  heat->share_rays(rays);
+  state->heat = std::move(heat);
   if (state->history.cancelled) {
     result.cancelled = true;
     return result;

@@ -71,12 +71,17 @@ class HeatSolver {
  public:
   explicit HeatSolver(const PreparedMesh& mesh, const HeatOptions& options = {});
   /// Shares a ray scene already built over `mesh` (as Rigger does with the collapse history's)
-  /// instead of building another; the solver keeps it alive. Null builds one.
+  /// instead of building another; the solver keeps it alive. Null builds one at the first solve,
+  /// unless share_rays() gives one before.
   HeatSolver(const PreparedMesh& mesh, std::shared_ptr<const RayScene> rays,
              const HeatOptions& options = {});
   ~HeatSolver();
   HeatSolver(const HeatSolver&) = delete;
   HeatSolver& operator=(const HeatSolver&) = delete;
+
+  /// Takes a ray scene built over `mesh` after construction (Rigger builds it beside the
+  /// analysis). Not while a solve runs.
+  void share_rays(std::shared_ptr<const RayScene> rays);
 
   /// Weights of `bones` (spheres: the nearest bone is the one whose surface is closest, its heat
   /// uses the distance to its centre) on every welded vertex.
