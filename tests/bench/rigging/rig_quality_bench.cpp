@@ -21,6 +21,7 @@
 #include <rigging/prepare.h>
 #include <rigging/rig.h>
 #include <rigging/skeleton.h>
+#include <rigging/skin.h>
 #include <rigging/sphere_mesh.h>
 
 #include <algorithm>
@@ -366,6 +367,23 @@ std::vector<Influences> skin_of(const posable::rigging::WeightMatrix& w, int kee
   return out;
 }
 
+// The influences limited_skin() keeps of each welded vertex.
+std::vector<Influences> shipped_skin(const posable::rigging::WeightMatrix& w,
+                                     const posable::rigging::PreparedMesh& mesh) {
+  std::vector<int> itself(static_cast<std::size_t>(w.rows()));
+  std::iota(itself.begin(), itself.end(), 0);
+  posable::rigging::WeightStats stats;
+  const posable::rigging::Skin skin =
+      posable::rigging::limited_skin(w, mesh.triangles, mesh.part_of, itself, stats);
+  std::vector<Influences> out(itself.size());
+  for (std::size_t i = 0; i < itself.size(); ++i) {
+    for (int k = 0; k < posable::rigging::max_influences; ++k) {
+      if (skin.weights[i][k] > 0.0f) out[i].emplace_back(skin.joints[i][k], skin.weights[i][k]);
+    }
+  }
+  return out;
+}
+
 // Linear blend skinning of every welded vertex.
 std::vector<Eigen::Vector3d> blend(const Eigen::MatrixX3d& v, const std::vector<Influences>& skin,
                                    const std::vector<Motion>& pose) {
@@ -387,8 +405,9 @@ double median(std::vector<double> x) {
   return x.empty() ? 0.0 : x[x.size() / 2];
 }
 
-// The deformation each skin gives, against the one the unbounded heat solve gives with every
-// weight (Baran and Popović's, what the skin would draw with no influence limit): over random
+// The deformation each skin gives (4 or 8 largest weights, or the skin the rig ships from the
+// bounded solve: 8 and stray islands cut), against the one the unbounded heat solve gives with
+// every weight (Baran and Popović's, what the skin would draw with no influence limit): over random
 // poses (every joint turned up to 20 degrees), the mean and worst vertex distance in 1/1000 of the
 // bounding-box diagonal, and the 99th percentile over edges of |length / reference length - 1|
 // in % (stretch and creases). Medians over the poses.
@@ -400,11 +419,10 @@ void deformation_table(const std::vector<Creature>& models, double reach) {
     bool bounded;
     int keep;
   };
-  const std::vector<Candidate> candidates = {{"unbounded, 4", false, 4},
-                                             {"unbounded, 8", false, 8},
-                                             {"bounded, 4", true, 4},
-                                             {"bounded, 8", true, 8},
-                                             {"bounded, all", true, 0}};
+  // keep -1: the skin the rig ships (limited_skin(): 8, and stray islands cut).
+  const std::vector<Candidate> candidates = {
+      {"unbounded, 4", false, 4}, {"unbounded, 8", false, 8},  {"bounded, 4", true, 4},
+      {"bounded, 8", true, 8},    {"bounded, skin", true, -1}, {"bounded, all", true, 0}};
   std::printf(
       "\nDeformation against the unbounded heat solve with every weight, over 8 random poses"
       " (joints turned up to 20 degrees): mean / worst vertex distance in 1/1000 of the diagonal"
@@ -441,7 +459,8 @@ void deformation_table(const std::vector<Creature>& models, double reach) {
       std::printf("| %s | %d |", c.name.c_str(), count);
       for (const Candidate& candidate : candidates) {
         const std::vector<Influences> skin =
-            skin_of(candidate.bounded ? b.weights : a.weights, candidate.keep);
+            candidate.keep < 0 ? shipped_skin(b.weights, mesh)
+                               : skin_of(candidate.bounded ? b.weights : a.weights, candidate.keep);
         std::vector<double> means, worsts, creases;
         for (std::size_t p = 0; p < poses.size(); ++p) {
           const std::vector<Eigen::Vector3d> q = blend(mesh.positions, skin, poses[p]);
