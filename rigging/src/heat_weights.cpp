@@ -236,19 +236,26 @@ void solve_block(const Eigen::SparseMatrix<double>& factor, RowBlock<Width>& x) 
 
 // Clamps the negative weights of rows [begin, end) of `weights` (`b` floats a row) to zero and
 // scales each row to sum to one (a row with nothing positive goes wholly to its first bone);
-// returns the largest |sum - 1| before. A row's sums go in column order, each addition waiting
-// on the last: four rows are summed side by side, each in its own order, so that the waits
-// overlap. The scaling of a row is lane by lane (a division of each weight, rounded as in
-// scalar code), so wider vectors give the same floats.
+// returns the largest |sum - 1| before. On entry a row holds bone j's weight at `position[j]`,
+// on return at j. A row's sums go in bone order, each addition waiting on the last: four rows
+// are summed side by side, each in its own order, so that the waits overlap. The scaling of a
+// row is lane by lane (a division of each weight, rounded as in scalar code), so wider vectors
+// give the same floats. `scratch` holds 4 rows.
 POSABLE_INLINE double normalise_rows_as(float* weights, int b, int begin, int end,
-                                        const int* first_bone) {
+                                        const int* first_bone, const int* position,
+                                        float* scratch) {
   constexpr int side = 4;
   double error = 0.0;
   for (int i = begin; i < end; i += side) {
     const int rows = std::min(side, end - i);
+    for (int r = 0; r < rows; ++r) {
+      const float* from = weights + static_cast<std::ptrdiff_t>(i + r) * b;
+      float* to = scratch + static_cast<std::ptrdiff_t>(r) * b;
+      for (int j = 0; j < b; ++j) to[j] = from[position[j]];
+    }
     std::array<const float*, side> row{};
     for (int r = 0; r < side; ++r) {
-      row[r] = weights + static_cast<std::ptrdiff_t>(i + std::min(r, rows - 1)) * b;
+      row[r] = scratch + static_cast<std::ptrdiff_t>(std::min(r, rows - 1)) * b;
     }
     std::array<double, side> sum{};
     std::array<double, side> clamped{};
@@ -268,9 +275,9 @@ POSABLE_INLINE double normalise_rows_as(float* weights, int b, int begin, int en
         continue;
       }
       const double c = clamped[r];
+      const float* x = row[r];
       for (int j = 0; j < b; ++j) {
-        const double x = w[j];
-        const double y = x < 0.0 ? 0.0 : x;  // std::max(x, 0.0), in a form that vectorizes
+        const double y = x[j] < 0.0f ? 0.0 : static_cast<double>(x[j]);  // std::max(x, 0.0)
         w[j] = static_cast<float>(y / c);
       }
     }
@@ -280,23 +287,27 @@ POSABLE_INLINE double normalise_rows_as(float* weights, int b, int begin, int en
 
 #ifdef POSABLE_SOLVE_X86
 __attribute__((target("avx"))) double normalise_rows_avx(float* weights, int b, int begin, int end,
-                                                         const int* first_bone) {
-  return normalise_rows_as(weights, b, begin, end, first_bone);
+                                                         const int* first_bone, const int* position,
+                                                         float* scratch) {
+  return normalise_rows_as(weights, b, begin, end, first_bone, position, scratch);
 }
 __attribute__((target("avx512f"))) double normalise_rows_avx512(float* weights, int b, int begin,
-                                                                int end, const int* first_bone) {
-  return normalise_rows_as(weights, b, begin, end, first_bone);
+                                                                int end, const int* first_bone,
+                                                                const int* position,
+                                                                float* scratch) {
+  return normalise_rows_as(weights, b, begin, end, first_bone, position, scratch);
 }
 #endif
 
-double normalise_rows(float* weights, int b, int begin, int end, const int* first_bone) {
+double normalise_rows(float* weights, int b, int begin, int end, const int* first_bone,
+                      const int* position, float* scratch) {
 #ifdef POSABLE_SOLVE_X86
   static const bool avx512 = __builtin_cpu_supports("avx512f");
   static const bool avx = __builtin_cpu_supports("avx");
-  if (avx512) return normalise_rows_avx512(weights, b, begin, end, first_bone);
-  if (avx) return normalise_rows_avx(weights, b, begin, end, first_bone);
+  if (avx512) return normalise_rows_avx512(weights, b, begin, end, first_bone, position, scratch);
+  if (avx) return normalise_rows_avx(weights, b, begin, end, first_bone, position, scratch);
 #endif
-  return normalise_rows_as(weights, b, begin, end, first_bone);
+  return normalise_rows_as(weights, b, begin, end, first_bone, position, scratch);
 }
 
 // What the last solve's rays from each vertex to its closest bone found: a slider step keeps most
@@ -1029,12 +1040,14 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
     // width have zero right-hand sides, so their solution is zero and changes nothing.
     constexpr int width = std::remove_reference_t<decltype(x)>::ColsAtCompileTime;
     std::array<double, width> low{};
-    const int* bone = order.data() + block.first;
+    // Each row takes the block's columns side by side, in the order of `order`, rather than
+    // spread over the bones' own columns: a block then writes each row's cache lines once, not
+    // all of them. The scaling puts them in place.
     const double* solved = x.data();
     for (int i = 0; i < n; ++i) {
       const double* row = solved + static_cast<std::ptrdiff_t>(permutation.indices()(i)) * width;
-      float* w = out.weights.row(i).data();
-      for (int j = 0; j < block.width; ++j) w[bone[j]] = static_cast<float>(row[j]);
+      float* w = out.weights.row(i).data() + block.first;
+      for (int j = 0; j < block.width; ++j) w[j] = static_cast<float>(row[j]);
       for (int j = 0; j < width; ++j) low[j] = row[j] < low[j] ? row[j] : low[j];
     }
     double lowest = 0.0;
@@ -1087,7 +1100,9 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
   constexpr int grain = 2048;
   std::vector<double> sum_error(static_cast<std::size_t>(chunk_count(n, grain)), 0.0);
   parallel_chunks(n, grain, s.threads, [&](int chunk, int begin, int end) {
-    sum_error[chunk] = normalise_rows(out.weights.data(), b, begin, end, first_bone.data());
+    std::vector<float> scratch(4 * static_cast<std::size_t>(b));
+    sum_error[chunk] = normalise_rows(out.weights.data(), b, begin, end, first_bone.data(),
+                                      position.data(), scratch.data());
   });
   for (double e : sum_error) out.stats.max_sum_error = std::max(out.stats.max_sum_error, e);
   out.times.solve = seconds_since(start);
