@@ -5,6 +5,8 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -99,15 +101,27 @@ Eigen::SparseMatrix<double> cotangent_stiffness(const Eigen::MatrixX3d& v,
   return stiffness;
 }
 
+#if defined(__GNUC__)
+#define POSABLE_INLINE inline __attribute__((always_inline))
+#else
+#define POSABLE_INLINE inline
+#endif
+
 // A block of right-hand sides stored row by row (one row per vertex).
 template <int Width>
 using RowBlock = Eigen::Matrix<double, Eigen::Dynamic, Width, Eigen::RowMajor>;
 
+// Whether every value of a row is +0 or -0 (as Eigen's isZero(0); NaN is not): all their bits
+// but the sign are 0. An OR of the bits vectorizes where comparisons would not.
 template <int Width>
-bool row_is_zero(const double* row) {
-  bool zero = true;
-  for (int c = 0; c < Width; ++c) zero &= row[c] == 0.0;  // -0 too, as Eigen's isZero(0); NaN not
-  return zero;
+POSABLE_INLINE bool row_is_zero(const double* row) {
+  std::uint64_t bits = 0;
+  for (int c = 0; c < Width; ++c) {
+    std::uint64_t u;
+    std::memcpy(&u, row + c, sizeof(u));
+    bits |= u;
+  }
+  return (bits & ~(std::uint64_t{1} << 63)) == 0;
 }
 
 // Solves L Lᵀ x = b for a block of right-hand sides, so that each entry of the factor is read
@@ -119,11 +133,6 @@ bool row_is_zero(const double* row) {
 //
 // On x86-64 the code is compiled for SSE2 (packs of 2), AVX (4) and AVX-512 (8), and the widest
 // the processor has is chosen at run time: only the speed differs.
-#if defined(__GNUC__)
-#define POSABLE_INLINE inline __attribute__((always_inline))
-#else
-#define POSABLE_INLINE inline
-#endif
 
 template <int Lanes>
 struct Pack;
