@@ -4,6 +4,8 @@
 
 #include <Eigen/Dense>
 
+#include "spd_solve4.h"
+
 namespace posable::rigging {
 
 SphereQuadric SphereQuadric::plane(const Eigen::Vector3d& point, const Eigen::Vector3d& normal,
@@ -35,7 +37,7 @@ double SphereQuadric::evaluate(const Sphere& s) const {
 Sphere optimal_sphere(const SphereQuadric& q, double max_radius) {
   const Eigen::Matrix4d& a = q.A;
   const Eigen::Vector4d& b = q.b;
-  const Eigen::Vector4d s = a.llt().solve(b);
+  const Eigen::Vector4d s = spd_solve4(a, b);
   if (s.allFinite() && s.w() >= 0.0 && s.w() <= max_radius) {
     return {s.head<3>(), s.w()};
   }

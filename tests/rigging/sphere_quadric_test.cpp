@@ -1,10 +1,15 @@
 #include <rigging/sphere_quadric.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <numbers>
 #include <random>
 
 #include <gtest/gtest.h>
+#include <Eigen/Cholesky>
+
+#include "spd_solve4.h"
 
 namespace posable::rigging {
 namespace {
@@ -67,6 +72,38 @@ TEST(SphereQuadric, FlatPatchStaysWellPosedAndRadiusStaysInRange) {
   q += SphereQuadric::pull({{0.1, 0.1, -1.0}, 1.0}, 1e-3);
   const Sphere capped = optimal_sphere(q, 0.05);
   EXPECT_DOUBLE_EQ(capped.radius, 0.05);
+}
+
+// The collapse's sphere fits go through spd_solve4 in place of Eigen's LLT, so it must give the
+// very same bits, for the matrices Eigen cannot factor too (its solve goes on with what it has).
+TEST(SphereQuadric, TheFourByFourSolveIsEigensBitForBit) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_real_distribution<double> decades(-2.0, 2.0);
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto same = [](double x, double y) {
+    return (std::isnan(x) && std::isnan(y)) || std::memcmp(&x, &y, sizeof x) == 0;
+  };
+  int differ = 0;
+  for (int t = 0; t < 200000; ++t) {
+    Eigen::Matrix4d m;
+    for (int i = 0; i < 16; ++i) m.data()[i] = u(rng) * std::pow(10.0, decades(rng));
+    Eigen::Matrix4d a = m * m.transpose();
+    if (t % 7 == 0) a += std::pow(10.0, 4.0 * decades(rng)) * Eigen::Matrix4d::Identity();
+    if (t % 11 == 0) a(3, 3) = -a(3, 3);
+    if (t % 13 == 0) a(1, 1) = 0.0;
+    if (t % 101 == 0) a(2, 2) = std::numeric_limits<double>::quiet_NaN();
+    if (t % 103 == 0) a(1, 0) = a(0, 1) = inf;
+    Eigen::Vector4d b;
+    for (int i = 0; i < 4; ++i) b(i) = u(rng) * std::pow(10.0, 4.0 * decades(rng));
+    if (t % 5 == 0) b(t % 4) = 0.0;
+    const Eigen::Vector4d expected = a.llt().solve(b);
+    const Eigen::Vector4d got = spd_solve4(a, b);
+    bool equal = true;
+    for (int i = 0; i < 4; ++i) equal = equal && same(got(i), expected(i));
+    differ += equal ? 0 : 1;
+  }
+  EXPECT_EQ(differ, 0);
 }
 
 }  // namespace
