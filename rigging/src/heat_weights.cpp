@@ -226,20 +226,31 @@ __attribute__((target("avx512f"))) void solve_block_avx512(
 }
 #endif
 
-template <int Width>
-void solve_block(const Eigen::SparseMatrix<double>& factor, RowBlock<Width>& x) {
+// The widest vectors, of at most `lanes` doubles (0: any), the processor has.
+int vector_lanes(int lanes) {
+  if (lanes <= 0) lanes = 8;
 #ifdef POSABLE_SOLVE_X86
   static const bool avx512 = __builtin_cpu_supports("avx512f");
   static const bool avx = __builtin_cpu_supports("avx");
-  if (avx512) {
+  if (lanes >= 8 && avx512) return 8;
+  if (lanes >= 4 && avx) return 4;
+#endif
+  return 2;
+}
+
+template <int Width>
+void solve_block(const Eigen::SparseMatrix<double>& factor, RowBlock<Width>& x, int lanes) {
+#ifdef POSABLE_SOLVE_X86
+  if (lanes == 8) {
     solve_block_avx512<Width>(factor, x.data());
     return;
   }
-  if (avx) {
+  if (lanes == 4) {
     solve_block_avx<Width>(factor, x.data());
     return;
   }
 #endif
+  static_cast<void>(lanes);
   solve_block_packs<Width, 2>(factor, x.data());
 }
 
@@ -309,13 +320,14 @@ __attribute__((target("avx512f"))) double normalise_rows_avx512(float* weights, 
 #endif
 
 double normalise_rows(float* weights, int b, int begin, int end, const int* first_bone,
-                      const int* position, float* scratch) {
+                      const int* position, float* scratch, int lanes) {
 #ifdef POSABLE_SOLVE_X86
-  static const bool avx512 = __builtin_cpu_supports("avx512f");
-  static const bool avx = __builtin_cpu_supports("avx");
-  if (avx512) return normalise_rows_avx512(weights, b, begin, end, first_bone, position, scratch);
-  if (avx) return normalise_rows_avx(weights, b, begin, end, first_bone, position, scratch);
+  if (lanes == 8) {
+    return normalise_rows_avx512(weights, b, begin, end, first_bone, position, scratch);
+  }
+  if (lanes == 4) return normalise_rows_avx(weights, b, begin, end, first_bone, position, scratch);
 #endif
+  static_cast<void>(lanes);
   return normalise_rows_as(weights, b, begin, end, first_bone, position, scratch);
 }
 
@@ -980,6 +992,7 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
   // rather than bones from all over: its right-hand sides are then non-zero only in a few
   // subtrees of the elimination tree, and the forward solve skips the rest.
   const std::vector<int> order = depth_first_order(parent, b);
+  const int lanes = vector_lanes(s.options.vector_lanes);
   struct Block {
     int first, width;
   };
@@ -1041,7 +1054,7 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
     if (tree) {
       s.solver.solve_parallel(x, s.threads, above_from);
     } else {
-      solve_block(factor, x);
+      solve_block(factor, x, lanes);
     }
     // The most negative value, kept column by column so that the comparisons do not wait on
     // each other, then over the columns. Only a value below the starting +0 replaces it (NaN and
@@ -1111,7 +1124,7 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
   parallel_chunks(n, grain, s.threads, [&](int chunk, int begin, int end) {
     std::vector<float> scratch(4 * static_cast<std::size_t>(b));
     sum_error[chunk] = normalise_rows(out.weights.data(), b, begin, end, first_bone.data(),
-                                      position.data(), scratch.data());
+                                      position.data(), scratch.data(), lanes);
   });
   for (double e : sum_error) out.stats.max_sum_error = std::max(out.stats.max_sum_error, e);
   out.times.solve = seconds_since(start);

@@ -200,5 +200,34 @@ TEST(HeatWeights, SameWeightsOnAnyThreadsAndWorkspaceBudget) {
   }
 }
 
+TEST(HeatWeights, SameWeightsInVectorsOfAnyWidth) {
+  // The solves and the scaling in vectors of 2 doubles (as on phones), 4 and 8, where this
+  // processor has them: every operation is lane by lane, so the weights are the same bits. Over
+  // 2048 vertices and with more than 16 bones, so that blocks of every width are solved.
+  test::Shape s = test::bent_tube(0.2, 1.0, 40, 48);
+  s.append(test::uv_sphere({0.3, 1.4, 0}, 0.25, 24, 48));
+  PrepareResult p = prepare_mesh(s.positions, s.triangles);
+  ASSERT_TRUE(p.ok()) << p.error;
+  const SphereMesh m = sphere_mesh_at(build_collapse_history(p.mesh), 40);
+  const Skeleton skeleton = build_skeleton(m);
+  ASSERT_GT(skeleton.joints.size(), 16u);
+  std::vector<HeatWeights> all;
+  for (int lanes : {2, 4, 8, 0}) {
+    for (int threads : {1, 2}) {
+      HeatOptions options;
+      options.threads = threads;
+      options.vector_lanes = lanes;
+      const HeatSolver solver(p.mesh, options);
+      all.push_back(solver.solve(skeleton.joints, skeleton.parent));
+      ASSERT_TRUE(all.back().ok()) << all.back().error;
+    }
+  }
+  for (const HeatWeights& h : all) {
+    EXPECT_EQ(h.weights, all[0].weights);  // bit for bit
+    EXPECT_EQ(h.stats.min_weight, all[0].stats.min_weight);
+    EXPECT_EQ(h.stats.max_sum_error, all[0].stats.max_sum_error);
+  }
+}
+
 }  // namespace
 }  // namespace posable::rigging
