@@ -77,10 +77,14 @@ Eigen::SparseMatrix<double> cotangent_stiffness(const Eigen::MatrixX3d& v,
   std::copy(inner.begin(), inner.end(), stiffness.innerIndexPtr());
   double* value = stiffness.valuePtr();
   std::fill(value, value + inner.size(), -0.0);
+  // A column holds a vertex and its few neighbours: a scan finds a row sooner than a search.
   const auto at = [&](int row, int col) -> double& {
-    const auto begin = inner.begin() + outer[col];
-    return value[std::lower_bound(begin, inner.begin() + outer[col + 1], row) - inner.begin()];
+    int p = outer[col];
+    while (inner[p] != row) ++p;
+    return value[p];
   };
+  std::vector<int> diagonal(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) diagonal[i] = static_cast<int>(&at(i, i) - value);
   for (Eigen::Index t = 0; t < f.rows(); ++t) {
     for (int k = 0; k < 3; ++k) {
       const int i = f(t, (k + 1) % 3);
@@ -93,11 +97,11 @@ Eigen::SparseMatrix<double> cotangent_stiffness(const Eigen::MatrixX3d& v,
       const double w = 0.5 * cot;
       at(i, j) += -w;
       at(j, i) += -w;
-      at(i, i) += w;
-      at(j, j) += w;
+      value[diagonal[i]] += w;
+      value[diagonal[j]] += w;
     }
   }
-  for (int i = 0; i < n; ++i) at(i, i) += 0.0;
+  for (int i = 0; i < n; ++i) value[diagonal[i]] += 0.0;
   return stiffness;
 }
 
@@ -340,6 +344,37 @@ struct RayCache {
 
 using Metis = Eigen::MetisOrdering<int>;
 using SimplicialLLT = Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Metis>;
+using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
+
+// The inverse of the fill-reducing permutation Eigen's MetisOrdering finds for `stiffness`,
+// whose pattern is symmetric and each column's rows ascending: so its graph is the pattern
+// without the diagonal, which Eigen would build from two more copies of the matrix. Empty where
+// METIS fails, as Eigen's is.
+Permutation metis_inverse_permutation(const Eigen::SparseMatrix<double>& stiffness) {
+  const auto n = static_cast<int>(stiffness.cols());
+  const int* outer = stiffness.outerIndexPtr();
+  const int* inner = stiffness.innerIndexPtr();
+  std::vector<idx_t> xadj(static_cast<std::size_t>(n) + 1, 0);
+  std::vector<idx_t> adjncy;
+  adjncy.reserve(static_cast<std::size_t>(stiffness.nonZeros()));
+  for (int v = 0; v < n; ++v) {
+    for (int p = outer[v]; p < outer[v + 1]; ++p) {
+      if (inner[p] != v) adjncy.push_back(inner[p]);
+    }
+    xadj[v + 1] = static_cast<idx_t>(adjncy.size());
+  }
+  idx_t count = n;
+  std::vector<idx_t> perm(static_cast<std::size_t>(n));
+  std::vector<idx_t> iperm(static_cast<std::size_t>(n));
+  Permutation pinv;
+  if (METIS_NodeND(&count, xadj.data(), adjncy.data(), nullptr, nullptr, perm.data(),
+                   iperm.data()) != METIS_OK) {
+    return pinv;
+  }
+  pinv.resize(n);
+  for (int j = 0; j < n; ++j) pinv.indices()(iperm[j]) = j;
+  return pinv;
+}
 
 // Eigen's simplicial LLT with its numeric factorization spread over threads. Row k of L (the
 // up-looking algorithm Eigen uses) reads and extends only the columns of k's subtree in the
@@ -348,6 +383,20 @@ using SimplicialLLT = Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::L
 // so the factor is the same, bit for bit, for any thread count.
 class ParallelLLT : public SimplicialLLT {
  public:
+  // analyzePattern(a) with the ordering given (`pinv`, as metis_inverse_permutation() gives it)
+  // rather than computed from `a`.
+  void analyze(const Eigen::SparseMatrix<double>& a, const Permutation& pinv) {
+    m_Pinv = pinv;
+    if (m_Pinv.size() > 0) {
+      m_P = m_Pinv.inverse();
+    } else {
+      m_P.resize(0);
+    }
+    Eigen::SparseMatrix<double> ap(a.rows(), a.cols());
+    ap.selfadjointView<Eigen::Upper>() = a.selfadjointView<Eigen::Lower>().twistedBy(m_P);
+    analyzePattern_preordered(ap, false);
+  }
+
   // Splits the elimination tree into subtrees for `threads` after analyzePattern().
   void plan(int threads) {
     const auto n = static_cast<int>(m_parent.size());
@@ -635,7 +684,7 @@ struct HeatSolver::Impl {
     Eigen::MatrixX3d normals;
     vertex_normals_and_areas(m.positions, m.triangles, normals, areas);
     const Eigen::SparseMatrix<double> stiffness = cotangent_stiffness(m.positions, m.triangles);
-    solver.analyzePattern(stiffness);
+    solver.analyze(stiffness, metis_inverse_permutation(stiffness));
     solver.plan(threads);
     solver.keep_permuted(stiffness);
   }
