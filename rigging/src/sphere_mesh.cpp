@@ -22,9 +22,11 @@ namespace {
 struct Node {
   SphereQuadric quadric;
   double area = 0.0;
-  double width_area = 0.0;  // sum of area * local half width over the merged vertices
-  int tips = 0;             // tips of protrusions among the merged vertices
-  int tip_term = -1;        // index of the merged tips' quadric, -1 where none
+  double width_area = 0.0;      // sum of area * local half width over the merged vertices
+  int tips = 0;                 // tips of protrusions among the merged vertices
+  int tip_term = -1;            // index of the merged tips' quadric, -1 where none
+  double tip_prominence = 0.0;  // of the most prominent tip merged, 0 if none
+  Eigen::Vector3d tip_at = Eigen::Vector3d::Zero();  // where that tip is
   std::vector<int> neighbors;
 };
 
@@ -347,13 +349,14 @@ std::vector<std::array<int, 2>> candidate_pairs(const PreparedMesh& mesh, double
 
 class Collapser {
  public:
-  Collapser(std::vector<Node> nodes, std::vector<SphereQuadric> tip_terms, double tip_weight,
-            double tip_protection)
+  Collapser(std::vector<Node> nodes, std::vector<SphereQuadric> tip_terms,
+            const SphereMeshOptions& options)
       : nodes_(std::move(nodes)),
         version_(nodes_.size(), 0u),
         tip_terms_(std::move(tip_terms)),
-        tip_weight_(tip_weight),
-        tip_protection_(tip_protection) {}
+        tip_weight_(options.tip_weight),
+        tip_protection_(options.tip_protection),
+        tip_spread_(options.tip_spread) {}
 
   // Queues every candidate at once: their costs are independent, so they are computed in
   // parallel, and the heap is built in linear time. The order collapses come out in is the same
@@ -435,8 +438,19 @@ class Collapser {
     const Node& nb = nodes_[b];
     const auto [s, error] = merged_sphere(na, nb);
     if (!std::isfinite(error) || !s.center.allFinite() || !std::isfinite(s.radius)) return false;
-    // Joining two tips' spheres loses a protrusion a person wants a handle on: it comes later.
-    const double cost = na.tips > 0 && nb.tips > 0 ? tip_protection_ * error : error;
+    // Joining two tips' spheres loses a protrusion a person wants a handle on: it comes later,
+    // and later still the farther apart the tips are for the width of the patch they would
+    // share: two tips within a limb's width are one end of it, two tips many widths apart are
+    // two limbs (a head and a hip, two feet), and a sphere holding both stands for neither.
+    double cost = error;
+    if (na.tips > 0 && nb.tips > 0) {
+      cost *= tip_protection_;
+      const double width = (na.width_area + nb.width_area) / (na.area + nb.area);
+      if (tip_spread_ > 0.0 && width > 0.0) {
+        const double apart = (na.tip_at - nb.tip_at).norm() / (tip_spread_ * width);
+        cost *= std::max(1.0, apart * apart);
+      }
+    }
     out = {std::max(cost, 0.0), a, b, version_[a], version_[b]};
     return true;
   }
@@ -454,6 +468,10 @@ class Collapser {
     a.area += b.area;
     a.width_area += b.width_area;
     a.tips += b.tips;
+    if (b.tip_prominence > a.tip_prominence) {
+      a.tip_prominence = b.tip_prominence;
+      a.tip_at = b.tip_at;
+    }
     if (b.tip_term >= 0) {
       if (a.tip_term >= 0) {
         tip_terms_[a.tip_term] += tip_terms_[b.tip_term];
@@ -482,6 +500,7 @@ class Collapser {
   std::vector<SphereQuadric> tip_terms_;  // per group of merged tips: their planes, weight 1 each
   double tip_weight_;
   double tip_protection_;
+  double tip_spread_;
   CandidateHeap queue_;
   std::size_t compacted_size_ = 0;  // queue size after the last dropping of stale entries
 };
@@ -531,8 +550,11 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const RayScene&
   // Each tip's planes, of total weight 1, kept apart from the node's quadric: the collapse weighs
   // them by the area of the patch that holds the tip.
   std::vector<SphereQuadric> tip_terms;
-  for (const int v : history.tips) {
+  for (std::size_t t = 0; t < history.tips.size(); ++t) {
+    const int v = history.tips[t];
     nodes[v].tips = 1;
+    nodes[v].tip_prominence = history.tip_prominence[t];
+    nodes[v].tip_at = mesh.positions.row(v).transpose();
     if (options.tip_weight > 0.0) {
       nodes[v].tip_term = static_cast<int>(tip_terms.size());
       tip_terms.emplace_back();
@@ -582,8 +604,7 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const RayScene&
   };
   history.width_seconds = seconds(start, widths_done) + seconds(tips_done, quadrics_done);
 
-  Collapser collapser(std::move(nodes), std::move(tip_terms), options.tip_weight,
-                      options.tip_protection);
+  Collapser collapser(std::move(nodes), std::move(tip_terms), options);
   collapser.push_all(history.candidates, threads);
   const int target = std::max(options.stop_at, 1);
   history.steps.reserve(static_cast<std::size_t>(std::max(n - target, 0)));

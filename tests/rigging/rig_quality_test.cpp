@@ -52,10 +52,9 @@ const std::map<std::string, int>& short_of_all() {
 // the mantle, the stool's seat corners and rungs), which take spheres too.
 const std::map<std::string, int>& short_at_one_more() {
   static const std::map<std::string, int> bars = {
-      {"horned quadruped", 7},      // the snout's sphere is the root
-      {"octopus", 7},               // one arm's sphere is the root
-      {"robot_expressive.glb", 4},  // the head and the trunk are one sphere, the root
-      {"stool.glb", 2},             // 5 handles over 13 parts: two feet share their rung's sphere
+      {"horned quadruped", 7},  // the snout's sphere is the root
+      {"octopus", 7},           // one arm's sphere is the root
+      {"stool.glb", 2},         // 5 handles over 13 parts: two feet share their rung's sphere
   };
   return bars;
 }
@@ -99,7 +98,7 @@ const std::map<std::string, std::map<int, int>>& short_counts() {
   static const std::map<std::string, std::map<int, int>> bars = {
       {"horned quadruped", {{9, 7}}},
       {"octopus", {{9, 7}}},
-      {"robot_expressive.glb", {{6, 4}, {14, 4}}},
+      {"robot_expressive.glb", {{14, 4}}},
       {"stool.glb", {{5, 2}}},
   };
   return bars;

@@ -39,6 +39,13 @@ struct SphereMeshOptions {
   /// the collapse order, so two limbs keep a sphere each while the body is simplified. 1: never
   /// later.
   double tip_protection = 100.0;
+  /// Two spheres that each hold a tip merge later still by the square of the distance between
+  /// their most prominent tips over this many times the merged patch's mean local half width,
+  /// where that is above 1: tips within a limb's width of each other are one end of it, tips many
+  /// widths apart are two limbs (a head and a hip, two feet), and a sphere holding both stands
+  /// for neither. The rigs' tips hardly depend on it: the quality bench's models keep the same
+  /// tips for any value from 0.1 to 8. 0: by tip_protection alone.
+  double tip_spread = 1.0;
   /// Stop once this many spheres remain (1 records the whole history).
   int stop_at = 1;
   /// Threads for the ray queries and the first costs (0: one per hardware thread). The collapses
