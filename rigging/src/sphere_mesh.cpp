@@ -77,16 +77,8 @@ class CandidateHeap {
     const std::size_t n = items_.size();
     if (n == 0) return top;
     std::size_t hole = 0;
-    for (;;) {
-      const std::size_t first = 4 * hole + 1;
-      if (first >= n) break;
-      std::size_t best = first;
-      const std::size_t end = std::min(first + 4, n);
-      for (std::size_t k = first + 1; k < end; ++k) {
-        if (earlier(items_[k], items_[best])) best = k;
-      }
-      items_[hole] = items_[best];
-      hole = best;
+    for (std::size_t child; (child = earliest_child(hole)) < n; hole = child) {
+      items_[hole] = items_[child];
     }
     sift_up(hole, last);
     return top;
@@ -116,20 +108,25 @@ class CandidateHeap {
     items_[hole] = c;
   }
 
+  // The earliest of the children of `hole`, or the size of the heap where it has none.
+  [[nodiscard]] std::size_t earliest_child(std::size_t hole) const {
+    const std::size_t n = items_.size();
+    const std::size_t first = 4 * hole + 1;
+    if (first >= n) return n;
+    std::size_t best = first;
+    const std::size_t end = std::min(first + 4, n);
+    for (std::size_t k = first + 1; k < end; ++k) {
+      if (earlier(items_[k], items_[best])) best = k;
+    }
+    return best;
+  }
+
   // Places `c` at `hole` or below it.
   void sift_down(std::size_t hole, const Candidate c) {
     const std::size_t n = items_.size();
-    for (;;) {
-      const std::size_t first = 4 * hole + 1;
-      if (first >= n) break;
-      std::size_t best = first;
-      const std::size_t end = std::min(first + 4, n);
-      for (std::size_t k = first + 1; k < end; ++k) {
-        if (earlier(items_[k], items_[best])) best = k;
-      }
-      if (!earlier(items_[best], c)) break;
-      items_[hole] = items_[best];
-      hole = best;
+    for (std::size_t child; (child = earliest_child(hole)) < n && earlier(items_[child], c);
+         hole = child) {
+      items_[hole] = items_[child];
     }
     items_[hole] = c;
   }
