@@ -100,8 +100,9 @@ RiggerResult Rigger::create_unguarded(const RigInput& input, const Progress& pro
 
   // The collapse history (on this thread, which reports progress) and the heat solver's
   // analysis (METIS on the Laplacian's pattern) need nothing from each other: with two threads
-  // or more they run side by side. The history is the shorter, so the BVH (one serves the inner
-  // widths and the heat solver's visibility rays) and the skin's edge list go with it.
+  // or more they run side by side. The BVH (one serves the inner widths and the heat solver's
+  // visibility rays) and the skin's edge list go with the history, which would finish first
+  // without them.
   std::shared_ptr<const RayScene> rays;
   std::unique_ptr<HeatSolver> heat;
   SphereMeshOptions history_options;
