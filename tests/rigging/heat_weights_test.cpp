@@ -172,9 +172,10 @@ TEST(HeatWeights, SolverIsReusableAcrossBoneSets) {
   EXPECT_EQ(again.weights, once.weights);
 }
 
-TEST(HeatWeights, SameWeightsOnAnyThreadsAndWorkspaceBudget) {
-  // Over 2048 vertices, so that the elimination tree is split; with no budget for a workspace
-  // per thread, each block is solved on every thread over the subtrees.
+// Solves the bones of a 40-sphere rig of a bent tube and a sphere (over 2048 vertices, so that the
+// elimination tree is split, and more than 16 bones, so that blocks of every width are solved)
+// under each of `variants`, and expects the same weights, bit for bit.
+void expect_same_weights(const std::vector<HeatOptions>& variants) {
   test::Shape s = test::bent_tube(0.2, 1.0, 40, 48);
   s.append(test::uv_sphere({0.3, 1.4, 0}, 0.25, 24, 48));
   PrepareResult p = prepare_mesh(s.positions, s.triangles);
@@ -182,16 +183,12 @@ TEST(HeatWeights, SameWeightsOnAnyThreadsAndWorkspaceBudget) {
   ASSERT_GT(p.mesh.positions.rows(), 2048);
   const SphereMesh m = sphere_mesh_at(build_collapse_history(p.mesh), 40);
   const Skeleton skeleton = build_skeleton(m);
+  ASSERT_GT(skeleton.joints.size(), 16u);
   std::vector<HeatWeights> all;
-  for (int threads : {1, 2, 3}) {
-    for (double budget : {0.0, 1e12}) {
-      HeatOptions options;
-      options.threads = threads;
-      options.solve_workspace_bytes = budget;
-      const HeatSolver solver(p.mesh, options);
-      all.push_back(solver.solve(skeleton.joints, skeleton.parent));
-      ASSERT_TRUE(all.back().ok()) << all.back().error;
-    }
+  for (const HeatOptions& options : variants) {
+    const HeatSolver solver(p.mesh, options);
+    all.push_back(solver.solve(skeleton.joints, skeleton.parent));
+    ASSERT_TRUE(all.back().ok()) << all.back().error;
   }
   for (const HeatWeights& h : all) {
     EXPECT_EQ(h.weights, all[0].weights);  // bit for bit
@@ -200,33 +197,34 @@ TEST(HeatWeights, SameWeightsOnAnyThreadsAndWorkspaceBudget) {
   }
 }
 
+TEST(HeatWeights, SameWeightsOnAnyThreadsAndWorkspaceBudget) {
+  // With no budget for a workspace per thread, each block is solved on every thread over the
+  // subtrees.
+  std::vector<HeatOptions> variants;
+  for (int threads : {1, 2, 3}) {
+    for (double budget : {0.0, 1e12}) {
+      HeatOptions options;
+      options.threads = threads;
+      options.solve_workspace_bytes = budget;
+      variants.push_back(options);
+    }
+  }
+  expect_same_weights(variants);
+}
+
 TEST(HeatWeights, SameWeightsInVectorsOfAnyWidth) {
   // The solves and the scaling in vectors of 2 doubles (as on phones), 4 and 8, where this
-  // processor has them: every operation is lane by lane, so the weights are the same bits. Over
-  // 2048 vertices and with more than 16 bones, so that blocks of every width are solved.
-  test::Shape s = test::bent_tube(0.2, 1.0, 40, 48);
-  s.append(test::uv_sphere({0.3, 1.4, 0}, 0.25, 24, 48));
-  PrepareResult p = prepare_mesh(s.positions, s.triangles);
-  ASSERT_TRUE(p.ok()) << p.error;
-  const SphereMesh m = sphere_mesh_at(build_collapse_history(p.mesh), 40);
-  const Skeleton skeleton = build_skeleton(m);
-  ASSERT_GT(skeleton.joints.size(), 16u);
-  std::vector<HeatWeights> all;
+  // processor has them: every operation is lane by lane, so the weights are the same bits.
+  std::vector<HeatOptions> variants;
   for (int lanes : {2, 4, 8, 0}) {
     for (int threads : {1, 2}) {
       HeatOptions options;
       options.threads = threads;
       options.vector_lanes = lanes;
-      const HeatSolver solver(p.mesh, options);
-      all.push_back(solver.solve(skeleton.joints, skeleton.parent));
-      ASSERT_TRUE(all.back().ok()) << all.back().error;
+      variants.push_back(options);
     }
   }
-  for (const HeatWeights& h : all) {
-    EXPECT_EQ(h.weights, all[0].weights);  // bit for bit
-    EXPECT_EQ(h.stats.min_weight, all[0].stats.min_weight);
-    EXPECT_EQ(h.stats.max_sum_error, all[0].stats.max_sum_error);
-  }
+  expect_same_weights(variants);
 }
 
 }  // namespace
