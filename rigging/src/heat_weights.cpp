@@ -216,7 +216,11 @@ POSABLE_INLINE void solve_block_packs(const Eigen::SparseMatrix<double>& factor,
   }
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
+// Under AddressSanitizer only the 2-lane build: the wide ones keep packs of 32 and 64 bytes on
+// the stack at its low optimization, which GCC moves with aligned instructions, and the frames
+// it gives for use after return are not aligned so. The code is the same template for every
+// width.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
 #define POSABLE_SOLVE_X86 1
 template <int Width>
 __attribute__((target("avx"))) void solve_block_avx(const Eigen::SparseMatrix<double>& factor,
