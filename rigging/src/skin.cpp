@@ -2,8 +2,14 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstring>
 #include <unordered_map>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include "largest_weights.h"
 #include "parallel.h"
 #include "union_find.h"
 
@@ -63,6 +69,7 @@ Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& e
   std::vector<std::array<int, k_max>> id(static_cast<std::size_t>(n));
   std::vector<SkinWeights> top(static_cast<std::size_t>(n));
   std::vector<double> total(static_cast<std::size_t>(n), 0.0);
+  std::vector<std::uint8_t> filled(static_cast<std::size_t>(n));  // slots with a weight above 0
   // Each vertex's top k on its own; the counts are combined in chunk order afterwards.
   constexpr int grain = 2048;
   const int chunks = chunk_count(n, grain);
@@ -95,31 +102,15 @@ Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& e
       for (int j = 0; j < b; ++j) t += row[j];
       total[i] = t;
     }
+    std::vector<std::uint64_t> key(static_cast<std::size_t>(std::max(b + 1, 16)));
     for (i = begin; i < end; ++i) {
-      // Insertion into a sorted top k; ties keep the lower joint index first. The smallest kept
-      // weight is never below 0, so what is not above it is either not positive or would not
-      // rank.
       const float* row = weights.row(i).data();
-      std::array<int, k_max> ids{};
-      SkinWeights w{};
       int significant = 0;
-      float floor = 0.0f;
-      for (int j = 0; j < b; ++j) {
-        const float x = row[j];
-        significant += x >= significant_weight ? 1 : 0;
-        if (x <= floor) continue;
-        int k = k_max - 1;
-        while (k > 0 && x > w[k - 1]) {
-          w[k] = w[k - 1];
-          ids[k] = ids[k - 1];
-          --k;
-        }
-        w[k] = x;
-        ids[k] = j;
-        floor = w[k_max - 1];
-      }
-      id[i] = ids;
-      top[i] = w;
+      for (int c = 0; c < b; ++c) significant += row[c] >= significant_weight ? 1 : 0;
+      largest_weights(row, b, key.data(), top[i], id[i]);
+      int positive = 0;
+      for (const float x : top[i]) positive += x > 0.0f ? 1 : 0;
+      filled[i] = static_cast<std::uint8_t>(positive);
       if (significant > 4) ++more_than_4[chunk];
       if (significant > k_max) ++over_limit[chunk];
     }
@@ -134,49 +125,78 @@ Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& e
   // islands are cut; the pieces where it is large stay. Influence slots that share a joint across
   // an edge are joined.
   UnionFind pieces(n * k_max);
-  std::vector<std::array<int, k_max>> used(static_cast<std::size_t>(n));  // joint, -1 if empty
-  for (int v = 0; v < n; ++v) {
-    for (int k = 0; k < k_max; ++k) used[v][k] = top[v][k] > 0.0f ? id[v][k] : -1;
-  }
-  // Each edge once: joining the slots of a to those of c joins the same pairs as c to a.
-  const auto join = [&](int a, int c) {
-    const std::array<int, k_max>& from = used[a];
-    const std::array<int, k_max>& to = used[c];
-    for (int k = 0; k < k_max; ++k) {
-      if (from[k] < 0) continue;
-      // Neighbours mostly rank their joints alike, so the same slot is tried first (a joint
-      // has one slot per vertex at most, so it is the one the search would find).
-      if (to[k] == from[k]) {
-        pieces.unite(a * k_max + k, c * k_max + k);
-        continue;
-      }
-      for (int m = 0; m < k_max; ++m) {
-        if (to[m] == from[k]) {
-          pieces.unite(a * k_max + k, c * k_max + m);
-          break;
-        }
-      }
+  // Where `joint` is among the first `count` of `slots`, or -1.
+  const auto slot_of = [](const std::array<int, k_max>& slots, int count, int joint) {
+#if defined(__SSE2__)
+    static_assert(k_max == 8);
+    const __m128i want = _mm_set1_epi32(joint);
+    __m128i low;
+    __m128i high;
+    std::memcpy(&low, slots.data(), sizeof(low));
+    std::memcpy(&high, slots.data() + 4, sizeof(high));
+    const int found = (_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(low, want))) |
+                       _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(high, want))) << 4) &
+                      ((1 << count) - 1);
+    return found != 0 ? __builtin_ctz(static_cast<unsigned>(found)) : -1;
+#else
+    for (int m = 0; m < count; ++m) {
+      if (slots[m] == joint) return m;
     }
+    return -1;
+#endif
   };
   // The pieces are the same whatever order the edges come in (each set's root is its lowest
   // slot), so the vertices are cut into ranges, one per thread: the edges within a range are
   // joined side by side (the sets of a range reach no slot outside it), then those between
-  // ranges.
+  // ranges. The edges come sorted by their lower end, so those from a vertex come together: the
+  // roots of its slots are found once for all of them.
+  const auto join_from = [&](std::size_t begin, std::size_t end, int below, int from) {
+    const int a = edges[begin][0];
+    const int na = filled[a];
+    std::array<int, k_max> root{};
+    bool rooted = false;
+    for (std::size_t e = begin; e < end; ++e) {
+      const int c = edges[e][1];
+      if (c >= below || c < from) continue;
+      if (!rooted) {
+        for (int k = 0; k < na; ++k) root[k] = pieces.find(a * k_max + k);
+        rooted = true;
+      }
+      const int nc = filled[c];
+      const std::array<int, k_max>& to = id[c];
+      for (int k = 0; k < na; ++k) {
+        // The slot of c that holds a's k-th joint (a joint has one slot per vertex at most).
+        const int m = slot_of(to, nc, id[a][k]);
+        if (m < 0) continue;
+        const int rc = pieces.find(c * k_max + m);
+        if (rc != root[k]) root[k] = pieces.link(root[k], rc);
+      }
+    }
+  };
+  const auto join = [&](std::size_t begin, std::size_t end, int below, int from) {
+    for (std::size_t e = begin; e < end;) {
+      std::size_t run = e + 1;
+      while (run < end && edges[run][0] == edges[e][0]) ++run;
+      join_from(e, run, below, from);
+      e = run;
+    }
+  };
   const int ranges = std::clamp(threads, 1, std::max(1, n / 4096));
-  const auto range_of = [&](int v) { return static_cast<int>(std::int64_t{v} * ranges / n); };
+  // Range r holds the vertices from bound[r] up to bound[r + 1].
+  std::vector<int> bound(static_cast<std::size_t>(ranges) + 1);
   std::vector<std::size_t> edges_from(static_cast<std::size_t>(ranges) + 1, edges.size());
-  for (std::size_t e = 0, r = 0; r < static_cast<std::size_t>(ranges); ++r) {
-    while (e < edges.size() && range_of(edges[e][0]) < static_cast<int>(r)) ++e;
-    edges_from[r] = e;
+  for (int r = 0; r <= ranges; ++r) {
+    bound[r] = static_cast<int>(std::int64_t{r} * n / ranges);
+    edges_from[r] = static_cast<std::size_t>(
+        std::lower_bound(edges.begin(), edges.end(), bound[r],
+                         [](const std::array<int, 2>& edge, int v) { return edge[0] < v; }) -
+        edges.begin());
   }
   parallel_chunks(ranges, 1, threads, [&](int r, int, int) {
-    for (std::size_t e = edges_from[r]; e < edges_from[r + 1]; ++e) {
-      if (range_of(edges[e][1]) == r) join(edges[e][0], edges[e][1]);
-    }
+    join(edges_from[r], edges_from[r + 1], bound[r + 1], 0);
   });
-  for (const auto& [a, c] : edges) {
-    if (range_of(a) != range_of(c)) join(a, c);
-  }
+  for (int r = 0; r + 1 < ranges; ++r) join(edges_from[r], edges_from[r + 1], n, bound[r + 1]);
+  pieces.flatten();
   // A joint's region keeps, in each part of the mesh, the pieces that hold some of its own
   // territory (vertices where it is the largest weight: its bone reaches them through the inside,
   // as both faces of a thin slab or both flanks of a body, which the surface alone does not
@@ -189,7 +209,7 @@ Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& e
   for (int v = 0; v < n; ++v) {
     for (int k = 0; k < k_max; ++k) {
       if (!(top[v][k] > 0.0f)) continue;
-      const int p = pieces.find(v * k_max + k);
+      const int p = pieces.root(v * k_max + k);
       piece[static_cast<std::size_t>(v) * k_max + k] = p;
       float& pw = piece_weight[static_cast<std::size_t>(p)];
       pw = std::max(pw, top[v][k]);
