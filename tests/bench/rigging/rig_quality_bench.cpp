@@ -4,14 +4,15 @@
 //
 //   rig_quality_bench [--tips] [--weights] [--stability] [--influences [--step K]]
 //       [--regions [--step K]] [--deformation] [--reach R] [--find-tips] [--explain MODEL N]
-//       [--explain-regions MODEL N] [MESH...]
+//       [--explain-regions MODEL N] [--history MODEL K] [MESH...]
 //
 // --reach sets HeatOptions::reach for --influences and for the bounded solve of --deformation
 // (0: unbounded). --regions sweeps every count to 100 (every --step) for stray islands and what
 // the skin drops; --explain-regions lists the pieces of each joint's region that is in pieces
 // along the surface at one model and count. --explain lists one model's joints at N handles, its
 // spheres with the prominence of the tip each holds, the tips found with theirs, and the joint
-// dominating each named tip.
+// dominating each named tip. --history lists the last K collapses of one model's history: the
+// two spheres each joins (area, tips found and named, centre, radius), what they make and the cost.
 //
 // Models: the creatures the rigging tests build, the bundled T-rex and tests/data/meshes (with
 // their named tips), and every mesh file given (real scans: read where they lie; their tips are
@@ -635,13 +636,85 @@ void explain_regions(const std::vector<Creature>& models, const std::string& nam
   std::fprintf(stderr, "no model named %s\n", name.c_str());
 }
 
+// The last `steps` collapses of one model's history: the count they leave, the two spheres (area,
+// tips found, tips named, centre and radius before), the merged sphere and the step's cost.
+void history_steps(const std::vector<Creature>& models, const std::string& name, int steps) {
+  using namespace posable::rigging;
+  for (const Creature& c : models) {
+    if (c.name != name) continue;
+    const PrepareResult prepared = prepare_mesh(c.shape.positions, c.shape.triangles);
+    if (!prepared.ok()) return;
+    const PreparedMesh& mesh = prepared.mesh;
+    const CollapseHistory history = build_collapse_history(mesh);
+    const auto n = static_cast<std::size_t>(mesh.positions.rows());
+    Eigen::MatrixX3d normals;
+    Eigen::VectorXd areas;
+    vertex_normals_and_areas(mesh.positions, mesh.triangles, normals, areas);
+    std::vector<double> area(n);
+    for (std::size_t v = 0; v < n; ++v) area[v] = areas(static_cast<Eigen::Index>(v));
+    std::vector<int> found(n, 0);
+    for (int t : history.tips) found[static_cast<std::size_t>(t)] += 1;
+    std::vector<std::string> named(n);
+    for (std::size_t t = 0; t < c.tips.size(); ++t) {
+      const int v = mesh.welded_of[static_cast<std::size_t>(
+          posable::rigging::test::nearest_vertex(c.shape, c.tips[t]))];
+      named[static_cast<std::size_t>(v)] += c.tip_names[t] + ";";
+    }
+    std::vector<Eigen::Vector3d> lo(static_cast<std::size_t>(mesh.part_count),
+                                    Eigen::Vector3d::Constant(1e30));
+    std::vector<Eigen::Vector3d> hi(lo.size(), Eigen::Vector3d::Constant(-1e30));
+    std::vector<int> size(lo.size(), 0), held(lo.size(), 0);
+    for (std::size_t v = 0; v < n; ++v) {
+      const auto p = static_cast<std::size_t>(mesh.part_of[v]);
+      const Eigen::Vector3d q =
+          mesh.positions.row(static_cast<Eigen::Index>(v)).transpose() * mesh.scale + mesh.center;
+      lo[p] = lo[p].cwiseMin(q);
+      hi[p] = hi[p].cwiseMax(q);
+      ++size[p];
+      held[p] += found[v];
+    }
+    for (std::size_t p = 0; p < lo.size(); ++p) {
+      std::printf("part %zu: %d vertices, %d tips, %.3g %.3g %.3g .. %.3g %.3g %.3g\n", p, size[p],
+                  held[p], lo[p].x(), lo[p].y(), lo[p].z(), hi[p].x(), hi[p].y(), hi[p].z());
+    }
+    std::vector<Sphere> sphere = history.initial;
+    const std::size_t first =
+        history.steps.size() > static_cast<std::size_t>(steps) ? history.steps.size() - steps : 0;
+    for (std::size_t s = 0; s < history.steps.size(); ++s) {
+      const CollapseStep& step = history.steps[s];
+      const auto k = static_cast<std::size_t>(step.kept);
+      const auto r = static_cast<std::size_t>(step.removed);
+      if (s >= first) {
+        const auto side = [&](std::size_t i) {
+          const Eigen::Vector3d p = sphere[i].center * mesh.scale + mesh.center;
+          std::printf("[%zu a %.3g tips %d (%s) at %.3g %.3g %.3g r %.3g]", i, area[i], found[i],
+                      named[i].c_str(), p.x(), p.y(), p.z(), sphere[i].radius * mesh.scale);
+        };
+        std::printf("-> %zu: ", n - s - 1);
+        side(k);
+        std::printf(" + ");
+        side(r);
+        const Eigen::Vector3d p = step.sphere.center * mesh.scale + mesh.center;
+        std::printf(" = %.3g %.3g %.3g r %.3g cost %.4g\n", p.x(), p.y(), p.z(),
+                    step.sphere.radius * mesh.scale, step.cost);
+      }
+      area[k] += area[r];
+      found[k] += found[r];
+      named[k] += named[r];
+      sphere[k] = step.sphere;
+    }
+    return;
+  }
+  std::fprintf(stderr, "no model named %s\n", name.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   bool tips = false, weights = false, stability = false, find = false, influences = false;
   bool deformation = false, regions_sweep = false;
-  std::string explained, regions;
-  int explained_at = 0, regions_at = 0;
+  std::string explained, regions, historied;
+  int explained_at = 0, regions_at = 0, historied_steps = 0;
   double reach = posable::rigging::HeatOptions{}.reach;
   int step = 1;
   std::vector<std::string> files;
@@ -670,18 +743,22 @@ int main(int argc, char** argv) {
     } else if (!std::strcmp(argv[i], "--explain-regions") && i + 2 < argc) {
       regions = argv[++i];
       regions_at = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--history") && i + 2 < argc) {
+      historied = argv[++i];
+      historied_steps = std::atoi(argv[++i]);
     } else if (argv[i][0] != '-')
       files.emplace_back(argv[i]);
     else {
       std::fprintf(stderr,
                    "usage: rig_quality_bench [--tips] [--weights] [--stability]"
                    " [--influences [--step K]] [--regions [--step K]] [--deformation] [--reach R]"
-                   " [--find-tips] [--explain MODEL N] [--explain-regions MODEL N] [MESH...]\n");
+                   " [--find-tips] [--explain MODEL N] [--explain-regions MODEL N]"
+                   " [--history MODEL K] [MESH...]\n");
       return 2;
     }
   }
   if (!tips && !weights && !stability && !find && !influences && !deformation && !regions_sweep &&
-      explained.empty() && regions.empty())
+      explained.empty() && regions.empty() && historied.empty())
     tips = weights = stability = true;
   std::vector<Creature> models = posable::rigging::test::all_creatures();
   for (Creature& c : posable::rigging::test::sample_models()) models.push_back(std::move(c));
@@ -708,6 +785,7 @@ int main(int argc, char** argv) {
   }
   if (!explained.empty()) explain(models, explained, explained_at);
   if (!regions.empty()) explain_regions(models, regions, regions_at);
+  if (!historied.empty()) history_steps(models, historied, historied_steps);
   if (tips) tips_table(models);
   if (weights) weights_table(models);
   if (stability) stability_table(models);
