@@ -353,7 +353,11 @@ class Collapser {
         tip_terms_(std::move(tip_terms)),
         tip_weight_(options.tip_weight),
         tip_protection_(options.tip_protection),
-        tip_spread_(options.tip_spread) {}
+        tip_spread_(options.tip_spread),
+        junction_width_(options.junction_width),
+        junction_(nodes_.size(), 0) {
+    for (std::size_t k = 0; k < nodes_.size(); ++k) junction_[k] = is_junction(nodes_[k]);
+  }
 
   // Queues every candidate at once: their costs are independent, so they are computed in
   // parallel, and the heap is built in linear time. The order collapses come out in is the same
@@ -398,9 +402,21 @@ class Collapser {
       const Candidate c = queue_.pop();
       if (stale(c)) continue;
       const Sphere sphere = merged_sphere(nodes_[c.a], nodes_[c.b]).first;
+      const bool tipped = nodes_[c.a].tips > 0 || nodes_[c.b].tips > 0;
       merge(c.a, c.b);
       step = {c.a, c.b, sphere, c.cost};
+      junction_[c.a] = is_junction(nodes_[c.a]);
       for (int k : nodes_[c.a].neighbors) push(c.a, k);
+      // Only a merge of a tip's sphere changes which of its neighbours touch enough tips to be
+      // junctions; one that became or stopped being one has its merges costed again.
+      if (tipped && junction_width_ > 0.0) {
+        for (int k : nodes_[c.a].neighbors) {
+          if (is_junction(nodes_[k]) == static_cast<bool>(junction_[k])) continue;
+          junction_[k] = static_cast<char>(!junction_[k]);
+          ++version_[k];
+          for (int j : nodes_[k].neighbors) push(k, j);
+        }
+      }
       return true;
     }
     return false;
@@ -428,6 +444,15 @@ class Collapser {
     return {s, q.evaluate(s)};
   }
 
+  // A sphere that holds no tip and touches at least three that do is where limbs meet (a trunk,
+  // a head that carries horns).
+  [[nodiscard]] bool is_junction(const Node& node) const {
+    if (node.tips > 0) return false;
+    int touching = 0;
+    for (int k : node.neighbors) touching += nodes_[k].tips > 0 ? 1 : 0;
+    return touching >= 3;
+  }
+
   // The queue entry for collapsing a and b; false if the merged sphere is not finite.
   bool evaluate(int a, int b, Candidate& out) const {
     if (a > b) std::swap(a, b);
@@ -447,6 +472,17 @@ class Collapser {
         const double apart = (na.tip_at - nb.tip_at).norm() / (tip_spread_ * width);
         cost *= std::max(1.0, apart * apart);
       }
+    }
+    // A junction merging into one limb's tip sphere gives that limb's handle to the body the
+    // limbs meet in: it comes later by the square of how many times wider the junction is than
+    // junction_width_ times the tip's sphere, where that is above 1. A limb's own segments touch
+    // its tip's sphere and the body's at most, and merge into the tip freely.
+    if (junction_width_ > 0.0 && (na.tips > 0) != (nb.tips > 0) && junction_[na.tips > 0 ? b : a]) {
+      const Node& body = na.tips > 0 ? nb : na;
+      const Node& limb = na.tips > 0 ? na : nb;
+      const double wider =
+          (body.width_area * limb.area) / (junction_width_ * limb.width_area * body.area);
+      if (std::isfinite(wider)) cost *= std::max(1.0, wider * wider);
     }
     out = {std::max(cost, 0.0), a, b, version_[a], version_[b]};
     return true;
@@ -498,6 +534,8 @@ class Collapser {
   double tip_weight_;
   double tip_protection_;
   double tip_spread_;
+  double junction_width_;
+  std::vector<char> junction_;  // per node: is_junction() when its entries were last costed
   CandidateHeap queue_;
   std::size_t compacted_size_ = 0;  // queue size after the last dropping of stale entries
 };

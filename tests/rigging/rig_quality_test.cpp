@@ -48,13 +48,12 @@ const std::map<std::string, int>& short_of_all() {
 }
 
 // Tips covered at N = tips + 1 where not all of them are: the body and one sphere per limb is the
-// only rig that covers all, and these have more tips than limbs (a bump on the back, the top of
-// the mantle, the stool's seat corners and rungs), which take spheres too.
+// only rig that covers all, and the fox has one tip more than its limbs (a bump on its back), so
+// at 9 handles every sphere holds a tip and its chest has to join one of them: it joins the head,
+// which then is the root, and the snout has no bone of its own.
 const std::map<std::string, int>& short_at_one_more() {
   static const std::map<std::string, int> bars = {
-      {"horned quadruped", 7},  // the snout's sphere is the root
-      {"octopus", 7},           // one arm's sphere is the root
-      {"stool.glb", 2},         // 5 handles over 13 parts: two feet share their rung's sphere
+      {"fox.glb", 7},
   };
   return bars;
 }
@@ -96,10 +95,7 @@ TEST(RigQuality, AsManyTipsAsTheCountAllowsAtOneMoreThanTheLimbCount) {
 // is not taken for the body.
 const std::map<std::string, std::map<int, int>>& short_counts() {
   static const std::map<std::string, std::map<int, int>> bars = {
-      {"horned quadruped", {{9, 7}}},
-      {"octopus", {{9, 7}}},
-      {"robot_expressive.glb", {{14, 4}}},
-      {"stool.glb", {{5, 2}}},
+      {"fox.glb", {{9, 7}}},
   };
   return bars;
 }

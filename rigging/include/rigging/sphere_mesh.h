@@ -46,6 +46,15 @@ struct SphereMeshOptions {
   /// for neither. The rigs' tips hardly depend on it: the quality bench's models keep the same
   /// tips for any value from 0.1 to 8. 0: by tip_protection alone.
   double tip_spread = 1.0;
+  /// A sphere that holds no tip but touches three or more spheres that do is where limbs meet (a
+  /// trunk, a head carrying horns). Merging it into one limb's tip sphere hands that limb's
+  /// handle to the body, so the merge comes later by the square of the junction's mean local half
+  /// width over this many times the tip sphere's, where that is above 1: the body then joins
+  /// another part of the body, or the one limb as wide as itself. With it the horned quadruped,
+  /// the octopus and stool.glb have a bone per tip at limbs + 1 handles for any value from 0.25
+  /// to 1.5, and lose one again from 2; from 0.6 up no other count from limbs + 1 to 40 loses a
+  /// tip but the fox's 9, at any value (the robot's 14 is whole from 0.6 to 1.2). 0: no charge.
+  double junction_width = 1.0;
   /// Stop once this many spheres remain (1 records the whole history).
   int stop_at = 1;
   /// Threads for the ray queries and the first costs (0: one per hardware thread). The collapses
