@@ -64,8 +64,8 @@ struct Rigger::State {
   PreparedMesh mesh;
   CollapseHistory history;
   std::unique_ptr<const HeatSolver> heat;
-  std::shared_ptr<const RayScene> rays;   // the solver's too
-  std::vector<std::array<int, 2>> edges;  // of the welded mesh, each once, for the skin
+  std::shared_ptr<const RayScene> rays;  // the solver's too
+  SkinEdges edges;                       // of the welded mesh, for the skin
   int threads = 1;
 };
 
@@ -118,7 +118,8 @@ RiggerResult Rigger::create_unguarded(const RigInput& input, const Progress& pro
         if (!rays->ok()) return;
         state->history = build_collapse_history(state->mesh, *rays, history_options,
                                                 sub_progress(progress, 0.05, 0.9));
-        state->edges = unique_edges(state->mesh.triangles);
+        state->edges =
+            skin_edges(state->mesh.triangles, static_cast<int>(state->mesh.positions.rows()));
       },
       [&] {
         const auto solver_start = std::chrono::steady_clock::now();

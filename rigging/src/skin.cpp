@@ -52,16 +52,82 @@ std::vector<std::array<int, 2>> unique_edges(const Eigen::MatrixX3i& triangles) 
   return edges;
 }
 
+namespace {
+
+// Each vertex's place in the order a breadth-first search along `edges` (each once, ascending)
+// reaches the vertices from vertex 0 (and from the lowest vertex not reached, part after part).
+std::vector<int> search_places(const std::vector<std::array<int, 2>>& edges, int n) {
+  std::vector<int> first(static_cast<std::size_t>(n) + 1, 0);
+  for (const auto& [a, c] : edges) {
+    ++first[a + 1];
+    ++first[c + 1];
+  }
+  for (int v = 0; v < n; ++v) first[v + 1] += first[v];
+  std::vector<int> next(static_cast<std::size_t>(first[n]));
+  {
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (const auto& [a, c] : edges) {
+      next[fill[a]++] = c;
+      next[fill[c]++] = a;
+    }
+  }
+  std::vector<int> place(static_cast<std::size_t>(n), -1);
+  int reached = 0;
+  std::vector<int> queue(static_cast<std::size_t>(n));
+  for (int start = 0; start < n; ++start) {
+    if (place[start] >= 0) continue;
+    place[start] = reached;
+    queue[reached++] = start;
+    for (int taken = place[start]; taken < reached; ++taken) {
+      const int v = queue[taken];
+      for (int e = first[v]; e < first[v + 1]; ++e) {
+        if (place[next[e]] >= 0) continue;
+        place[next[e]] = reached;
+        queue[reached++] = next[e];
+      }
+    }
+  }
+  return place;
+}
+
+Skin limited_skin_of(WeightMatrix weights, const std::vector<std::array<int, 2>>& edges,
+                     const std::vector<int>* search_place, const std::vector<int>& part_of,
+                     const std::vector<int>& welded_of, WeightStats& stats, int threads);
+
+}  // namespace
+
+SkinEdges skin_edges(const Eigen::MatrixX3i& triangles, int vertices) {
+  SkinEdges out;
+  out.edges = unique_edges(triangles);
+  out.search_place = search_places(out.edges, vertices);
+  return out;
+}
+
 Skin limited_skin(WeightMatrix weights, const Eigen::MatrixX3i& triangles,
                   const std::vector<int>& part_of, const std::vector<int>& welded_of,
                   WeightStats& stats, int threads) {
-  return limited_skin(std::move(weights), unique_edges(triangles), part_of, welded_of, stats,
-                      threads);
+  return limited_skin_of(std::move(weights), unique_edges(triangles), nullptr, part_of, welded_of,
+                         stats, threads);
 }
 
 Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& edges,
                   const std::vector<int>& part_of, const std::vector<int>& welded_of,
                   WeightStats& stats, int threads) {
+  return limited_skin_of(std::move(weights), edges, nullptr, part_of, welded_of, stats, threads);
+}
+
+Skin limited_skin(WeightMatrix weights, const SkinEdges& edges, const std::vector<int>& part_of,
+                  const std::vector<int>& welded_of, WeightStats& stats, int threads) {
+  return limited_skin_of(std::move(weights), edges.edges, &edges.search_place, part_of, welded_of,
+                         stats, threads);
+}
+
+namespace {
+
+// `search_place` as search_places() gives it, or null: then it is found here where needed.
+Skin limited_skin_of(WeightMatrix weights, const std::vector<std::array<int, 2>>& edges,
+                     const std::vector<int>* search_place, const std::vector<int>& part_of,
+                     const std::vector<int>& welded_of, WeightStats& stats, int threads) {
   assert(weights.cols() <= 65536);
   constexpr int k_max = max_influences;
   const auto n = static_cast<int>(weights.rows());
@@ -150,14 +216,14 @@ Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& e
   // joined side by side (the sets of a range reach no slot outside it), then those between
   // ranges. The edges come sorted by their lower end, so those from a vertex come together: the
   // roots of its slots are found once for all of them.
-  const auto join_from = [&](std::size_t begin, std::size_t end, int below, int from) {
+  const auto join_from = [&](std::size_t begin, std::size_t end, const auto& take) {
     const int a = edges[begin][0];
     const int na = filled[a];
     std::array<int, k_max> root{};
     bool rooted = false;
     for (std::size_t e = begin; e < end; ++e) {
       const int c = edges[e][1];
-      if (c >= below || c < from) continue;
+      if (!take(c)) continue;
       if (!rooted) {
         for (int k = 0; k < na; ++k) root[k] = pieces.find(a * k_max + k);
         rooted = true;
@@ -173,29 +239,50 @@ Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& e
       }
     }
   };
-  const auto join = [&](std::size_t begin, std::size_t end, int below, int from) {
-    for (std::size_t e = begin; e < end;) {
+  // Calls f(begin, end) for each run of edges from one vertex.
+  const auto for_runs = [&](const auto& f) {
+    for (std::size_t e = 0; e < edges.size();) {
       std::size_t run = e + 1;
-      while (run < end && edges[run][0] == edges[e][0]) ++run;
-      join_from(e, run, below, from);
+      while (run < edges.size() && edges[run][0] == edges[e][0]) ++run;
+      f(e, run);
       e = run;
     }
   };
   const int ranges = std::clamp(threads, 1, std::max(1, n / 4096));
-  // Range r holds the vertices from bound[r] up to bound[r + 1].
+  // Range r holds the vertices from bound[r] up to bound[r + 1] (for the regions below).
   std::vector<int> bound(static_cast<std::size_t>(ranges) + 1);
-  std::vector<std::size_t> edges_from(static_cast<std::size_t>(ranges) + 1, edges.size());
-  for (int r = 0; r <= ranges; ++r) {
-    bound[r] = static_cast<int>(std::int64_t{r} * n / ranges);
-    edges_from[r] = static_cast<std::size_t>(
-        std::lower_bound(edges.begin(), edges.end(), bound[r],
-                         [](const std::array<int, 2>& edge, int v) { return edge[0] < v; }) -
-        edges.begin());
+  for (int r = 0; r <= ranges; ++r) bound[r] = static_cast<int>(std::int64_t{r} * n / ranges);
+  if (ranges == 1) {
+    for_runs([&](std::size_t begin, std::size_t end) {
+      join_from(begin, end, [](int) { return true; });
+    });
+  } else {
+    // The ranges for the join are of the order a breadth-first search reaches the vertices in:
+    // balls on the surface, whose few edges between them are all that is left to join after.
+    // (Ranges of vertex numbers can have as many edges between them as within.)
+    std::vector<int> found;
+    if (search_place == nullptr || search_place->size() != static_cast<std::size_t>(n)) {
+      found = search_places(edges, n);
+      search_place = &found;
+    }
+    std::vector<int> range_of(static_cast<std::size_t>(n));
+    for (int v = 0; v < n; ++v) {
+      const int place = (*search_place)[v];
+      int r = 0;
+      while (r + 1 < ranges && place >= bound[r + 1]) ++r;
+      range_of[v] = r;
+    }
+    parallel_chunks(ranges, 1, threads, [&](int r, int, int) {
+      for_runs([&](std::size_t begin, std::size_t end) {
+        if (range_of[edges[begin][0]] != r) return;
+        join_from(begin, end, [&](int c) { return range_of[c] == r; });
+      });
+    });
+    for_runs([&](std::size_t begin, std::size_t end) {
+      const int r = range_of[edges[begin][0]];
+      join_from(begin, end, [&](int c) { return range_of[c] != r; });
+    });
   }
-  parallel_chunks(ranges, 1, threads, [&](int r, int, int) {
-    join(edges_from[r], edges_from[r + 1], bound[r + 1], 0);
-  });
-  for (int r = 0; r + 1 < ranges; ++r) join(edges_from[r], edges_from[r + 1], n, bound[r + 1]);
   pieces.flatten();
   // A joint's region keeps, in each part of the mesh, the pieces that hold some of its own
   // territory (vertices where it is the largest weight: its bone reaches them through the inside,
@@ -203,46 +290,56 @@ Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& e
   // join), and drops the others: tails of its heat that rank among a vertex's 8 largest again
   // beyond a neighbour's territory, away from the bone. Where a joint is the largest nowhere in a
   // part, its piece there with the largest weight stays.
-  std::vector<int> piece(static_cast<std::size_t>(n) * k_max, -1);
-  std::vector<float> piece_weight(static_cast<std::size_t>(n) * k_max, 0.0f);
+  //
+  // A piece lies in one part, and is owned where it holds a joint's largest weight (the first
+  // slot); its root is its lowest slot.
   std::vector<char> piece_owned(static_cast<std::size_t>(n) * k_max, 0);
   for (int v = 0; v < n; ++v) {
-    for (int k = 0; k < k_max; ++k) {
-      if (!(top[v][k] > 0.0f)) continue;
-      const int p = pieces.root(v * k_max + k);
-      piece[static_cast<std::size_t>(v) * k_max + k] = p;
-      float& pw = piece_weight[static_cast<std::size_t>(p)];
-      pw = std::max(pw, top[v][k]);
-      if (k == 0) piece_owned[static_cast<std::size_t>(p)] = 1;  // the largest comes first
-    }
+    if (filled[v] > 0) piece_owned[static_cast<std::size_t>(pieces.root(v * k_max))] = 1;
   }
-  // Per (joint, part): whether a piece there is owned, else its heaviest piece (the lowest slot
-  // among equals, so that the choice does not depend on the order of the vertices). In a table
-  // where that is small (one part, or few), else in a map.
+  // Per (joint, part): whether a piece there is owned (some vertex there has the joint first),
+  // else its heaviest piece: the one with the largest weight of the joint, the lowest root among
+  // equals, so that the choice does not depend on the order of the vertices. That is the largest
+  // of an order, so each range of vertices finds its own and they are combined after. In a
+  // table where that is small (one part, or few), else in a map.
   struct Region {
     bool owned = false;
     float weight = 0.0f;  // of the heaviest piece
     int heaviest = -1;
+    void take(bool own, float w, int p) {
+      owned = owned || own;
+      if (w > weight || (w == weight && p < heaviest)) {
+        weight = w;
+        heaviest = p;
+      }
+    }
   };
   const int parts = part_of.empty() ? 1 : 1 + *std::max_element(part_of.begin(), part_of.end());
-  const bool table = static_cast<std::int64_t>(b) * parts <= (std::int64_t{1} << 22);
-  std::vector<Region> region_table(table ? static_cast<std::size_t>(b) * parts : 0);
+  const std::int64_t regions = static_cast<std::int64_t>(b) * parts;
+  const bool table = regions <= (std::int64_t{1} << 22);
+  // A table per range where those are small next to the slots, else one.
+  const int region_ranges = table && regions * ranges <= std::int64_t{n} * k_max / 4 ? ranges : 1;
+  std::vector<Region> region_table(table ? static_cast<std::size_t>(regions * region_ranges) : 0);
   std::unordered_map<std::int64_t, Region> region_map;
   const auto key_of = [&](int joint, int v) {
     return static_cast<std::int64_t>(joint) * parts + (part_of.empty() ? 0 : part_of[v]);
   };
-  for (int v = 0; v < n; ++v) {
-    for (int k = 0; k < k_max; ++k) {
-      const int p = piece[static_cast<std::size_t>(v) * k_max + k];
-      if (p < 0) continue;
-      const std::int64_t key = key_of(id[v][k], v);
-      Region& r = table ? region_table[static_cast<std::size_t>(key)] : region_map[key];
-      r.owned = r.owned || piece_owned[static_cast<std::size_t>(p)] != 0;
-      const float pw = piece_weight[static_cast<std::size_t>(p)];
-      if (pw > r.weight || (pw == r.weight && p < r.heaviest)) {
-        r.weight = pw;
-        r.heaviest = p;
+  parallel_chunks(region_ranges, 1, threads, [&](int r, int, int) {
+    Region* own_table = region_table.data() + static_cast<std::ptrdiff_t>(regions) * r;
+    const int from = region_ranges == 1 ? 0 : bound[r];
+    const int to = region_ranges == 1 ? n : bound[r + 1];
+    for (int v = from; v < to; ++v) {
+      for (int k = 0; k < filled[v]; ++k) {
+        const std::int64_t key = key_of(id[v][k], v);
+        Region& region = table ? own_table[key] : region_map[key];
+        region.take(k == 0, top[v][k], pieces.root(v * k_max + k));
       }
+    }
+  });
+  for (int r = 1; r < region_ranges; ++r) {
+    const Region* other = region_table.data() + static_cast<std::ptrdiff_t>(regions) * r;
+    for (std::int64_t key = 0; key < regions; ++key) {
+      region_table[key].take(other[key].owned, other[key].weight, other[key].heaviest);
     }
   }
   // Looks up without inserting, so that threads may share the map.
@@ -266,7 +363,7 @@ Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& e
       for (int k = 0; k < k_max; ++k) {
         if (!(w[k] > 0.0f)) continue;
         limited += w[k];
-        const int p = piece[static_cast<std::size_t>(v) * k_max + k];
+        const int p = pieces.root(v * k_max + k);
         const Region& r = region_of(ids[k], v);
         if (r.owned ? !piece_owned[static_cast<std::size_t>(p)] : p != r.heaviest) continue;
         sorted[kept_slots] = w[k];
@@ -305,5 +402,7 @@ Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& e
   }
   return skin;
 }
+
+}  // namespace
 
 }  // namespace posable::rigging

@@ -52,6 +52,18 @@ TEST(Skin, SameSkinFromEdgesOrTrianglesOnAnyThreads) {
   const Skin b = limited_skin(weights, unique_edges(triangles), part_of, welded_of, from_edges, 2);
   EXPECT_EQ(a.joints, b.joints);
   EXPECT_EQ(a.weights, b.weights);
+  // The edges with their search order, found once, on 1 to 3 threads.
+  const SkinEdges edges = skin_edges(triangles, n);
+  ASSERT_EQ(edges.edges, unique_edges(triangles));
+  ASSERT_EQ(edges.search_place.size(), static_cast<std::size_t>(n));
+  for (const int threads : {1, 2, 3}) {
+    WeightStats from_skin_edges;
+    const Skin c = limited_skin(weights, edges, part_of, welded_of, from_skin_edges, threads);
+    EXPECT_EQ(a.joints, c.joints);
+    EXPECT_EQ(a.weights, c.weights);
+    EXPECT_EQ(from_triangles.max_cut_as_islands, from_skin_edges.max_cut_as_islands);
+    EXPECT_EQ(from_triangles.mean_cut_as_islands, from_skin_edges.mean_cut_as_islands);
+  }
   EXPECT_EQ(from_triangles.max_dropped, from_edges.max_dropped);
   EXPECT_EQ(from_triangles.mean_dropped, from_edges.mean_dropped);
   EXPECT_EQ(from_triangles.vertices_with_more_than_4, from_edges.vertices_with_more_than_4);

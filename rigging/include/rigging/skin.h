@@ -45,6 +45,22 @@ Skin limited_skin(WeightMatrix weights, const std::vector<std::array<int, 2>>& e
                   const std::vector<int>& part_of, const std::vector<int>& welded_of,
                   WeightStats& stats, int threads = 1);
 
+/// The welded mesh's edges as limited_skin() goes over them: each once (unique_edges()), and
+/// each vertex's place in a breadth-first search along them, by which the work is split among
+/// threads (into balls on the surface, with few edges between them).
+struct SkinEdges {
+  std::vector<std::array<int, 2>> edges;
+  std::vector<int> search_place;  // per vertex
+};
+
+/// The SkinEdges of a mesh of `vertices` vertices and these triangles.
+SkinEdges skin_edges(const Eigen::MatrixX3i& triangles, int vertices);
+
+/// limited_skin() with the SkinEdges of the welded mesh given, so that a caller skinning the same
+/// mesh again and again finds them once. The same skin and stats as the overloads above.
+Skin limited_skin(WeightMatrix weights, const SkinEdges& edges, const std::vector<int>& part_of,
+                  const std::vector<int>& welded_of, WeightStats& stats, int threads = 1);
+
 /// Each edge of `triangles` once, as (a, b) with a < b, in ascending order.
 std::vector<std::array<int, 2>> unique_edges(const Eigen::MatrixX3i& triangles);
 
