@@ -356,7 +356,11 @@ class Collapser {
         tip_spread_(options.tip_spread),
         junction_width_(options.junction_width),
         junction_(nodes_.size(), 0) {
-    for (std::size_t k = 0; k < nodes_.size(); ++k) junction_[k] = is_junction(nodes_[k]);
+    // Only a neighbour of a tip can be a junction.
+    for (const Node& node : nodes_) {
+      if (node.tips == 0) continue;
+      for (int k : node.neighbors) junction_[k] = is_junction(nodes_[k]);
+    }
   }
 
   // Queues every candidate at once: their costs are independent, so they are computed in
