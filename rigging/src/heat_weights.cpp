@@ -266,12 +266,13 @@ void solve_block(const Eigen::SparseMatrix<double>& factor, RowBlock<Width>& x, 
 // scales each row to sum to one (a row with nothing positive goes wholly to its first bone);
 // returns the largest |sum - 1| before. On entry a row holds bone j's weight at `position[j]`,
 // on return at j. A row's sums go in bone order, each addition waiting on the last: four rows
-// are summed side by side, each in its own order, so that the waits overlap. The scaling of a
-// row is lane by lane (a division of each weight, rounded as in scalar code), so wider vectors
-// give the same floats. `scratch` holds 4 rows.
-POSABLE_INLINE double normalise_rows_as(float* weights, int b, int begin, int end,
-                                        const int* first_bone, const int* position,
-                                        float* scratch) {
+// are summed side by side, each in its own order, so that the waits overlap. Each weight is
+// clamped and divided as scalar code does it, so that any way of doing it gives the same floats.
+// `scratch` holds 4 rows. This is the way for 2-lane vectors; normalise_rows_across() is faster
+// with wider ones.
+POSABLE_INLINE double normalise_rows_by_row(float* weights, int b, int begin, int end,
+                                            const int* first_bone, const int* position,
+                                            float* scratch) {
   constexpr int side = 4;
   double error = 0.0;
   for (int i = begin; i < end; i += side) {
@@ -313,17 +314,75 @@ POSABLE_INLINE double normalise_rows_as(float* weights, int b, int begin, int en
   return error;
 }
 
+// normalise_rows_by_row() with four rows taken side by side, a vector lane each (`scratch` holds
+// them interleaved, 4 floats per bone), so that the waits overlap and every step is one vector
+// operation: the sums, the clamp and the division of each weight, each lane rounded as the scalar
+// code rounds it, so that the floats are the same whatever the vectors' width.
+POSABLE_INLINE double normalise_rows_across(float* weights, int b, int begin, int end,
+                                            const int* first_bone, const int* position,
+                                            float* scratch) {
+  constexpr int side = 4;
+  typedef double D4 __attribute__((vector_size(32), aligned(8)));
+  typedef float F4 __attribute__((vector_size(16), aligned(4)));
+  typedef std::int64_t I4 __attribute__((vector_size(32), aligned(8)));
+  double error = 0.0;
+  for (int i = begin; i < end; i += side) {
+    const int rows = std::min(side, end - i);
+    for (int r = 0; r < side; ++r) {  // missing rows repeat the last
+      const float* from = weights + static_cast<std::ptrdiff_t>(i + std::min(r, rows - 1)) * b;
+      for (int j = 0; j < b; ++j) scratch[side * j + r] = from[position[j]];
+    }
+    const D4 zero = {0.0, 0.0, 0.0, 0.0};
+    // Vectors go by reference (one returned by value would be passed in another way than code
+    // for narrower vectors expects). x at bone j, and clamped as std::max(x, 0.0) is: negative
+    // values to +0, NaN and -0 as they are.
+    const auto load = [&](int j, D4& x, D4& y) {
+      F4 f;
+      __builtin_memcpy(&f, scratch + side * j, sizeof(f));
+      x = __builtin_convertvector(f, D4);
+      const I4 negative = x < zero;
+      I4 bits;
+      __builtin_memcpy(&bits, &x, sizeof(bits));
+      bits &= ~negative;
+      __builtin_memcpy(&y, &bits, sizeof(y));
+    };
+    D4 sum = zero;
+    D4 clamped = zero;
+    for (int j = 0; j < b; ++j) {
+      D4 x, y;
+      load(j, x, y);
+      sum = sum + x;
+      clamped = clamped + y;
+    }
+    for (int j = 0; j < b; ++j) {
+      D4 x, y;
+      load(j, x, y);
+      const F4 w = __builtin_convertvector(y / clamped, F4);
+      for (int r = 0; r < rows; ++r) weights[static_cast<std::ptrdiff_t>(i + r) * b + j] = w[r];
+    }
+    for (int r = 0; r < rows; ++r) {
+      error = std::max(error, std::abs(sum[r] - 1.0));
+      if (!(clamped[r] > 0.0)) {  // cannot happen for an SPD solve, but never divide by zero
+        float* w = weights + static_cast<std::ptrdiff_t>(i + r) * b;
+        std::fill(w, w + b, 0.0f);
+        w[first_bone[i + r]] = 1.0f;
+      }
+    }
+  }
+  return error;
+}
+
 #ifdef POSABLE_SOLVE_X86
 __attribute__((target("avx"))) double normalise_rows_avx(float* weights, int b, int begin, int end,
                                                          const int* first_bone, const int* position,
                                                          float* scratch) {
-  return normalise_rows_as(weights, b, begin, end, first_bone, position, scratch);
+  return normalise_rows_across(weights, b, begin, end, first_bone, position, scratch);
 }
 __attribute__((target("avx512f"))) double normalise_rows_avx512(float* weights, int b, int begin,
                                                                 int end, const int* first_bone,
                                                                 const int* position,
                                                                 float* scratch) {
-  return normalise_rows_as(weights, b, begin, end, first_bone, position, scratch);
+  return normalise_rows_across(weights, b, begin, end, first_bone, position, scratch);
 }
 #endif
 
@@ -336,7 +395,7 @@ double normalise_rows(float* weights, int b, int begin, int end, const int* firs
   if (lanes == 4) return normalise_rows_avx(weights, b, begin, end, first_bone, position, scratch);
 #endif
   static_cast<void>(lanes);
-  return normalise_rows_as(weights, b, begin, end, first_bone, position, scratch);
+  return normalise_rows_by_row(weights, b, begin, end, first_bone, position, scratch);
 }
 
 // What the last solve's rays from each vertex to its closest bone found: a slider step keeps most
