@@ -105,12 +105,17 @@ inline T eighth_of16(T* a) {
 /// heat weights fall off fast with the distance to a bone, so those are seldom more than 16.
 /// They are ranked as 64-bit keys (a positive float's bits order as the float, and the index
 /// goes below them, inverted so that the lower index is the larger key) by sorting networks.
-/// `key` is scratch for max(b + 1, 16) keys.
+/// Rows of up to 32 values take the insertion itself: it is as fast there. `key` is scratch for
+/// max(b + 1, 16) keys.
 inline void largest_weights(const float* row, int b, std::uint64_t* key, std::array<float, 8>& w,
                             std::array<int, 8>& ids) {
   constexpr int lanes = 16;
   w = {};
   ids = {};
+  if (b <= 2 * lanes) {  // a short row: most of it would be candidates, and inserting is as fast
+    insert_largest<8>(row, b, -std::numeric_limits<float>::infinity(), w, ids);
+    return;
+  }
   std::array<float, lanes> top;
   top.fill(-std::numeric_limits<float>::infinity());
   bool nan = false;

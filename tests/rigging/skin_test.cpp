@@ -100,7 +100,7 @@ TEST(Skin, LargestWeightsAreThoseOfTheInsertion) {
                             1e-3f};
   std::vector<std::uint64_t> key(320);
   int rows = 0;
-  for (const int b : {1, 2, 7, 8, 9, 15, 16, 17, 31, 33, 60, 100, 257}) {
+  for (const int b : {1, 2, 7, 8, 9, 15, 16, 17, 31, 32, 33, 40, 47, 48, 49, 60, 100, 257}) {
     for (int trial = 0; trial < 400; ++trial) {
       std::vector<float> row(static_cast<std::size_t>(b));
       const int kind = trial % 5;
@@ -130,7 +130,7 @@ TEST(Skin, LargestWeightsAreThoseOfTheInsertion) {
       }
     }
   }
-  EXPECT_EQ(rows, 13 * 400);
+  EXPECT_EQ(rows, 18 * 400);
 }
 
 TEST(Skin, IslandsAreCutAsComponentsOfEachJointsRegion) {
