@@ -12,7 +12,8 @@ namespace posable::rigging {
 
 std::vector<Extremity> extremities(const PreparedMesh& mesh,
                                    const std::vector<std::array<int, 2>>& pairs,
-                                   const ExtremityOptions& options) {
+                                   const std::vector<double>& half_width,
+                                   const Eigen::VectorXd& area, const ExtremityOptions& options) {
   const auto n = static_cast<int>(mesh.positions.rows());
   if (n == 0) return {};
   // Adjacency in compressed rows, with the length of each pair.
@@ -96,7 +97,9 @@ std::vector<Extremity> extremities(const PreparedMesh& mesh,
 
   // Maxima by persistence: vertices enter farthest first; a vertex whose entered neighbours
   // belong to different regions joins them, and every region but the one whose maximum is
-  // farthest ends there, its maximum a tip if it stood that far above the join.
+  // farthest ends there, its maximum a tip if it stood that far above the join, and that far
+  // for the mean half width of the region (what stood out with it): a limb's end is long for
+  // its width, a bump on a broad back (the fox's) or the crown of a round head is not.
   std::vector<int> order(static_cast<std::size_t>(n));
   for (int v = 0; v < n; ++v) order[v] = v;
   const auto farther = [&](int a, int b) {
@@ -106,6 +109,8 @@ std::vector<Extremity> extremities(const PreparedMesh& mesh,
   UnionFind regions(n);
   std::vector<int> peak(static_cast<std::size_t>(n), -1);  // per region root: its maximum
   std::vector<char> entered(static_cast<std::size_t>(n), 0);
+  std::vector<double> region_area(static_cast<std::size_t>(n), 0.0);   // per region root
+  std::vector<double> region_width(static_cast<std::size_t>(n), 0.0);  // area times half width
   struct Peak {
     double persistence;
     int vertex;
@@ -114,6 +119,8 @@ std::vector<Extremity> extremities(const PreparedMesh& mesh,
   for (const int v : order) {
     entered[v] = 1;
     peak[v] = v;
+    region_area[v] = area(v);
+    region_width[v] = area(v) * half_width[static_cast<std::size_t>(v)];
     const int g = group_of[v];
     const double needed = options.min_prominence * (hi[g] - lo[g]).norm();
     for (int k = first[v]; k < first[v + 1]; ++k) {
@@ -127,9 +134,18 @@ std::vector<Extremity> extremities(const PreparedMesh& mesh,
       const int higher = farther(pu, pv) ? pu : pv;
       const int lower = higher == pu ? pv : pu;
       const double persistence = distance[lower] - distance[v];
-      if (persistence >= needed) peaks.push_back({persistence, lower});
+      const int ended = lower == pu ? ru : rv;
+      const double width =
+          region_area[ended] > 0.0 ? region_width[ended] / region_area[ended] : 0.0;
+      if (persistence >= needed && persistence >= options.min_length * width) {
+        peaks.push_back({persistence, lower});
+      }
       regions.unite(ru, rv);
-      peak[regions.find(v)] = higher;
+      const int joined = regions.find(v);
+      const int other_root = joined == ru ? rv : ru;
+      region_area[joined] += region_area[other_root];
+      region_width[joined] += region_width[other_root];
+      peak[joined] = higher;
     }
   }
   // The farthest point of each group is a tip when it stands out from the middle.

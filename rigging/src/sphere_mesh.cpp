@@ -575,7 +575,12 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const RayScene&
   ExtremityOptions extremity;
   extremity.min_prominence = options.tip_prominence;
   extremity.min_separation = options.tip_separation;
-  for (const Extremity& e : extremities(mesh, history.candidates, extremity)) {
+  extremity.min_length = options.tip_length;
+  std::vector<double> half_width(static_cast<std::size_t>(n));
+  for (int v = 0; v < n; ++v) {
+    half_width[v] = std::isfinite(widths[v]) ? widths[v] : std::min(part_size[v], open_half_width);
+  }
+  for (const Extremity& e : extremities(mesh, history.candidates, half_width, areas, extremity)) {
     history.tips.push_back(e.vertex);
     history.tip_prominence.push_back(e.prominence);
   }
@@ -634,7 +639,7 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const RayScene&
         closed ? medial.center : Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
     node.quadric += SphereQuadric::pull(medial, options.regularization * areas(v));
     node.area = areas(v);
-    node.width_area = areas(v) * (closed ? widths[v] : std::min(part_size[v], open_half_width));
+    node.width_area = areas(v) * half_width[v];
     history.initial[v] = {p, 0.0};
   }
   const auto quadrics_done = std::chrono::steady_clock::now();

@@ -7,8 +7,10 @@
 #include "rig_quality.h"
 
 #include <gtest/gtest.h>
+#include <rigging/prepare.h>
 #include <rigging/rig.h>
 #include <rigging/skin.h>
+#include <rigging/sphere_mesh.h>
 
 #include <algorithm>
 #include <array>
@@ -48,13 +50,10 @@ const std::map<std::string, int>& short_of_all() {
 }
 
 // Tips covered at N = tips + 1 where not all of them are: the body and one sphere per limb is the
-// only rig that covers all, and the fox has one tip more than its limbs (a bump on its back), so
-// at 9 handles every sphere holds a tip and its chest has to join one of them: it joins the head,
-// which then is the root, and the snout has no bone of its own.
+// only rig that covers all, and every model reaches it today (the fox did not while the bump on
+// its back was taken for a tip: every sphere then held one at 9 handles).
 const std::map<std::string, int>& short_at_one_more() {
-  static const std::map<std::string, int> bars = {
-      {"fox.glb", 7},
-  };
+  static const std::map<std::string, int> bars = {};
   return bars;
 }
 
@@ -90,13 +89,10 @@ TEST(RigQuality, AsManyTipsAsTheCountAllowsAtOneMoreThanTheLimbCount) {
 }
 
 // Counts from limbs + 1 to 40 where a model keeps fewer than all its tips' bones, and how many
-// it keeps there: what the rig reaches today (the quality bench's --tips lists them). At every
-// other count every tip has a bone of its own; a robot's big head, which holds no tip of its own,
-// is not taken for the body.
+// it keeps there: none today (the quality bench's --tips lists them). A robot's big head, which
+// holds no tip of its own, is not taken for the body.
 const std::map<std::string, std::map<int, int>>& short_counts() {
-  static const std::map<std::string, std::map<int, int>> bars = {
-      {"fox.glb", {{9, 7}}},
-  };
+  static const std::map<std::string, std::map<int, int>> bars = {};
   return bars;
 }
 
@@ -133,6 +129,34 @@ TEST(RigQuality, EveryFootOfTheStoolHasAHandleAtTen) {
     return;
   }
   FAIL() << "stool.glb is not among the sample models";
+}
+
+// A limb's end is long for its width; a bump on a broad back is not. The fox has 8 limbs (4 feet,
+// 2 ears, the tail and the head) and a bump on its back that stands out from the middle of the
+// body by as much as the crown of its head, but by only 0.39 of the width of the back beneath it.
+TEST(RigQuality, ABumpOnABroadBackIsNoTip) {
+  for (const Creature& c : sample_models()) {
+    if (c.name != "fox.glb") continue;
+    const PrepareResult prepared = prepare_mesh(c.shape.positions, c.shape.triangles);
+    ASSERT_TRUE(prepared.ok()) << prepared.error;
+    const PreparedMesh& mesh = prepared.mesh;
+    const Eigen::Vector3d bump(0.0, 61.3, -37.7);  // the top of the back, in the model's units
+    const auto near_bump = [&](const CollapseHistory& h) {
+      return std::count_if(h.tips.begin(), h.tips.end(), [&](int v) {
+        return (mesh.to_input(mesh.positions.row(v).transpose()) - bump).norm() < 2.0;
+      });
+    };
+    const CollapseHistory history = build_collapse_history(mesh);
+    EXPECT_EQ(history.tips.size(), 8u);
+    EXPECT_EQ(near_bump(history), 0);
+    SphereMeshOptions by_prominence;
+    by_prominence.tip_length = 0.0;
+    const CollapseHistory all = build_collapse_history(mesh, by_prominence);
+    EXPECT_EQ(all.tips.size(), 9u);
+    EXPECT_EQ(near_bump(all), 1);
+    return;
+  }
+  FAIL() << "fox.glb is not among the sample models";
 }
 
 TEST(RigQuality, GrowingTheCountByOneSplitsOneHandle) {

@@ -57,8 +57,8 @@ TEST(SphereMesh, TheTipsOfACapsuleAreOnItsCaps) {
   }
 }
 
-// With no prominence asked for, every maximum of the distance from the middle is a tip; above the
-// whole size, none is.
+// With no prominence nor length asked for, every maximum of the distance from the middle is a
+// tip; above the whole size, none is.
 TEST(SphereMesh, TipProminenceBoundsTheTips) {
   const PreparedMesh mesh = prepared(test::capsule({0, 0, 0}, 0.25, 2.0, 12, 32));
   SphereMeshOptions none;
@@ -66,6 +66,7 @@ TEST(SphereMesh, TipProminenceBoundsTheTips) {
   EXPECT_TRUE(build_collapse_history(mesh, none).tips.empty());
   SphereMeshOptions all;
   all.tip_prominence = 0.0;
+  all.tip_length = 0.0;
   EXPECT_GE(build_collapse_history(mesh, all).tips.size(), 2u);
 }
 

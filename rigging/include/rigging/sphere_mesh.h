@@ -29,6 +29,14 @@ struct SphereMeshOptions {
   /// Of tips closer together than this (relative to the same diagonal), only the most prominent
   /// is kept: the toes of one foot make one tip, and a foot one handle.
   double tip_separation = 0.08;
+  /// A tip must also stand out by this many times the mean local half width of what stands out
+  /// with it (the surface above the level where it joins a farther maximum): a limb's end is long
+  /// for its width, a bump on a broad back is not. The limb ends of the quality bench's models
+  /// stand out by 1.1 times that width or more (the fox's ear, whose persistence ends between
+  /// its ears, and the horned quadruped's snout), the bump on the fox's back by 0.39 and the
+  /// crown of its head (the one tip its head has) by 0.76; --tips and --stability are the same
+  /// for any value from 0.4 to 0.75. 0: by the prominence alone.
+  double tip_length = 0.5;
   /// Weight of each tip's planes relative to the area of the patch whose sphere holds it. Small
   /// limbs have little area, so the plain metric merges them into the body first; with their tips
   /// this heavy, the sphere holding a tip keeps touching the limb's end (inside the cone of a
