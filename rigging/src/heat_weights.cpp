@@ -314,6 +314,7 @@ POSABLE_INLINE double normalise_rows_by_row(float* weights, int b, int begin, in
   return error;
 }
 
+#ifdef POSABLE_SOLVE_X86
 // normalise_rows_by_row() with four rows taken side by side, a vector lane each (`scratch` holds
 // them interleaved, 4 floats per bone), so that the waits overlap and every step is one vector
 // operation: the sums, the clamp and the division of each weight, each lane rounded as the scalar
@@ -372,7 +373,6 @@ POSABLE_INLINE double normalise_rows_across(float* weights, int b, int begin, in
   return error;
 }
 
-#ifdef POSABLE_SOLVE_X86
 __attribute__((target("avx"))) double normalise_rows_avx(float* weights, int b, int begin, int end,
                                                          const int* first_bone, const int* position,
                                                          float* scratch) {
