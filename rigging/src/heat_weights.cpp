@@ -654,6 +654,16 @@ class ParallelLLT : public SimplicialLLT {
       const double l_ki = yi = yi / lx[lp[i]];
       const int p2 = lp[i] + m_nonZerosPerCol[i];
       int p = lp[i] + 1;
+      // Near the root the factor is all but dense, and a column's rows so far are often one run
+      // (ascending and distinct, so the last less the first tells): then the updates go over
+      // consecutive values, which the compiler does in vectors, each lane as the scalar code.
+      if (p < p2 && li[p2 - 1] - li[p] == p2 - 1 - p) {
+        double* to = y + li[p];
+        const double* from = lx + p;
+        const int count = p2 - p;
+        for (int q = 0; q < count; ++q) to[q] -= from[q] * yi;
+        p = p2;
+      }
       for (; p < p2; ++p) y[li[p]] -= lx[p] * yi;
       d -= l_ki * yi;
       li[p] = k;
