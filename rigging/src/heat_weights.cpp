@@ -833,6 +833,8 @@ std::vector<NearestBones> nearest_visible_bones(const Eigen::MatrixX3d& v,
     cz(j) = bones[j].center.z();
     radius(j) = bones[j].radius;
   }
+  const bool finite_bones =
+      cx.allFinite() && cy.allFinite() && cz.allFinite() && radius.allFinite();
   parallel_chunks(n, grain, threads, [&](int, int begin, int end) {
     Eigen::ArrayXd gap(b);
     std::vector<int> order(static_cast<std::size_t>(b));
@@ -841,7 +843,15 @@ std::vector<NearestBones> nearest_visible_bones(const Eigen::MatrixX3d& v,
     const auto gaps_to = [&](const Eigen::Vector3d& p) {
       // (centre - p).norm() - radius, term for term as Eigen's norm of a 3-vector sums them.
       gap = ((cx - p.x()).square() + (cy - p.y()).square() + (cz - p.z()).square()).sqrt() - radius;
+      // The first of the smallest gaps, as a scan that keeps the first smaller one finds it.
+      // Between finite points and spheres no gap is NaN: the minimum is found in vectors, then
+      // where it first is.
       int closest = 0;
+      if (finite_bones && p.allFinite()) {
+        const double smallest = gap.minCoeff();
+        while (gap[closest] != smallest) ++closest;
+        return closest;
+      }
       for (int j = 1; j < b; ++j) {
         if (gap[j] < gap[closest]) closest = j;
       }
