@@ -439,6 +439,123 @@ Permutation metis_inverse_permutation(const Eigen::SparseMatrix<double>& stiffne
   return pinv;
 }
 
+// What every factorization of one pattern shares (the symbolic part of the up-looking
+// algorithm Eigen's simplicial LLT uses). Row k of L has an entry L(k, i) for each i on the
+// paths up the elimination tree from the entries of the matrix's column k, each path stopping
+// below the nodes an earlier one took; the algorithm computes the last path first, each from
+// its lowest node up. So a row is kept as its paths in that order, each as its lowest node and
+// length (a few per row, where the row's entries are many), and the factorization follows the
+// parents without the walks' marks. For each column of L, where the run of consecutive rows
+// that ends it begins.
+struct FactorShape {
+  std::vector<int> row_start;    // row k's paths are [row_start[k], row_start[k + 1])
+  std::vector<int> path_from;    // per path: its lowest node
+  std::vector<int> path_length;  // per path: its nodes
+  std::vector<int> run_from;     // per column: the index of the first row of its last run
+};
+
+// One factorization's rows: the upper triangle of the permuted matrix, the factor being
+// computed (its pattern in place), which rows to compute, and per column of the factor how many
+// of its values are in place (1 for each column at the start). Where rows are kept (`again`),
+// those counts are moved on past the kept rows' values, which come first in a column's
+// ascending rows, as rows come in ascending order.
+struct FactorRows {
+  const Eigen::SparseMatrix<double>& a;
+  Eigen::SparseMatrix<double>& l;
+  const FactorShape& shape;
+  const int* parent;  // in the elimination tree
+  const char* redo;
+  bool again;
+  int* filled;
+  double shift_scale;
+  double shift_offset;
+};
+
+// Rows `order` of L that `f.redo` marks, each as Eigen's factorize_preordered computes it (LLT,
+// no shift), operation for operation; false where a pivot is not positive. `y` is n zeros, and
+// is again on return. Near the root the factor is all but dense, so a column's rows mostly end
+// in one long run: its updates to those rows go over consecutive values, in vectors of `Lanes`
+// doubles, each lane as the scalar code (every y is the same; each update is to its own row, so
+// their order does not matter).
+template <int Lanes>
+POSABLE_INLINE bool factor_rows_packs(const FactorRows& f, const std::vector<int>& order,
+                                      double* y) {
+  using P = typename Pack<Lanes>::type;
+  const int* ao = f.a.outerIndexPtr();
+  const int* ai = f.a.innerIndexPtr();
+  const double* ax = f.a.valuePtr();
+  const int* lp = f.l.outerIndexPtr();
+  const int* li = f.l.innerIndexPtr();
+  double* lx = f.l.valuePtr();
+  const int* start = f.shape.row_start.data();
+  const int* path_from = f.shape.path_from.data();
+  const int* path_length = f.shape.path_length.data();
+  const int* run_from = f.shape.run_from.data();
+  for (const int k : order) {
+    if (!f.redo[k]) continue;
+    for (int p = ao[k]; p < ao[k + 1]; ++p) {
+      if (ai[p] <= k) y[ai[p]] += ax[p];
+    }
+    double d = y[k] * f.shift_scale + f.shift_offset;
+    y[k] = 0.0;
+    for (int e = start[k]; e < start[k + 1]; ++e) {
+      for (int i = path_from[e], left = path_length[e]; left > 0; --left, i = f.parent[i]) {
+        if (f.again) {
+          while (li[lp[i] + f.filled[i]] < k) ++f.filled[i];
+        }
+        const int at = lp[i] + f.filled[i]++;
+        double yi = y[i];
+        y[i] = 0.0;
+        const double l_ki = yi = yi / lx[lp[i]];
+        int p = lp[i] + 1;
+        for (const int run = std::clamp(run_from[i], p, at); p < run; ++p) {
+          y[li[p]] -= lx[p] * yi;
+        }
+        double* to = y + li[p];  // the rows of the run, consecutive
+        const double* from = lx + p;
+        const int count = at - p;
+        int q = 0;
+        for (; q + Lanes <= count; q += Lanes) {
+          P t;
+          P v;
+          __builtin_memcpy(&t, to + q, sizeof(P));
+          __builtin_memcpy(&v, from + q, sizeof(P));
+          const P product = v * yi;
+          t = t - product;
+          __builtin_memcpy(to + q, &t, sizeof(P));
+        }
+        for (; q < count; ++q) to[q] -= from[q] * yi;
+        d -= l_ki * yi;
+        lx[at] = l_ki;
+      }
+    }
+    if (d <= 0.0) return false;
+    lx[lp[k]] = std::sqrt(d);
+  }
+  return true;
+}
+
+#ifdef POSABLE_SOLVE_X86
+__attribute__((target("avx"))) bool factor_rows_avx(const FactorRows& f,
+                                                    const std::vector<int>& order, double* y) {
+  return factor_rows_packs<4>(f, order, y);
+}
+__attribute__((target("avx512f"))) bool factor_rows_avx512(const FactorRows& f,
+                                                           const std::vector<int>& order,
+                                                           double* y) {
+  return factor_rows_packs<8>(f, order, y);
+}
+#endif
+
+bool factor_rows(const FactorRows& f, const std::vector<int>& order, double* y, int lanes) {
+#ifdef POSABLE_SOLVE_X86
+  if (lanes == 8) return factor_rows_avx512(f, order, y);
+  if (lanes == 4) return factor_rows_avx(f, order, y);
+#endif
+  static_cast<void>(lanes);
+  return factor_rows_packs<2>(f, order, y);
+}
+
 // Eigen's simplicial LLT with its numeric factorization spread over threads. Row k of L (the
 // up-looking algorithm Eigen uses) reads and extends only the columns of k's subtree in the
 // elimination tree, so disjoint subtrees are factored side by side, and the nodes above them
@@ -560,6 +677,53 @@ class ParallelLLT : public SimplicialLLT {
     }
   }
 
+  // After keep_permuted(): the factor's shape (see FactorShape), and its row indices, which are
+  // the same for every factorization and so are written once here.
+  void keep_shape() {
+    const Eigen::SparseMatrix<double>& ap = permuted_;
+    const auto n = static_cast<int>(ap.cols());
+    const int* lp = m_matrix.outerIndexPtr();
+    int* li = m_matrix.innerIndexPtr();
+    FactorShape& shape = shape_;
+    shape.row_start.assign(static_cast<std::size_t>(n) + 1, 0);
+    shape.path_from.clear();
+    shape.path_length.clear();
+    std::vector<int> tags(static_cast<std::size_t>(n), -1);
+    std::vector<int> filled(static_cast<std::size_t>(n), 0);
+    std::vector<std::array<int, 2>> paths;  // of one row, in the matrix's order
+    for (int k = 0; k < n; ++k) {
+      tags[k] = k;
+      paths.clear();
+      for (Eigen::SparseMatrix<double>::InnerIterator it(ap, k); it; ++it) {
+        int i = static_cast<int>(it.index());
+        if (i > k) continue;
+        const int from = i;
+        int length = 0;
+        for (; tags[i] != k; i = m_parent[i]) {
+          tags[i] = k;
+          ++length;
+        }
+        if (length > 0) paths.push_back({from, length});
+      }
+      for (auto path = paths.rbegin(); path != paths.rend(); ++path) {
+        shape.path_from.push_back((*path)[0]);
+        shape.path_length.push_back((*path)[1]);
+        int i = (*path)[0];
+        for (int left = (*path)[1]; left > 0; --left, i = m_parent[i]) {
+          li[lp[i] + ++filled[i]] = k;  // after the diagonal and the rows above k
+        }
+      }
+      li[lp[k]] = k;
+      shape.row_start[k + 1] = static_cast<int>(shape.path_from.size());
+    }
+    shape.run_from.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      int q = lp[i + 1] - 1;
+      while (q > lp[i] + 1 && li[q - 1] == li[q] - 1) --q;
+      shape.run_from[i] = std::max(q, lp[i] + 1);
+    }
+  }
+
   // factorize() of a + diag(d), for the `a` given to keep_permuted(), on up to `threads`
   // threads. The sums are those of adding d to a copy of a's values, so the factor is the same.
   //
@@ -568,7 +732,7 @@ class ParallelLLT : public SimplicialLLT {
   // whose d changed are computed again, and the rest are kept: the factor is still the one a
   // whole factorization makes, bit for bit. Moving a slider by one handle changes the heat near
   // one bone, which leaves about half of the work (most of it, for small changes) undone.
-  void factorize_parallel(const Eigen::VectorXd& d, int threads) {
+  void factorize_parallel(const Eigen::VectorXd& d, int threads, int lanes) {
     const auto n = static_cast<int>(d.size());
     Eigen::SparseMatrix<double>& ap = permuted_;
     std::copy(base_.begin(), base_.end(), ap.valuePtr());
@@ -576,31 +740,29 @@ class ParallelLLT : public SimplicialLLT {
     m_diag.resize(0);
     // The rows to compute: all, or the changed vertices and their ancestors.
     std::vector<char> redo(static_cast<std::size_t>(n), 1);
-    const bool partial = factored_d_.size() == static_cast<std::size_t>(n);
-    if (partial) {
+    const bool again = factored_d_.size() == static_cast<std::size_t>(n);
+    if (again) {
       std::fill(redo.begin(), redo.end(), char{0});
       for (int i = 0; i < n; ++i) {
         if (factored_d_[i] == d(i)) continue;
         for (int k = m_P.indices()(i); k >= 0 && !redo[k]; k = m_parent[k]) redo[k] = 1;
       }
     }
-    if (partial) {
-      // Every column's rows so far: its diagonal, then those of kept rows, skipped in row().
-      for (int i = 0; i < n; ++i) m_nonZerosPerCol[i] = 1;
-    }
     factored_d_.clear();  // until this factorization has succeeded
+    m_nonZerosPerCol.setOnes();
+    const FactorRows to_do{ap,
+                           m_matrix,
+                           shape_,
+                           m_parent.data(),
+                           redo.data(),
+                           again,
+                           m_nonZerosPerCol.data(),
+                           m_shiftScale,
+                           m_shiftOffset};
     std::atomic<bool> ok{true};
-    const auto rows = [&](const auto& order) {
+    const auto rows = [&](const std::vector<int>& order) {
       std::vector<double> y(static_cast<std::size_t>(n), 0.0);
-      std::vector<int> pattern(static_cast<std::size_t>(n));
-      std::vector<int> tags(static_cast<std::size_t>(n), -1);
-      for (int k : order) {
-        if (!redo[k]) continue;
-        if (!row(ap, k, y.data(), pattern.data(), tags.data(), partial)) {
-          ok = false;
-          return;
-        }
-      }
+      if (!factor_rows(to_do, order, y.data(), lanes)) ok = false;
     };
     if (subtrees_.empty() || threads <= 1) {
       std::vector<int> all(static_cast<std::size_t>(n));
@@ -614,67 +776,6 @@ class ParallelLLT : public SimplicialLLT {
     m_info = ok ? Eigen::Success : Eigen::NumericalIssue;
     m_factorizationIsOk = true;
     if (ok) factored_d_.assign(d.data(), d.data() + n);
-  }
-
-  // Row k of L, as Eigen's factorize_preordered computes it (LLT, no shift).
-  // With `again`, the other rows of the factor are already in place, so each column's count of
-  // rows so far is moved on past those of the kept rows (a column's rows are in ascending order,
-  // and rows come here in ascending order) rather than counted.
-  bool row(const Eigen::SparseMatrix<double>& ap, int k, double* y, int* pattern, int* tags,
-           bool again) {
-    const int n = static_cast<int>(ap.cols());
-    const int* lp = m_matrix.outerIndexPtr();
-    int* li = m_matrix.innerIndexPtr();
-    double* lx = m_matrix.valuePtr();
-    y[k] = 0.0;
-    int top = n;
-    tags[k] = k;
-    m_nonZerosPerCol[k] = 0;
-    for (Eigen::SparseMatrix<double>::InnerIterator it(ap, k); it; ++it) {
-      int i = static_cast<int>(it.index());
-      if (i <= k) {
-        y[i] += it.value();
-        int len = 0;
-        for (; tags[i] != k; i = m_parent[i]) {
-          pattern[len++] = i;
-          tags[i] = k;
-        }
-        while (len > 0) pattern[--top] = pattern[--len];
-      }
-    }
-    double d = y[k] * m_shiftScale + m_shiftOffset;
-    y[k] = 0.0;
-    for (; top < n; ++top) {
-      const int i = pattern[top];
-      if (again) {  // on past the kept rows, which come first in the column's ascending rows
-        while (li[lp[i] + m_nonZerosPerCol[i]] < k) ++m_nonZerosPerCol[i];
-      }
-      double yi = y[i];
-      y[i] = 0.0;
-      const double l_ki = yi = yi / lx[lp[i]];
-      const int p2 = lp[i] + m_nonZerosPerCol[i];
-      int p = lp[i] + 1;
-      // Near the root the factor is all but dense, and a column's rows so far are often one run
-      // (ascending and distinct, so the last less the first tells): then the updates go over
-      // consecutive values, which the compiler does in vectors, each lane as the scalar code.
-      if (p < p2 && li[p2 - 1] - li[p] == p2 - 1 - p) {
-        double* to = y + li[p];
-        const double* from = lx + p;
-        const int count = p2 - p;
-        for (int q = 0; q < count; ++q) to[q] -= from[q] * yi;
-        p = p2;
-      }
-      for (; p < p2; ++p) y[li[p]] -= lx[p] * yi;
-      d -= l_ki * yi;
-      li[p] = k;
-      lx[p] = l_ki;
-      ++m_nonZerosPerCol[i];
-    }
-    const int p = lp[k] + m_nonZerosPerCol[k]++;
-    li[p] = k;
-    if (d <= 0.0) return false;
-    lx[p] = std::sqrt(d);
-    return true;
   }
 
   // solve_block's L Lᵀ x = b, with x as there, on up to `threads` threads over the subtrees of
@@ -734,6 +835,7 @@ class ParallelLLT : public SimplicialLLT {
   std::vector<double> base_;                // P a Pᵀ's values
   std::vector<Eigen::Index> diagonal_;      // where each vertex's diagonal lies in permuted_
   std::vector<double> factored_d_;          // d of the factor in place; empty if there is none
+  FactorShape shape_;
 };
 
 }  // namespace
@@ -760,6 +862,7 @@ struct HeatSolver::Impl {
     solver.analyze(stiffness, metis_inverse_permutation(stiffness));
     solver.plan(threads);
     solver.keep_permuted(stiffness);
+    solver.keep_shape();
   }
 };
 
@@ -1103,7 +1206,8 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
   // One factorization of L + M H serves every bone.
   start = std::chrono::steady_clock::now();
   const Eigen::VectorXd mh = s.areas.cwiseProduct(heat);
-  s.solver.factorize_parallel(mh, s.threads);
+  const int lanes = vector_lanes(s.options.vector_lanes);
+  s.solver.factorize_parallel(mh, s.threads, lanes);
   if (s.solver.info() != Eigen::Success) {
     out.error = "the heat equation could not be factored (the mesh is too degenerate)";
     return out;
@@ -1124,7 +1228,6 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
   // rather than bones from all over: its right-hand sides are then non-zero only in a few
   // subtrees of the elimination tree, and the forward solve skips the rest.
   const std::vector<int> order = depth_first_order(parent, b);
-  const int lanes = vector_lanes(s.options.vector_lanes);
   struct Block {
     int first, width;
   };

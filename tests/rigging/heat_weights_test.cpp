@@ -213,8 +213,9 @@ TEST(HeatWeights, SameWeightsOnAnyThreadsAndWorkspaceBudget) {
 }
 
 TEST(HeatWeights, SameWeightsInVectorsOfAnyWidth) {
-  // The solves and the scaling in vectors of 2 doubles (as on phones), 4 and 8, where this
-  // processor has them: every operation is lane by lane, so the weights are the same bits.
+  // The factorization, the solves and the scaling in vectors of 2 doubles (as on phones), 4 and
+  // 8, where this processor has them: every operation is lane by lane, so the weights are the
+  // same bits.
   std::vector<HeatOptions> variants;
   for (int lanes : {2, 4, 8, 0}) {
     for (int threads : {1, 2}) {

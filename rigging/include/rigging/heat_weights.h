@@ -39,10 +39,10 @@ struct HeatOptions {
   /// that, one block at a time on every thread (a little slower on two threads, and memory that
   /// does not grow with the thread count). The weights are the same either way.
   double solve_workspace_bytes = 16.0 * 1024 * 1024;
-  /// Doubles per vector in the solves and the scaling: 0 the widest the processor has (on
-  /// x86-64 8 with AVX-512, 4 with AVX, else 2); 2, 4 or 8 ask for that width where the processor
-  /// has it (the next narrower where not). The weights are the same, bit for bit, for any; this
-  /// is there so that tests can show it.
+  /// Doubles per vector in the factorization, the solves and the scaling: 0 the widest the
+  /// processor has (on x86-64 8 with AVX-512, 4 with AVX, else 2); 2, 4 or 8 ask for that width
+  /// where the processor has it (the next narrower where not). The weights are the same, bit for
+  /// bit, for any; this is there so that tests can show it.
   int vector_lanes = 0;
 };
 
