@@ -556,11 +556,103 @@ bool factor_rows(const FactorRows& f, const std::vector<int>& order, double* y, 
   return factor_rows_packs<2>(f, order, y);
 }
 
+// Subtrees of a forest to do side by side on `threads` threads, and the nodes above them
+// (`top`, which wait for them). The forest is `nodes` (ascending, each parent after its
+// children, as in an elimination tree) with `parent` (-1 or a node of `nodes`), and `work` each
+// node's own. The heaviest subtree is taken apart (its root joins the top), again and again:
+// until every piece is small next to a thread's share, or the top holds too much of the work to
+// be worth it; or, `quickest`, as far as it goes, keeping the split where the top's work and the
+// most that a thread is given of the pieces (each, heaviest first, to the thread with least, as
+// parallel_chunks() hands them out) is least. Each subtree's nodes and the top in ascending
+// order, the heaviest subtree first; none where that leaves fewer than two.
+struct ForestSplit {
+  std::vector<std::vector<int>> subtrees;
+  std::vector<int> top;
+};
+
+ForestSplit split_forest(const std::vector<int>& nodes, const int* parent,
+                         const std::vector<double>& work, int threads, bool quickest) {
+  std::vector<double> total_of(work.size(), 0.0);  // a node's subtree
+  std::vector<std::vector<int>> children(work.size());
+  std::vector<int> roots;
+  double total = 0.0;
+  for (const int k : nodes) {
+    total_of[k] += work[k];
+    if (parent[k] >= 0) {
+      total_of[parent[k]] += total_of[k];
+      children[parent[k]].push_back(k);
+    } else {
+      roots.push_back(k);
+      total += total_of[k];
+    }
+  }
+  const auto heavier = [&](int a, int b) {
+    return total_of[a] < total_of[b] || (total_of[a] == total_of[b] && a < b);
+  };
+  const auto most_given = [&](const std::vector<int>& pieces) {
+    std::vector<int> order(pieces);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return heavier(b, a); });
+    std::vector<double> load(static_cast<std::size_t>(threads), 0.0);
+    for (const int k : order) *std::min_element(load.begin(), load.end()) += total_of[k];
+    return *std::max_element(load.begin(), load.end());
+  };
+  const double small = total / ((quickest ? 8.0 : 4.0) * threads);
+  std::vector<int> pieces = roots;
+  std::vector<int> taken;  // the roots taken apart, in turn
+  double top_work = 0.0;
+  double best = most_given(pieces);
+  std::size_t best_taken = 0;
+  std::make_heap(pieces.begin(), pieces.end(), heavier);
+  while (!pieces.empty() && total_of[pieces.front()] > small &&
+         (quickest || top_work < 0.3 * total)) {
+    std::pop_heap(pieces.begin(), pieces.end(), heavier);
+    const int k = pieces.back();
+    pieces.pop_back();
+    for (int c : children[k]) {
+      pieces.push_back(c);
+      std::push_heap(pieces.begin(), pieces.end(), heavier);
+    }
+    taken.push_back(k);
+    top_work += work[k];
+    if (quickest && top_work + most_given(pieces) < best) {
+      best = top_work + most_given(pieces);
+      best_taken = taken.size();
+    }
+  }
+  if (quickest) {  // back to the best split
+    taken.resize(best_taken);
+    pieces = roots;
+    for (const int k : taken) {
+      pieces.erase(std::find(pieces.begin(), pieces.end(), k));
+      pieces.insert(pieces.end(), children[k].begin(), children[k].end());
+    }
+  }
+  if (pieces.size() < 2) return {};
+  ForestSplit split;
+  split.top = std::move(taken);
+  std::sort(split.top.begin(), split.top.end());
+  std::sort(pieces.begin(), pieces.end(), [&](int a, int b) { return heavier(b, a); });
+  for (int root : pieces) {
+    std::vector<int> subtree;
+    std::vector<int> stack = {root};
+    while (!stack.empty()) {
+      const int k = stack.back();
+      stack.pop_back();
+      subtree.push_back(k);
+      stack.insert(stack.end(), children[k].begin(), children[k].end());
+    }
+    std::sort(subtree.begin(), subtree.end());
+    split.subtrees.push_back(std::move(subtree));
+  }
+  return split;
+}
+
 // Eigen's simplicial LLT with its numeric factorization spread over threads. Row k of L (the
 // up-looking algorithm Eigen uses) reads and extends only the columns of k's subtree in the
 // elimination tree, so disjoint subtrees are factored side by side, and the nodes above them
-// after, in order. Each row is computed exactly as Eigen computes it, operation for operation,
-// so the factor is the same, bit for bit, for any thread count.
+// after (those again in subtrees side by side, then the rest in order). Each row is computed
+// exactly as Eigen computes it, operation for operation, so the factor is the same, bit for bit,
+// for any thread count.
 class ParallelLLT : public SimplicialLLT {
  public:
   // analyzePattern(a) with the ordering given (`pinv`, as metis_inverse_permutation() gives it)
@@ -577,74 +669,36 @@ class ParallelLLT : public SimplicialLLT {
     analyzePattern_preordered(ap, false);
   }
 
-  // Splits the elimination tree into subtrees for `threads` after analyzePattern().
+  // Splits the elimination tree for `threads`, after keep_shape(): subtrees_ to factor side by
+  // side, then the nodes above them, top_, which are split again: top_subtrees_ side by side,
+  // then top_rest_ (the solves split only once). Below the top a node's work is taken as its
+  // column count squared; in it, where the factor is all but dense and a few long rows hold most
+  // of the work, as the updates that compute its row.
   void plan(int threads) {
     const auto n = static_cast<int>(m_parent.size());
     const int* lp = m_matrix.outerIndexPtr();
     subtrees_.clear();
     top_.clear();
     is_top_.clear();
+    top_subtrees_.clear();
+    top_rest_.clear();
     if (threads <= 1 || n < 2048) return;
-    // Work of a node ~ its column count squared; a subtree's is the sum over its nodes.
     std::vector<double> work(static_cast<std::size_t>(n));
-    std::vector<std::vector<int>> children(static_cast<std::size_t>(n));
-    std::vector<int> roots;
     for (int k = 0; k < n; ++k) {
-      const double c = lp[k + 1] - lp[k];
-      work[k] += c * c;
-      if (m_parent[k] >= 0) {
-        work[m_parent[k]] += work[k];
-        children[m_parent[k]].push_back(k);
-      } else {
-        roots.push_back(k);
-      }
+      const double count = lp[k + 1] - lp[k];
+      work[k] = count * count;
     }
-    double total = 0.0;
-    for (int r : roots) total += work[r];
-    // Take the heaviest subtree apart (its root joins the top) until every piece is small next
-    // to a thread's share, or the top holds too much of the work to be worth it.
-    const double piece = total / (4.0 * threads);
-    std::vector<int> pieces = roots;
-    double top_work = 0.0;
-    const auto heavier = [&](int a, int b) {
-      return work[a] < work[b] || (work[a] == work[b] && a < b);
-    };
-    std::make_heap(pieces.begin(), pieces.end(), heavier);
-    while (!pieces.empty() && work[pieces.front()] > piece && top_work < 0.3 * total) {
-      std::pop_heap(pieces.begin(), pieces.end(), heavier);
-      const int k = pieces.back();
-      pieces.pop_back();
-      double own = work[k];
-      for (int c : children[k]) {
-        own -= work[c];
-        pieces.push_back(c);
-        std::push_heap(pieces.begin(), pieces.end(), heavier);
-      }
-      top_.push_back(k);
-      top_work += own;
-    }
-    if (pieces.size() < 2) {
-      top_.clear();
-      return;
-    }
-    std::sort(top_.begin(), top_.end());
+    std::vector<int> all(static_cast<std::size_t>(n));
+    std::iota(all.begin(), all.end(), 0);
+    ForestSplit below = split_forest(all, m_parent.data(), work, threads, false);
+    if (below.subtrees.empty()) return;
+    subtrees_ = std::move(below.subtrees);
+    top_ = std::move(below.top);
     is_top_.assign(static_cast<std::size_t>(n), 0);
     for (const int k : top_) is_top_[k] = 1;
-    // Heaviest first, so threads finish together; each subtree's nodes in ascending order
-    // (children come before parents).
-    std::sort(pieces.begin(), pieces.end(), [&](int a, int b) { return heavier(b, a); });
-    for (int root : pieces) {
-      std::vector<int> nodes;
-      std::vector<int> stack = {root};
-      while (!stack.empty()) {
-        const int k = stack.back();
-        stack.pop_back();
-        nodes.push_back(k);
-        stack.insert(stack.end(), children[k].begin(), children[k].end());
-      }
-      std::sort(nodes.begin(), nodes.end());
-      subtrees_.push_back(std::move(nodes));
-    }
+    ForestSplit above = split_forest(top_, m_parent.data(), row_work_, threads, true);
+    top_subtrees_ = std::move(above.subtrees);
+    top_rest_ = top_subtrees_.empty() ? top_ : std::move(above.top);
   }
 
   // After analyzePattern(a): keeps P a Pᵀ (the upper triangle Eigen's factorize() permutes `a`
@@ -690,6 +744,7 @@ class ParallelLLT : public SimplicialLLT {
     shape.path_length.clear();
     std::vector<int> tags(static_cast<std::size_t>(n), -1);
     std::vector<int> filled(static_cast<std::size_t>(n), 0);
+    row_work_.assign(static_cast<std::size_t>(n), 1.0);
     std::vector<std::array<int, 2>> paths;  // of one row, in the matrix's order
     for (int k = 0; k < n; ++k) {
       tags[k] = k;
@@ -711,6 +766,7 @@ class ParallelLLT : public SimplicialLLT {
         int i = (*path)[0];
         for (int left = (*path)[1]; left > 0; --left, i = m_parent[i]) {
           li[lp[i] + ++filled[i]] = k;  // after the diagonal and the rows above k
+          row_work_[k] += filled[i];
         }
       }
       li[lp[k]] = k;
@@ -771,7 +827,11 @@ class ParallelLLT : public SimplicialLLT {
     } else {
       parallel_chunks(static_cast<int>(subtrees_.size()), 1, threads,
                       [&](int, int begin, int) { rows(subtrees_[begin]); });
-      if (ok) rows(top_);
+      if (ok) {
+        parallel_chunks(static_cast<int>(top_subtrees_.size()), 1, threads,
+                        [&](int, int begin, int) { rows(top_subtrees_[begin]); });
+      }
+      if (ok) rows(top_rest_);
     }
     m_info = ok ? Eigen::Success : Eigen::NumericalIssue;
     m_factorizationIsOk = true;
@@ -828,14 +888,17 @@ class ParallelLLT : public SimplicialLLT {
 
   [[nodiscard]] bool split() const { return !subtrees_.empty(); }
 
-  std::vector<std::vector<int>> subtrees_;  // disjoint subtrees, heaviest first
-  std::vector<int> top_;                    // the nodes above them, ascending
-  std::vector<char> is_top_;                // per node: in top_
-  Eigen::SparseMatrix<double> permuted_;    // P (a + diag(d)) Pᵀ, upper triangle
-  std::vector<double> base_;                // P a Pᵀ's values
-  std::vector<Eigen::Index> diagonal_;      // where each vertex's diagonal lies in permuted_
-  std::vector<double> factored_d_;          // d of the factor in place; empty if there is none
+  std::vector<std::vector<int>> subtrees_;      // disjoint subtrees, heaviest first
+  std::vector<int> top_;                        // the nodes above them, ascending
+  std::vector<char> is_top_;                    // per node: in top_
+  std::vector<std::vector<int>> top_subtrees_;  // of top_, side by side after subtrees_
+  std::vector<int> top_rest_;                   // the rest of top_, after them
+  Eigen::SparseMatrix<double> permuted_;        // P (a + diag(d)) Pᵀ, upper triangle
+  std::vector<double> base_;                    // P a Pᵀ's values
+  std::vector<Eigen::Index> diagonal_;          // where each vertex's diagonal lies in permuted_
+  std::vector<double> factored_d_;              // d of the factor in place; empty if there is none
   FactorShape shape_;
+  std::vector<double> row_work_;  // per row of L: 1 + the updates of y that compute it
 };
 
 }  // namespace
@@ -860,9 +923,9 @@ struct HeatSolver::Impl {
     vertex_normals_and_areas(m.positions, m.triangles, normals, areas);
     const Eigen::SparseMatrix<double> stiffness = cotangent_stiffness(m.positions, m.triangles);
     solver.analyze(stiffness, metis_inverse_permutation(stiffness));
-    solver.plan(threads);
     solver.keep_permuted(stiffness);
     solver.keep_shape();
+    solver.plan(threads);
   }
 };
 
