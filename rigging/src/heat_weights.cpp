@@ -614,9 +614,12 @@ ForestSplit split_forest(const std::vector<int>& nodes, const int* parent,
     }
     taken.push_back(k);
     top_work += work[k];
-    if (quickest && top_work + most_given(pieces) < best) {
-      best = top_work + most_given(pieces);
-      best_taken = taken.size();
+    if (quickest) {
+      const double t = top_work + most_given(pieces);
+      if (t < best) {
+        best = t;
+        best_taken = taken.size();
+      }
     }
   }
   if (quickest) {  // back to the best split
@@ -669,12 +672,12 @@ class ParallelLLT : public SimplicialLLT {
     analyzePattern_preordered(ap, false);
   }
 
-  // Splits the elimination tree for `threads`, after keep_shape(): subtrees_ to factor side by
-  // side, then the nodes above them, top_, which are split again: top_subtrees_ side by side,
-  // then top_rest_ (the solves split only once). Below the top a node's work is taken as its
-  // column count squared; in it, where the factor is all but dense and a few long rows hold most
-  // of the work, as the updates that compute its row.
-  void plan(int threads) {
+  // Splits the elimination tree for `threads`, with the row work keep_shape() gives: subtrees_
+  // to factor side by side, then the nodes above them, top_, which are split again:
+  // top_subtrees_ side by side, then top_rest_ (the solves split only once). Below the top a
+  // node's work is taken as its column count squared; in it, where the factor is all but dense
+  // and a few long rows hold most of the work, as the updates that compute its row.
+  void plan(int threads, const std::vector<double>& row_work) {
     const auto n = static_cast<int>(m_parent.size());
     const int* lp = m_matrix.outerIndexPtr();
     subtrees_.clear();
@@ -696,7 +699,7 @@ class ParallelLLT : public SimplicialLLT {
     top_ = std::move(below.top);
     is_top_.assign(static_cast<std::size_t>(n), 0);
     for (const int k : top_) is_top_[k] = 1;
-    ForestSplit above = split_forest(top_, m_parent.data(), row_work_, threads, true);
+    ForestSplit above = split_forest(top_, m_parent.data(), row_work, threads, true);
     top_subtrees_ = std::move(above.subtrees);
     top_rest_ = top_subtrees_.empty() ? top_ : std::move(above.top);
   }
@@ -732,8 +735,9 @@ class ParallelLLT : public SimplicialLLT {
   }
 
   // After keep_permuted(): the factor's shape (see FactorShape), and its row indices, which are
-  // the same for every factorization and so are written once here.
-  void keep_shape() {
+  // the same for every factorization and so are written once here. Returns each row's work for
+  // plan(): 1 + the updates of y that compute it.
+  std::vector<double> keep_shape() {
     const Eigen::SparseMatrix<double>& ap = permuted_;
     const auto n = static_cast<int>(ap.cols());
     const int* lp = m_matrix.outerIndexPtr();
@@ -744,7 +748,7 @@ class ParallelLLT : public SimplicialLLT {
     shape.path_length.clear();
     std::vector<int> tags(static_cast<std::size_t>(n), -1);
     std::vector<int> filled(static_cast<std::size_t>(n), 0);
-    row_work_.assign(static_cast<std::size_t>(n), 1.0);
+    std::vector<double> row_work(static_cast<std::size_t>(n), 1.0);
     std::vector<std::array<int, 2>> paths;  // of one row, in the matrix's order
     for (int k = 0; k < n; ++k) {
       tags[k] = k;
@@ -766,7 +770,7 @@ class ParallelLLT : public SimplicialLLT {
         int i = (*path)[0];
         for (int left = (*path)[1]; left > 0; --left, i = m_parent[i]) {
           li[lp[i] + ++filled[i]] = k;  // after the diagonal and the rows above k
-          row_work_[k] += filled[i];
+          row_work[k] += filled[i];
         }
       }
       li[lp[k]] = k;
@@ -778,6 +782,7 @@ class ParallelLLT : public SimplicialLLT {
       while (q > lp[i] + 1 && li[q - 1] == li[q] - 1) --q;
       shape.run_from[i] = std::max(q, lp[i] + 1);
     }
+    return row_work;
   }
 
   // factorize() of a + diag(d), for the `a` given to keep_permuted(), on up to `threads`
@@ -898,7 +903,6 @@ class ParallelLLT : public SimplicialLLT {
   std::vector<Eigen::Index> diagonal_;          // where each vertex's diagonal lies in permuted_
   std::vector<double> factored_d_;              // d of the factor in place; empty if there is none
   FactorShape shape_;
-  std::vector<double> row_work_;  // per row of L: 1 + the updates of y that compute it
 };
 
 }  // namespace
@@ -924,8 +928,7 @@ struct HeatSolver::Impl {
     const Eigen::SparseMatrix<double> stiffness = cotangent_stiffness(m.positions, m.triangles);
     solver.analyze(stiffness, metis_inverse_permutation(stiffness));
     solver.keep_permuted(stiffness);
-    solver.keep_shape();
-    solver.plan(threads);
+    solver.plan(threads, solver.keep_shape());
   }
 };
 
