@@ -22,6 +22,7 @@
 #include <Eigen/SparseCore>
 
 #include "bone_spacing.h"
+#include "huge_pages.h"
 #include "nearest_bones.h"
 #include "parallel.h"
 #include "ray_scene.h"
@@ -670,6 +671,9 @@ class ParallelLLT : public SimplicialLLT {
     Eigen::SparseMatrix<double> ap(a.rows(), a.cols());
     ap.selfadjointView<Eigen::Upper>() = a.selfadjointView<Eigen::Lower>().twistedBy(m_P);
     analyzePattern_preordered(ap, false);
+    // L's values and row indices are first written by keep_shape() and the first factorize().
+    prefer_huge_pages(m_matrix.valuePtr(), sizeof(double) * m_matrix.nonZeros());
+    prefer_huge_pages(m_matrix.innerIndexPtr(), sizeof(int) * m_matrix.nonZeros());
   }
 
   // Splits the elimination tree for `threads`, with the row work keep_shape() gives: subtrees_
@@ -1346,8 +1350,10 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
   }
   std::vector<NearestBones>().swap(nearest);
   out.weights.resize(n, b);
+  prefer_huge_pages(out.weights);
   const auto solve_bones = [&](int block_index, auto& x) {
     const Block& block = blocks[block_index];
+    prefer_huge_pages(x);
     x.setZero();
     for (int e = entries_from[block_index]; e < entries_from[block_index + 1]; ++e) {
       x(entries[e].row, entries[e].column) = entries[e].value;

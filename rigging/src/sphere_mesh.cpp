@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "extremities.h"
+#include "huge_pages.h"
 #include "parallel.h"
 #include "point_grid.h"
 #include "ray_scene.h"
@@ -371,7 +372,7 @@ class Collapser {
     const auto count = static_cast<int>(pairs.size());
     // Room for the growth the sweeps in collapse_next() allow, so that the queue never grows.
     std::vector<Candidate> all;
-    all.reserve(pairs.size() + pairs.size() / 4 + 1025);
+    reserve_on_huge_pages(all, pairs.size() + pairs.size() / 4 + 1025);
     all.resize(pairs.size());
     std::vector<char> valid(pairs.size(), 0);
     parallel_chunks(count, grain, threads, [&](int, int begin, int end) {
@@ -586,7 +587,7 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const RayScene&
   }
   const auto tips_done = std::chrono::steady_clock::now();
 
-  std::vector<Node> nodes(static_cast<std::size_t>(n));
+  std::vector<Node> nodes = vector_on_huge_pages<Node>(static_cast<std::size_t>(n));
   for (const auto& [a, b] : history.candidates) {
     nodes[a].neighbors.push_back(b);
     nodes[b].neighbors.push_back(a);
@@ -651,7 +652,7 @@ CollapseHistory build_collapse_history(const PreparedMesh& mesh, const RayScene&
   Collapser collapser(std::move(nodes), std::move(tip_terms), options);
   collapser.push_all(history.candidates, threads);
   const int target = std::max(options.stop_at, 1);
-  history.steps.reserve(static_cast<std::size_t>(std::max(n - target, 0)));
+  reserve_on_huge_pages(history.steps, static_cast<std::size_t>(std::max(n - target, 0)));
   CollapseStep step;
   for (int alive = n; alive > target && collapser.collapse_next(step); --alive) {
     history.steps.push_back(step);
