@@ -31,61 +31,51 @@ namespace posable::rigging {
 namespace {
 
 // Cotangent stiffness matrix: positive semi-definite, rows sum to zero. Assembled straight into
-// compressed columns (the vertex and its neighbours, sorted): each entry adds up its terms in the
-// order a list of triplets by triangle and corner would, from -0 (which leaves any first term as
-// it is), so the matrix is bit for bit the one Eigen's setFromTriplets makes of that list,
-// without the list (twelve triplets per triangle) or its sorting.
+// compressed columns (the vertex and its neighbours along `edges`, sorted): each entry adds up
+// its terms in the order a list of triplets by triangle and corner would, from -0 (which leaves
+// any first term as it is), so the matrix is bit for bit the one Eigen's setFromTriplets makes of
+// that list, without the list (twelve triplets per triangle) or its sorting.
 Eigen::SparseMatrix<double> cotangent_stiffness(const Eigen::MatrixX3d& v,
-                                                const Eigen::MatrixX3i& f) {
+                                                const Eigen::MatrixX3i& f,
+                                                const std::vector<std::array<int, 2>>& edges) {
   const auto n = static_cast<int>(v.rows());
-  std::vector<int> first(static_cast<std::size_t>(n) + 1, 0);
-  for (int i = 0; i < n; ++i) ++first[i + 1];  // the diagonal
-  for (Eigen::Index t = 0; t < f.rows(); ++t) {
-    for (int k = 0; k < 3; ++k) {
-      ++first[f(t, k) + 1];
-      ++first[f(t, (k + 1) % 3) + 1];
-    }
-  }
-  for (int i = 0; i < n; ++i) first[i + 1] += first[i];
-  std::vector<int> rows(static_cast<std::size_t>(first[n]));
-  {
-    std::vector<int> fill(first.begin(), first.end() - 1);
-    for (int i = 0; i < n; ++i) rows[fill[i]++] = i;
-    for (Eigen::Index t = 0; t < f.rows(); ++t) {
-      for (int k = 0; k < 3; ++k) {
-        const int a = f(t, k);
-        const int b = f(t, (k + 1) % 3);
-        rows[fill[a]++] = b;
-        rows[fill[b]++] = a;
-      }
-    }
-  }
-  Eigen::SparseMatrix<double> stiffness(n, n);
+  // Column c holds its lower neighbours, c, then its higher ones, each run ascending: the edges
+  // come sorted, so a sweep over them fills every run in order.
+  std::vector<int> lower(static_cast<std::size_t>(n), 0);
   std::vector<int> outer(static_cast<std::size_t>(n) + 1, 0);
-  std::vector<int> inner;
-  inner.reserve(rows.size());
-  for (int c = 0; c < n; ++c) {
-    const auto begin = rows.begin() + first[c];
-    const auto end = rows.begin() + first[c + 1];
-    std::sort(begin, end);
-    for (auto r = begin; r != end; ++r) {
-      if (r == begin || *r != *(r - 1)) inner.push_back(*r);
-    }
-    outer[c + 1] = static_cast<int>(inner.size());
+  for (int i = 0; i < n; ++i) ++outer[i + 1];  // the diagonal
+  for (const auto& [a, b] : edges) {
+    ++outer[a + 1];
+    ++outer[b + 1];
+    ++lower[b];
   }
-  stiffness.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  for (int i = 0; i < n; ++i) outer[i + 1] += outer[i];
+  Eigen::SparseMatrix<double> stiffness(n, n);
+  stiffness.resizeNonZeros(outer[n]);
   std::copy(outer.begin(), outer.end(), stiffness.outerIndexPtr());
-  std::copy(inner.begin(), inner.end(), stiffness.innerIndexPtr());
+  int* inner = stiffness.innerIndexPtr();
+  std::vector<int> diagonal(static_cast<std::size_t>(n));
+  {
+    std::vector<int> low(outer.begin(), outer.end() - 1);
+    std::vector<int> high(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      diagonal[i] = outer[i] + lower[i];
+      inner[diagonal[i]] = i;
+      high[i] = diagonal[i] + 1;
+    }
+    for (const auto& [a, b] : edges) {
+      inner[high[a]++] = b;
+      inner[low[b]++] = a;
+    }
+  }
   double* value = stiffness.valuePtr();
-  std::fill(value, value + inner.size(), -0.0);
+  std::fill(value, value + outer[n], -0.0);
   // A column holds a vertex and its few neighbours: a scan finds a row sooner than a search.
   const auto at = [&](int row, int col) -> double& {
     int p = outer[col];
     while (inner[p] != row) ++p;
     return value[p];
   };
-  std::vector<int> diagonal(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) diagonal[i] = static_cast<int>(&at(i, i) - value);
   for (Eigen::Index t = 0; t < f.rows(); ++t) {
     for (int k = 0; k < 3; ++k) {
       const int i = f(t, (k + 1) % 3);
@@ -929,7 +919,8 @@ struct HeatSolver::Impl {
       : mesh(m), options(o), threads(resolve_threads(o.threads)), rays(std::move(r)) {
     Eigen::MatrixX3d normals;
     vertex_normals_and_areas(m.positions, m.triangles, normals, areas);
-    const Eigen::SparseMatrix<double> stiffness = cotangent_stiffness(m.positions, m.triangles);
+    const Eigen::SparseMatrix<double> stiffness =
+        cotangent_stiffness(m.positions, m.triangles, m.edges);
     solver.analyze(stiffness, metis_inverse_permutation(stiffness));
     solver.keep_permuted(stiffness);
     solver.plan(threads, solver.keep_shape());

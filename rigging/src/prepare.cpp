@@ -221,9 +221,9 @@ PrepareResult prepare_mesh(std::span<const float> positions,
     ++report.unreferenced_vertices;
   }
 
-  // Connected parts and edge statistics. Edges are bucketed by their lower vertex (a counting
-  // sort), so only each vertex's few higher neighbours need sorting before runs are counted: far
-  // cheaper than sorting every edge, or a map, on large meshes.
+  // Connected parts, the edges and their statistics. Edges are bucketed by their lower vertex (a
+  // counting sort), so only each vertex's few higher neighbours need sorting before runs are
+  // counted: far cheaper than sorting every edge, or a map, on large meshes.
   UnionFind parts(next);
   std::vector<int> first(static_cast<std::size_t>(next) + 1, 0);
   for (int t = 0; t < mesh.triangles.rows(); ++t) {
@@ -246,11 +246,14 @@ PrepareResult prepare_mesh(std::span<const float> positions,
       }
     }
   }
+  // An edge of a closed surface is in two triangles: about half the half-edges.
+  mesh.edges.reserve(higher.size() / 2 + 1);
   for (int v = 0; v < next; ++v) {
     const auto begin = higher.begin() + first[v];
     const auto end = higher.begin() + first[v + 1];
     std::sort(begin, end);
     for (auto i = begin; i != end;) {
+      mesh.edges.push_back({v, *i});
       auto j = i;
       while (j != end && *j == *i) ++j;
       if (j - i == 1) ++report.boundary_edges;

@@ -119,7 +119,7 @@ RiggerResult Rigger::create_unguarded(const RigInput& input, const Progress& pro
         state->history = build_collapse_history(state->mesh, *rays, history_options,
                                                 sub_progress(progress, 0.05, 0.9));
         state->edges =
-            skin_edges(state->mesh.triangles, static_cast<int>(state->mesh.positions.rows()));
+            skin_edges(state->mesh.edges, static_cast<int>(state->mesh.positions.rows()));
       },
       [&] {
         const auto solver_start = std::chrono::steady_clock::now();

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cstring>
 #include <unordered_map>
+#include <utility>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -97,8 +98,12 @@ Skin limited_skin_of(WeightMatrix weights, const std::vector<std::array<int, 2>>
 }  // namespace
 
 SkinEdges skin_edges(const Eigen::MatrixX3i& triangles, int vertices) {
+  return skin_edges(unique_edges(triangles), vertices);
+}
+
+SkinEdges skin_edges(std::vector<std::array<int, 2>> edges, int vertices) {
   SkinEdges out;
-  out.edges = unique_edges(triangles);
+  out.edges = std::move(edges);
   out.search_place = search_places(out.edges, vertices);
   return out;
 }

@@ -307,16 +307,7 @@ void sort_unique(std::vector<std::array<int, 2>>& pairs, int n) {
 std::vector<std::array<int, 2>> candidate_pairs(const PreparedMesh& mesh, double distance,
                                                 int& bridges) {
   const auto n = static_cast<int>(mesh.positions.rows());
-  std::vector<std::array<int, 2>> pairs;
-  pairs.reserve(static_cast<std::size_t>(3 * mesh.triangles.rows()));
-  for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-    for (int k = 0; k < 3; ++k) {
-      const int a = mesh.triangles(t, k);
-      const int b = mesh.triangles(t, (k + 1) % 3);
-      pairs.push_back({std::min(a, b), std::max(a, b)});
-    }
-  }
-  sort_unique(pairs, n);
+  std::vector<std::array<int, 2>> pairs = mesh.edges;
   bridges = 0;
   if (mesh.part_count < 2 || distance <= 0.0) return pairs;
 

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
 
+#include <rigging/skin.h>
+
 #include "shapes.h"
 
 namespace posable::rigging {
@@ -103,6 +105,22 @@ TEST(Prepare, CountsSeparateParts) {
   const PrepareResult r = prepare_mesh(s.positions, s.triangles);
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r.mesh.part_count, 3);
+}
+
+TEST(Prepare, ListsEachEdgeOnceInOrderAsTheSkinFindsThem) {
+  // Boundary edges (an open strip), an edge of three triangles and separate parts.
+  test::Shape s = test::split_box({0, 0, 0}, {1, 1, 1});
+  s.append(test::uv_sphere({3, 0, 0}, 0.5, 8, 12));
+  const auto base = static_cast<std::uint32_t>(s.vertex_count());
+  s.positions.insert(s.positions.end(), {5, 0, 0, 6, 0, 0, 5, 1, 0, 6, 1, 0, 5, 0, 1});
+  s.triangles.insert(s.triangles.end(), {base, base + 1, base + 2, base + 1, base + 3, base + 2,
+                                         base, base + 4, base + 1});
+  s.triangles.insert(s.triangles.end(), {base, base + 1, base + 3});
+  const PrepareResult r = prepare_mesh(s.positions, s.triangles);
+  ASSERT_TRUE(r.ok());
+  ASSERT_GT(r.mesh.report.boundary_edges, 0);
+  ASSERT_GT(r.mesh.report.non_manifold_edges, 0);
+  EXPECT_EQ(r.mesh.edges, unique_edges(r.mesh.triangles));
 }
 
 TEST(Prepare, RejectsBadInputWithAMessage) {

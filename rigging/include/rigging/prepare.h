@@ -2,6 +2,7 @@
 // Turns any triangle input into the clean, welded, unit-sized mesh the rest of rigging works on,
 // keeping the maps back to the input's vertices and to its original placement.
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -25,6 +26,9 @@ struct PreparedMesh {
   Eigen::MatrixX3i triangles;  // cleaned: no degenerate or duplicate triangles
   std::vector<int> welded_of;  // input vertex -> welded vertex (always valid)
   std::vector<int> part_of;    // welded vertex -> connected part, 0-based
+  /// Each edge of the triangles once, as (a, b) with a < b, in ascending order (what the
+  /// collapses, the heat equation's pattern and the skin each need; found once, here).
+  std::vector<std::array<int, 2>> edges;
   int part_count = 0;
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  // input = positions * scale + center
   double scale = 1.0;

@@ -56,6 +56,10 @@ struct SkinEdges {
 /// The SkinEdges of a mesh of `vertices` vertices and these triangles.
 SkinEdges skin_edges(const Eigen::MatrixX3i& triangles, int vertices);
 
+/// The SkinEdges of a mesh of `vertices` vertices whose edges are known (as unique_edges() gives
+/// them, PreparedMesh::edges).
+SkinEdges skin_edges(std::vector<std::array<int, 2>> edges, int vertices);
+
 /// limited_skin() with the SkinEdges of the welded mesh given, so that a caller skinning the same
 /// mesh again and again finds them once. The same skin and stats as the overloads above.
 Skin limited_skin(WeightMatrix weights, const SkinEdges& edges, const std::vector<int>& part_of,
