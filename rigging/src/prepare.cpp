@@ -94,12 +94,15 @@ PrepareResult prepare_mesh(std::span<const float> positions,
   const Eigen::MatrixX3d normalized = (input.rowwise() - mesh.center.transpose()) / diagonal;
 
   // Weld used vertices: each joins the group of the lowest-index earlier vertex within the
-  // tolerance, so a group's position is that of its first vertex.
+  // tolerance, so a group's position is that of its first vertex. The grid's cells are eight
+  // tolerances wide: a ball whose radius is a cell always overlaps two cells on every axis (eight
+  // lookups a vertex); one whose radius is an eighth of a cell does on an axis a quarter of the
+  // time (about two lookups).
   const double tol = options.weld_tolerance;
   std::vector<int> weld(static_cast<std::size_t>(n), -1);
   std::vector<int> representatives;
   {
-    PointGrid grid(normalized, std::max(tol, 1e-9));
+    PointGrid grid(normalized, 8.0 * std::max(tol, 1e-9));
     for (int i = 0; i < n; ++i) {
       if (!used[i]) continue;
       int target = i;
