@@ -395,6 +395,27 @@ TEST(Import, ObjNegativeIndicesContinuationsAndSpacedLibraryNames) {
   EXPECT_EQ(m.uvs[m.indices[1]], glm::vec2(1.0f, 0.0f));
 }
 
+TEST(Import, ObjColoursFromAVertexOnAndCornersWithoutUvsOrNormals) {
+  ScratchDir dir("import_obj_late_colour");
+  write_file(dir.file("late.obj"),
+             "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
+             "v 2 0 0 1 0 0\nvt 0.5 0.25\nvn 0 2 0\nf 2/1/1 4 3\n");
+  const LoadResult r = load_model(dir.file("late.obj"));
+  ASSERT_TRUE(r.ok()) << r.error;
+  const Mesh& m = r.model.meshes.at(0);
+  // File vertex 2 twice (bare, then with its uv and normal), then vertex 4 (red).
+  EXPECT_EQ(m.indices, (std::vector<std::uint32_t>{0, 1, 2, 3, 4, 2}));
+  ASSERT_EQ(m.positions.size(), 5u);
+  ASSERT_EQ(m.colors.size(), 5u);
+  ASSERT_EQ(m.uvs.size(), 5u);
+  ASSERT_EQ(m.normals.size(), 5u);
+  for (std::uint32_t v = 0; v < 5; ++v) {
+    EXPECT_EQ(m.colors[v], v == 4 ? glm::vec4(1, 0, 0, 1) : glm::vec4(1.0f)) << v;
+    EXPECT_EQ(m.uvs[v], v == 3 ? glm::vec2(0.5f, 0.25f) : glm::vec2(0.0f)) << v;
+    EXPECT_EQ(m.normals[v], v == 3 ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1)) << v;
+  }
+}
+
 TEST(Import, StlBinaryOrAsciiByContentNotHeader) {
   const LoadResult binary = load_model(POSABLE_TEST_DATA "/bad/binary_says_solid.stl");
   ASSERT_TRUE(binary.ok()) << binary.error;

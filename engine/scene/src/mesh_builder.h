@@ -39,6 +39,10 @@ class MeshBuilder {
   /// Adds one triangle over mesh vertices, with the same limit as polygon().
   bool triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
 
+  /// Room for about this many mesh vertices and triangles, where a format knows or can count
+  /// them before it reads: a large mesh then grows no array by copying it.
+  void reserve(std::size_t vertices, std::size_t triangles);
+
   /// Polygons skipped for having fewer than 3 corners.
   [[nodiscard]] std::size_t skipped() const { return skipped_; }
   [[nodiscard]] const std::string& error() const { return error_; }
@@ -51,6 +55,9 @@ class MeshBuilder {
 
  private:
   const ImportLimits& limits_;
+  // Its uvs, normals and colours stay empty while every vertex has the default (zero, zero,
+  // white), and are filled out where one does not, or in finish() where the mesh has them: a
+  // mesh without them writes no array it then drops.
   Mesh mesh_;
   std::vector<std::uint32_t> first_;  // per file vertex: its first mesh vertex, or none
   std::vector<std::uint32_t> next_;   // per mesh vertex: the next one of the same file vertex

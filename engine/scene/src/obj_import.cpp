@@ -37,9 +37,11 @@ bool resolve(std::string_view token, std::size_t count, const char* what, std::s
 
 class ObjReader {
  public:
-  ObjReader(const ImportLimits& limits, LoadResult& out) : builder_(limits), out_(out) {}
+  ObjReader(const ImportLimits& limits, LoadResult& out)
+      : limits_(limits), builder_(limits), out_(out) {}
 
   std::string read(std::string_view text) {
+    reserve_for(text);
     LineReader lines(text);
     std::string_view raw;
     std::string joined;
@@ -81,9 +83,7 @@ class ObjReader {
       out_.warnings.push_back(std::to_string(builder_.skipped()) +
                               " face(s) with fewer than 3 corners were skipped");
     }
-    Mesh mesh = builder_.finish();
-    if (!any_color_) mesh.colors.clear();
-    out_.model.meshes.push_back(std::move(mesh));
+    out_.model.meshes.push_back(builder_.finish());
     return {};
   }
 
@@ -110,6 +110,7 @@ class ObjReader {
              " has a NaN or infinite coordinate";
     }
     builder_.positions.emplace_back(v[0], v[1], v[2]);
+    // Colours stay empty until a vertex has one; the vertices before it are white.
     glm::vec4 color(1.0f);
     if (colored) {
       any_color_ = true;
@@ -117,8 +118,9 @@ class ObjReader {
         color[c] =
             std::isfinite(v[3 + c]) ? static_cast<float>(std::clamp(v[3 + c], 0.0, 1.0)) : 1.0f;
       }
+      builder_.colors.resize(builder_.positions.size() - 1, glm::vec4(1.0f));
     }
-    builder_.colors.push_back(color);
+    if (any_color_) builder_.colors.push_back(color);
     return {};
   }
 
@@ -177,6 +179,25 @@ class ObjReader {
     return {};
   }
 
+  // Room for the vertices and faces the text's lines start (continued lines aside), counted
+  // before any is read, so that no array of a large model grows by copying.
+  void reserve_for(std::string_view text) {
+    std::size_t vertices = 0;
+    std::size_t faces = 0;
+    for (std::size_t at = 0; at + 1 < text.size();) {
+      if (text[at + 1] == ' ' || text[at + 1] == '\t') {
+        vertices += text[at] == 'v' ? 1 : 0;
+        faces += text[at] == 'f' ? 1 : 0;
+      }
+      const std::size_t end = text.find('\n', at);
+      if (end == std::string_view::npos) break;
+      at = end + 1;
+    }
+    builder_.positions.reserve(std::min<std::size_t>(vertices, limits_.max_vertices));
+    builder_.reserve(vertices, faces);
+  }
+
+  const ImportLimits& limits_;
   MeshBuilder builder_;
   LoadResult& out_;
   std::vector<std::string_view> tokens_;

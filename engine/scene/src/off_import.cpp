@@ -81,6 +81,7 @@ void read_off(std::string_view text, const ImportLimits& limits, LoadResult& out
   }
   MeshBuilder b(limits);
   const auto n = static_cast<std::size_t>(nv);
+  b.reserve(n, static_cast<std::size_t>(nf));
   b.positions.resize(n);
   if (normal) b.normals.resize(n);
   if (color) b.colors.assign(n, glm::vec4(1.0f));

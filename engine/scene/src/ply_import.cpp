@@ -506,6 +506,7 @@ class PlyReader {
 
   std::string build() {
     MeshBuilder& b = builder_;
+    b.reserve(b.positions.size(), face_ends_.size());
     std::vector<std::uint32_t> polygon;
     std::size_t start = 0;
     const bool corner_uvs = !texcoord_values_.empty();
