@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <system_error>
@@ -32,6 +33,17 @@ double number(const json& object, const char* key, const std::string& where) {
 
 double number_or(const json& object, const char* key, double fallback, const std::string& where) {
   return object.contains(key) ? number(object, key, where) : fallback;
+}
+
+// A number that is an int: whole, and in an int's range (a cast of any other is undefined).
+int whole_number(double v, const char* key, const std::string& where) {
+  if (v != std::floor(v) || v < std::numeric_limits<int>::min() ||
+      v > std::numeric_limits<int>::max()) {
+    fail(where + ": \"" + key + "\" must be a whole number from " +
+         std::to_string(std::numeric_limits<int>::min()) + " to " +
+         std::to_string(std::numeric_limits<int>::max()));
+  }
+  return static_cast<int>(v);
 }
 
 std::string text_or(const json& object, const char* key, const std::string& fallback,
@@ -84,10 +96,13 @@ SessionDescription parse(const json& j, const std::string& where) {
     fail(where + ": \"format\" must be \"posable-session\"");
   }
   SessionDescription d;
-  d.version = static_cast<int>(number(j, "version", where));
-  if (d.version != 1) {
-    fail(where + ": version " + std::to_string(d.version) + " is not supported (expected 1)");
+  const double version = number(j, "version", where);
+  if (version != 1) {
+    char shown[32];
+    std::snprintf(shown, sizeof(shown), "%.17g", version);
+    fail(where + ": version " + shown + " is not supported (expected 1)");
   }
+  d.version = 1;
 
   const json& image = object_at(j, "image", where);
   const double width = number(image, "width", where + " image");
@@ -166,7 +181,8 @@ SessionDescription parse(const json& j, const std::string& where) {
     for (const json& p : j["planes"]) {
       if (!p.is_object()) fail(where + ": each plane must be an object");
       Plane plane;
-      plane.id = static_cast<int>(number_or(p, "id", static_cast<double>(d.planes.size()), where));
+      plane.id = whole_number(number_or(p, "id", static_cast<double>(d.planes.size()), where), "id",
+                              where + " plane");
       const auto c = numbers(p, "center", 3, where + " plane");
       const auto q = numbers(p, "rotation", 4, where + " plane");
       const auto e = numbers(p, "extent", 2, where + " plane");

@@ -87,6 +87,18 @@ TEST(Session, JsonErrorsNameTheFileAndTheField) {
       {base + R"(, "light": {"ambient_intensity": 1}})", "missing \"color\""},
       {R"({"format": "posable-session", "version": 1, "image": {"width": 64.5, "height": 48}})",
        "whole pixels"},
+      {R"({"format": "posable-session", "version": 4294967296})",
+       "version 4294967296 is not supported (expected 1)"},
+      {R"({"format": "posable-session", "version": 1.5})", "version 1.5 is not supported"},
+      {base + R"(, "planes": [{"id": 1e10, "center": [0, 0, 0], "rotation": [0, 0, 0, 1],
+                                "extent": [1, 1]}]})",
+       "plane: \"id\" must be a whole number"},
+      {base + R"(, "planes": [{"id": 2.5, "center": [0, 0, 0], "rotation": [0, 0, 0, 1],
+                                "extent": [1, 1]}]})",
+       "plane: \"id\" must be a whole number"},
+      {base + R"(, "planes": [{"id": -3, "center": [0, 0, 0], "rotation": [0, 0, 0, 1],
+                                "extent": [1, 1]}]})",
+       ""},
   };
   for (const Case& c : cases) {
     ASSERT_TRUE(write_file_atomic(dir / "session.json", c.json));

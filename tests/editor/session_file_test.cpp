@@ -90,6 +90,10 @@ TEST(SessionFile, BadFilesGiveErrorsAndLeaveTheStateAlone) {
       {"array.json", "[1, 2]"},
       {"other.json", R"({"format": "something-else", "version": 1})"},
       {"version.json", R"({"format": "posable-session", "version": 9})"},
+      // 2^32 + 1, which an int cast would read as 1.
+      {"wrapped_version.json",
+       R"({"format":"posable-session","version":4294967297,"model":"m.glb","handles":4,
+           "placement":{"position":[0,0,0],"yaw":0,"scale":1}})"},
       {"nomodel.json", R"({"format": "posable-session", "version": 1, "handles": 3})"},
       {"handles.json",
        R"({"format":"posable-session","version":1,"model":"m.glb","handles":-4,

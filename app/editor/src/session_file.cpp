@@ -76,7 +76,7 @@ bool read_session(const std::string& text, SessionState& state, std::string& err
     return false;
   }
   if (!j.contains("version") || !j["version"].is_number_integer() ||
-      j["version"].get<int>() != format_version) {
+      j["version"].get<long long>() != format_version) {
     error = "has an unsupported \"version\" (this build reads version 1)";
     return false;
   }
