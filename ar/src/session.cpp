@@ -35,6 +35,12 @@ double number_or(const json& object, const char* key, double fallback, const std
   return object.contains(key) ? number(object, key, where) : fallback;
 }
 
+std::string format_number(double v, const char* format) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), format, v);
+  return buf;
+}
+
 // A number that is an int: whole, and in an int's range (a cast of any other is undefined).
 int whole_number(double v, const char* key, const std::string& where) {
   if (v != std::floor(v) || v < std::numeric_limits<int>::min() ||
@@ -98,9 +104,7 @@ SessionDescription parse(const json& j, const std::string& where) {
   SessionDescription d;
   const double version = number(j, "version", where);
   if (version != 1) {
-    char shown[32];
-    std::snprintf(shown, sizeof(shown), "%.17g", version);
-    fail(where + ": version " + shown + " is not supported (expected 1)");
+    fail(where + ": version " + format_number(version, "%.17g") + " is not supported (expected 1)");
   }
   d.version = 1;
 
@@ -255,12 +259,6 @@ void for_each_line(const std::string& text, F per_line) {
     if (!f.empty() && f[0][0] != '#') per_line(line_number, f);
     start = end + 1;
   }
-}
-
-std::string format_number(double v, const char* format) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), format, v);
-  return buf;
 }
 
 }  // namespace
