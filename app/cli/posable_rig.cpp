@@ -10,6 +10,7 @@
 #include <iostream>
 #include <string>
 
+#include <base/huge_page_heap.h>
 #include <editor/model_rig.h>
 #include <scene/export.h>
 #include <scene/import.h>
@@ -143,6 +144,7 @@ void end_progress_line(bool quiet) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  posable::restart_with_huge_page_heap(argv);
   Arguments args;
   bool help = false;
   if (const int code = parse(argc, argv, args, help); code != kOk) return code;

@@ -1,6 +1,7 @@
 # posable::base: what every module shares and nothing else: the one result type for expected
-# failures and the one atomic file writer. The C++ standard library and POSIX only, so that every
-# module (rigging included) and every platform can use it.
+# failures, the one atomic file writer, and the restart with glibc's huge-page heap that the
+# desktop programs ask for. The C++ standard library and POSIX only, so that every module (rigging
+# included) and every platform can use it.
 file(GLOB base_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(posable_base ${base_sources})
 add_library(posable::base ALIAS posable_base)

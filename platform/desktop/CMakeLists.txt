@@ -3,4 +3,4 @@
 find_package(glfw3 3.3 REQUIRED)
 
 add_executable(posable main.cpp glfw_loop.cpp)
-target_link_libraries(posable PRIVATE posable::simulator glfw posable_warnings)
+target_link_libraries(posable PRIVATE posable::base posable::simulator glfw posable_warnings)

@@ -2,12 +2,14 @@
 #include <cstdio>
 #include <string>
 
+#include <base/huge_page_heap.h>
 #include <simulator/config.h>
 #include <simulator/desktop.h>
 
 #include "glfw_loop.h"
 
 int main(int argc, char** argv) {
+  posable::restart_with_huge_page_heap(argv);
   posable::simulator::Config config;
   const std::string problem = posable::simulator::parse_command_line(argc, argv, config);
   if (!problem.empty()) {

@@ -32,6 +32,7 @@
 #include <tuple>
 #include <vector>
 
+#include <base/huge_page_heap.h>
 #include <editor/model_rig.h>
 #include <rigging/rig.h>
 #include <scene/import.h>
@@ -482,6 +483,8 @@ void end_to_end_table(const std::vector<std::string>& scans, int repeats) {
 }  // namespace
 
 int main(int argc, char** argv) {  // NOLINT(bugprone-exception-escape): a tool may end on one
+  // As posable-rig and the simulator do, so that the in-process tables measure the same heap.
+  posable::restart_with_huge_page_heap(argv);
   bool models = false, scaling = false, slider = false, end_to_end = false;
   int repeats = 5;
   std::vector<std::string> scans;
