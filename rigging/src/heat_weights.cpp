@@ -400,22 +400,24 @@ using Metis = Eigen::MetisOrdering<int>;
 using SimplicialLLT = Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Metis>;
 using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
 
-// The inverse of the fill-reducing permutation Eigen's MetisOrdering finds for `stiffness`,
-// whose pattern is symmetric and each column's rows ascending: so its graph is the pattern
-// without the diagonal, which Eigen would build from two more copies of the matrix. Empty where
-// METIS fails, as Eigen's is.
-Permutation metis_inverse_permutation(const Eigen::SparseMatrix<double>& stiffness) {
-  const auto n = static_cast<int>(stiffness.cols());
-  const int* outer = stiffness.outerIndexPtr();
-  const int* inner = stiffness.innerIndexPtr();
+// The inverse of the fill-reducing permutation Eigen's MetisOrdering finds for the stiffness
+// matrix of a mesh with these `edges` (each once, ascending as prepare_mesh lists them): its graph
+// is the matrix's pattern without the diagonal, each vertex's neighbours ascending as the
+// matrix's columns hold them, so the edges alone give METIS the same graph before any value is
+// known. Empty where METIS fails, as Eigen's is.
+Permutation metis_inverse_permutation(const std::vector<std::array<int, 2>>& edges, int n) {
   std::vector<idx_t> xadj(static_cast<std::size_t>(n) + 1, 0);
-  std::vector<idx_t> adjncy;
-  adjncy.reserve(static_cast<std::size_t>(stiffness.nonZeros()));
-  for (int v = 0; v < n; ++v) {
-    for (int p = outer[v]; p < outer[v + 1]; ++p) {
-      if (inner[p] != v) adjncy.push_back(inner[p]);
-    }
-    xadj[v + 1] = static_cast<idx_t>(adjncy.size());
+  for (const auto& [a, b] : edges) {
+    ++xadj[a + 1];
+    ++xadj[b + 1];
+  }
+  for (int v = 0; v < n; ++v) xadj[v + 1] += xadj[v];
+  // Sorted edges give each vertex its lower neighbours first, ascending, then its higher ones.
+  std::vector<idx_t> adjncy(static_cast<std::size_t>(xadj[n]));
+  std::vector<idx_t> next(xadj.begin(), xadj.end() - 1);
+  for (const auto& [a, b] : edges) {
+    adjncy[next[a]++] = b;
+    adjncy[next[b]++] = a;
   }
   idx_t count = n;
   std::vector<idx_t> perm(static_cast<std::size_t>(n));
@@ -917,11 +919,21 @@ struct HeatSolver::Impl {
 
   Impl(const PreparedMesh& m, std::shared_ptr<const RayScene> r, const HeatOptions& o)
       : mesh(m), options(o), threads(resolve_threads(o.threads)), rays(std::move(r)) {
-    Eigen::MatrixX3d normals;
-    vertex_normals_and_areas(m.positions, m.triangles, normals, areas);
-    const Eigen::SparseMatrix<double> stiffness =
-        cotangent_stiffness(m.positions, m.triangles, m.edges);
-    solver.analyze(stiffness, metis_inverse_permutation(stiffness));
+    // METIS, the longest part, needs only the edges: the areas and the stiffness's values are
+    // found beside it.
+    Permutation ordering;
+    Eigen::SparseMatrix<double> stiffness;
+    run_both(
+        threads,
+        [&] {
+          ordering = metis_inverse_permutation(m.edges, static_cast<int>(m.positions.rows()));
+        },
+        [&] {
+          Eigen::MatrixX3d normals;
+          vertex_normals_and_areas(m.positions, m.triangles, normals, areas);
+          stiffness = cotangent_stiffness(m.positions, m.triangles, m.edges);
+        });
+    solver.analyze(stiffness, ordering);
     solver.keep_permuted(stiffness);
     solver.plan(threads, solver.keep_shape());
   }
