@@ -1222,7 +1222,9 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
     out.error = "no bones to weight";
     return out;
   }
-  if (!s.rays) s.rays = std::make_shared<const RayScene>(s.mesh.positions, s.mesh.triangles);
+  if (!s.rays) {
+    s.rays = std::make_shared<const RayScene>(s.mesh.positions, s.mesh.triangles, s.threads);
+  }
   if (!s.rays->ok()) {
     out.error = s.rays->error();
     return out;

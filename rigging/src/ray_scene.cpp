@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <string>
 #include <utility>
@@ -15,11 +16,13 @@
 namespace posable::rigging {
 namespace {
 
-// An Embree device and the first error Embree reported on it. Scenes hold it by shared_ptr, so
-// it lives exactly as long as some scene uses it.
+// An Embree device that builds on `threads` threads (0: every hardware thread) and the first
+// error Embree reported on it. Scenes hold it by shared_ptr, so it lives exactly as long as some
+// scene uses it.
 class Device {
  public:
-  Device() : handle_(rtcNewDevice("verbose=0")) {
+  explicit Device(int threads)
+      : handle_(rtcNewDevice(("verbose=0,threads=" + std::to_string(threads)).c_str())) {
     if (handle_ == nullptr) {
       record(rtcGetDeviceError(nullptr), "Embree could not create a device");
       return;
@@ -61,15 +64,16 @@ class Device {
   std::string error_;
 };
 
-// The device every live scene shares; a new one once the last scene has gone.
-std::shared_ptr<Device> shared_device() {
+// The device every live scene of one build thread count shares; a new one once the last such
+// scene has gone.
+std::shared_ptr<Device> shared_device(int threads) {
   static std::mutex mutex;
-  static std::weak_ptr<Device> current;
+  static std::map<int, std::weak_ptr<Device>> current;
   const std::lock_guard lock(mutex);
-  std::shared_ptr<Device> device = current.lock();
+  std::shared_ptr<Device> device = current[threads].lock();
   if (!device) {
-    device = std::make_shared<Device>();
-    current = device;
+    device = std::make_shared<Device>(threads);
+    current[threads] = device;
   }
   return device;
 }
@@ -179,7 +183,9 @@ struct Query {
 }  // namespace
 
 struct RayScene::Impl {
-  std::shared_ptr<Device> device = shared_device();
+  explicit Impl(int threads) : device(shared_device(std::max(threads, 0))) {}
+
+  std::shared_ptr<Device> device;
   RTCScene scene = nullptr;
   std::string error;
   Faces faces;
@@ -189,8 +195,9 @@ struct RayScene::Impl {
   }
 };
 
-RayScene::RayScene(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& triangles)
-    : impl_(std::make_unique<Impl>()) {
+RayScene::RayScene(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& triangles,
+                   int build_threads)
+    : impl_(std::make_unique<Impl>(build_threads)) {
   Impl& s = *impl_;
   const RTCDevice device = s.device->handle();
   if (device == nullptr) {

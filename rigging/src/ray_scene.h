@@ -17,9 +17,12 @@ class RayScene {
   /// matrices may go after construction. Any thread. If Embree fails (no device, out of memory)
   /// ok() is false, error() says why, and every query finds nothing.
   ///
-  /// Every live scene shares one Embree device (creating a device starts Embree's worker
-  /// threads); the device goes with the last scene that holds it.
-  RayScene(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& triangles);
+  /// Embree builds the BVH on `build_threads` threads, the calling one among them (0: every
+  /// hardware thread); the queries' answers do not depend on it. The live scenes of one build
+  /// thread count share one Embree device (creating a device starts Embree's worker threads);
+  /// the device goes with the last scene that holds it.
+  RayScene(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3i& triangles,
+           int build_threads = 0);
   ~RayScene();
   RayScene(const RayScene&) = delete;
   RayScene& operator=(const RayScene&) = delete;

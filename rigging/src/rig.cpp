@@ -113,7 +113,11 @@ RiggerResult Rigger::create_unguarded(const RigInput& input, const Progress& pro
       state->threads,
       [&] {
         const auto phase = std::chrono::steady_clock::now();
-        rays = std::make_shared<const RayScene>(state->mesh.positions, state->mesh.triangles);
+        // The analysis beside it keeps one of the rig's threads busy; Embree's workers on that
+        // one too would only take turns with it (on 2 cores the build takes 45 ms rather than 35
+        // at 50k vertices).
+        rays = std::make_shared<const RayScene>(state->mesh.positions, state->mesh.triangles,
+                                                std::max(state->threads - 1, 1));
         report.scene_seconds = seconds_since(phase);
         if (!rays->ok()) return;
         state->history = build_collapse_history(state->mesh, *rays, history_options,

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -47,6 +49,60 @@ Mesh cube_with_sheet() {
   m.triangles.row(t + 2) << first, first + 2, first + 1;  // down
   m.triangles.row(t + 3) << first, first + 3, first + 2;
   return m;
+}
+
+// A closed UV sphere of radius 1 about the origin, `rings` by `segments` quads (two triangles
+// each, fans at the poles): enough triangles for Embree to build in parallel.
+Mesh uv_sphere(int rings, int segments) {
+  Mesh m;
+  m.positions.resize(2 + (rings - 1) * segments, 3);
+  m.positions.row(0) << 0.0, 0.0, 1.0;
+  m.positions.row(1) << 0.0, 0.0, -1.0;
+  const double pi = 3.14159265358979323846;
+  for (int r = 1; r < rings; ++r) {
+    for (int s = 0; s < segments; ++s) {
+      const double theta = pi * r / rings, phi = 2.0 * pi * s / segments;
+      m.positions.row(2 + (r - 1) * segments + s) << std::sin(theta) * std::cos(phi),
+          std::sin(theta) * std::sin(phi), std::cos(theta);
+    }
+  }
+  const auto at = [&](int r, int s) { return 2 + (r - 1) * segments + s % segments; };
+  std::vector<std::array<int, 3>> faces;
+  for (int s = 0; s < segments; ++s) {
+    faces.push_back({0, at(1, s), at(1, s + 1)});
+    faces.push_back({1, at(rings - 1, s + 1), at(rings - 1, s)});
+    for (int r = 1; r + 1 < rings; ++r) {
+      faces.push_back({at(r, s), at(r + 1, s), at(r + 1, s + 1)});
+      faces.push_back({at(r, s), at(r + 1, s + 1), at(r, s + 1)});
+    }
+  }
+  m.triangles.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t t = 0; t < faces.size(); ++t) {
+    m.triangles.row(static_cast<Eigen::Index>(t)) << faces[t][0], faces[t][1], faces[t][2];
+  }
+  return m;
+}
+
+TEST(RayScene, TheBuildsThreadCountChangesNoAnswer) {
+  const Mesh sphere = uv_sphere(150, 200);  // about 60k triangles
+  const RayScene one(sphere.positions, sphere.triangles, 1);
+  const RayScene every(sphere.positions, sphere.triangles, 0);
+  ASSERT_TRUE(one.ok()) << one.error();
+  ASSERT_TRUE(every.ok()) << every.error();
+  const double inf = std::numeric_limits<double>::infinity();
+  int hits = 0;
+  for (int i = 0; i < 2000; ++i) {
+    // Origins inside, on a spiral; directions spread over the sphere.
+    const double a = 0.618033988749895 * i, z = 1.0 - (2.0 * i + 1.0) / 2000.0;
+    const Eigen::Vector3d origin = 0.5 * z * Eigen::Vector3d(std::cos(3 * a), std::sin(3 * a), 0.3);
+    const Eigen::Vector3d direction = Eigen::Vector3d(std::sqrt(1 - z * z) * std::cos(7 * a),
+                                                      std::sqrt(1 - z * z) * std::sin(7 * a), z)
+                                          .normalized();
+    const double t = one.first_hit(origin, direction, 1e-6, inf);
+    EXPECT_EQ(t, every.first_hit(origin, direction, 1e-6, inf)) << i;
+    hits += std::isfinite(t) ? 1 : 0;
+  }
+  EXPECT_EQ(hits, 2000);  // every ray from inside a closed surface leaves through it
 }
 
 TEST(RayScene, DistancesAreExactNotRoundedToFloat) {
