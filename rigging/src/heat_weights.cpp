@@ -1306,19 +1306,29 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
   struct Block {
     int first, width;
   };
+  // A block per thread, each with a workspace of its own, in the widest blocks (16 bones, else
+  // 8, else 4) whose workspaces fit the budget together; beyond that (a 16-wide workspace is
+  // 13 MB at 100k vertices, and a phone has 6 to 8 cores) blocks of 16 one after another, each
+  // on every thread over the subtrees of the elimination tree. Narrower blocks traverse the
+  // factor more often, but each thread keeps to its own: at 100k vertices on 2 threads, blocks
+  // of 8 solve in less than half the time the tree takes.
+  const auto fits = [&](int width) {
+    const int concurrent = std::min(s.threads, (b + width - 1) / width);
+    return concurrent * static_cast<double>(width) * sizeof(double) * n <=
+           s.options.solve_workspace_bytes;
+  };
+  int widest = 16;
+  while (widest > 4 && !fits(widest)) widest /= 2;
+  const bool tree = s.solver.split() && s.threads > 1 && !fits(widest);
+  if (tree) widest = 16;
   std::vector<Block> blocks;
   for (int first = 0; first < b;) {
     const int left = b - first;
-    const int width = left > 8 ? 16 : left > 4 ? 8 : 4;
+    int width = widest;
+    while (width > 4 && left <= width / 2) width /= 2;
     blocks.push_back({first, std::min(width, left)});
     first += width;
   }
-  // A block per thread, each with a workspace of its own, while those fit the budget; beyond
-  // that (a workspace is 13 MB at 100k vertices, and a phone has 6 to 8 cores) blocks one after
-  // another, each on every thread over the subtrees of the elimination tree.
-  const int concurrent = std::min(s.threads, static_cast<int>(blocks.size()));
-  const bool tree = s.solver.split() && s.threads > 1 &&
-                    concurrent * 16.0 * sizeof(double) * n > s.options.solve_workspace_bytes;
   std::vector<int> above_from;
   std::vector<int> position(static_cast<std::size_t>(b));  // of each bone in `order`
   for (int k = 0; k < b; ++k) position[order[k]] = k;
@@ -1395,9 +1405,14 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
   std::vector<double> lowest(blocks.size(), 0.0);
   const auto block_count = static_cast<int>(blocks.size());
   const int workers = tree ? 1 : std::clamp(s.threads, 1, block_count);
-  // One workspace per worker for the widest blocks (a map over one buffer shared with the
-  // narrower ones was slower: Eigen then knows less about the rows).
-  std::vector<RowBlock<16>> workspace(static_cast<std::size_t>(workers));
+  // One workspace per worker for each width (a map over one buffer shared by the widths was
+  // slower: Eigen then knows less about the rows), made when a block of that width first comes.
+  struct Workspace {
+    RowBlock<16> x16;
+    RowBlock<8> x8;
+    RowBlock<4> x4;
+  };
+  std::vector<Workspace> workspace(static_cast<std::size_t>(workers));
   std::atomic<int> next{0};
   std::atomic<int> solved_columns{0};
   std::atomic<bool> cancelled{false};
@@ -1405,16 +1420,16 @@ HeatWeights HeatSolver::solve(const std::vector<Sphere>& bones, const std::vecto
   parallel_chunks(workers, 1, workers, [&](int slot, int, int) {
     for (int k = next++; k < block_count && !cancelled; k = next++) {
       const Block& block = blocks[k];
-      RowBlock<16>& w = workspace[slot];
+      Workspace& w = workspace[slot];
       if (block.width > 8) {
-        w.resize(n, 16);
-        lowest[k] = solve_bones(k, w);
+        w.x16.resize(n, 16);
+        lowest[k] = solve_bones(k, w.x16);
       } else if (block.width > 4) {
-        RowBlock<8> x(n, 8);
-        lowest[k] = solve_bones(k, x);
+        w.x8.resize(n, 8);
+        lowest[k] = solve_bones(k, w.x8);
       } else {
-        RowBlock<4> x(n, 4);
-        lowest[k] = solve_bones(k, x);
+        w.x4.resize(n, 4);
+        lowest[k] = solve_bones(k, w.x4);
       }
       const int solved = solved_columns += block.width;
       if (progress && solved < b && std::this_thread::get_id() == caller &&

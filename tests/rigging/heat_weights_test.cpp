@@ -1,5 +1,8 @@
 #include <rigging/heat_weights.h>
 
+#include <functional>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include <rigging/skeleton.h>
@@ -174,13 +177,17 @@ TEST(HeatWeights, SolverIsReusableAcrossBoneSets) {
 
 // Solves the bones of a 40-sphere rig of a bent tube and a sphere (over 2048 vertices, so that the
 // elimination tree is split, and more than 16 bones, so that blocks of every width are solved)
-// under each of `variants`, and expects the same weights, bit for bit.
-void expect_same_weights(const std::vector<HeatOptions>& variants) {
+// under each of the variants `variants_for` gives for its vertex count, and expects the same
+// weights, bit for bit.
+void expect_same_weights(
+    const std::function<std::vector<HeatOptions>(double vertices)>& variants_for) {
   test::Shape s = test::bent_tube(0.2, 1.0, 40, 48);
   s.append(test::uv_sphere({0.3, 1.4, 0}, 0.25, 24, 48));
   PrepareResult p = prepare_mesh(s.positions, s.triangles);
   ASSERT_TRUE(p.ok()) << p.error;
   ASSERT_GT(p.mesh.positions.rows(), 2048);
+  const std::vector<HeatOptions> variants =
+      variants_for(static_cast<double>(p.mesh.positions.rows()));
   const SphereMesh m = sphere_mesh_at(build_collapse_history(p.mesh), 40);
   const Skeleton skeleton = build_skeleton(m);
   ASSERT_GT(skeleton.joints.size(), 16u);
@@ -197,19 +204,26 @@ void expect_same_weights(const std::vector<HeatOptions>& variants) {
   }
 }
 
+void expect_same_weights(const std::vector<HeatOptions>& variants) {
+  expect_same_weights([&](double) { return variants; });
+}
+
 TEST(HeatWeights, SameWeightsOnAnyThreadsAndWorkspaceBudget) {
-  // With no budget for a workspace per thread, each block is solved on every thread over the
-  // subtrees.
-  std::vector<HeatOptions> variants;
-  for (int threads : {1, 2, 3}) {
-    for (double budget : {0.0, 1e12}) {
-      HeatOptions options;
-      options.threads = threads;
-      options.solve_workspace_bytes = budget;
-      variants.push_back(options);
+  // A workspace per thread of 16 columns of doubles a vertex, of 8 (the budget just holds them,
+  // not 16), of 4, and none (each block is then solved on every thread over the subtrees).
+  expect_same_weights([](double vertices) {
+    std::vector<HeatOptions> variants;
+    for (int threads : {1, 2, 3}) {
+      const double per_column = threads * vertices * sizeof(double);
+      for (double budget : {1e12, 8 * per_column, 4 * per_column, 0.0}) {
+        HeatOptions options;
+        options.threads = threads;
+        options.solve_workspace_bytes = budget;
+        variants.push_back(options);
+      }
     }
-  }
-  expect_same_weights(variants);
+    return variants;
+  });
 }
 
 TEST(HeatWeights, SameWeightsInVectorsOfAnyWidth) {

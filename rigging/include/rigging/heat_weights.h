@@ -35,9 +35,10 @@ struct HeatOptions {
   /// weights are the same, bit for bit, for any count.
   int threads = 0;
   /// Memory the solves may take for workspaces (bytes). Blocks of bones are solved one per
-  /// thread, each in a workspace of 16 columns of doubles per vertex, while those fit; beyond
-  /// that, one block at a time on every thread (a little slower on two threads, and memory that
-  /// does not grow with the thread count). The weights are the same either way.
+  /// thread, each in a workspace of 16 columns of doubles per vertex, or 8, or 4, the widest
+  /// whose workspaces fit together; beyond that, blocks of 16 one at a time on every thread
+  /// (slower, and memory that does not grow with the thread count). The weights are the same
+  /// either way.
   double solve_workspace_bytes = 16.0 * 1024 * 1024;
   /// Doubles per vector in the factorization, the solves and the scaling: 0 the widest the
   /// processor has (on x86-64 8 with AVX-512, 4 with AVX, else 2); 2, 4 or 8 ask for that width
