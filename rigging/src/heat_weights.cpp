@@ -652,7 +652,10 @@ ForestSplit split_forest(const std::vector<int>& nodes, const int* parent,
 class ParallelLLT : public SimplicialLLT {
  public:
   // analyzePattern(a) with the ordering given (`pinv`, as metis_inverse_permutation() gives it)
-  // rather than computed from `a`.
+  // rather than computed from `a`; then keeps P a Pᵀ (the upper triangle Eigen's factorize()
+  // permutes `a` into, in the order Eigen lays it out) and where each vertex's diagonal entry
+  // lies in it, so that a factorization of a + diag(d) needs neither `a` nor a permutation of its
+  // own.
   void analyze(const Eigen::SparseMatrix<double>& a, const Permutation& pinv) {
     m_Pinv = pinv;
     if (m_Pinv.size() > 0) {
@@ -660,9 +663,8 @@ class ParallelLLT : public SimplicialLLT {
     } else {
       m_P.resize(0);
     }
-    Eigen::SparseMatrix<double> ap(a.rows(), a.cols());
-    ap.selfadjointView<Eigen::Upper>() = a.selfadjointView<Eigen::Lower>().twistedBy(m_P);
-    analyzePattern_preordered(ap, false);
+    keep_permuted(a);
+    analyzePattern_preordered(permuted_, false);
     // L's values and row indices are first written by keep_shape() and the first factorize().
     prefer_huge_pages(m_matrix.valuePtr(), sizeof(double) * m_matrix.nonZeros());
     prefer_huge_pages(m_matrix.innerIndexPtr(), sizeof(int) * m_matrix.nonZeros());
@@ -700,9 +702,8 @@ class ParallelLLT : public SimplicialLLT {
     top_rest_ = top_subtrees_.empty() ? top_ : std::move(above.top);
   }
 
-  // After analyzePattern(a): keeps P a Pᵀ (the upper triangle Eigen's factorize() permutes `a`
-  // into, in the order Eigen lays it out) and where each vertex's diagonal entry lies in it, so
-  // that a factorization of a + diag(d) needs neither `a` nor a permutation of its own.
+  // P a Pᵀ into permuted_, its values into base_ and each vertex's diagonal entry into
+  // diagonal_, for analyze().
   void keep_permuted(const Eigen::SparseMatrix<double>& a) {
     // Permuting entry numbers instead of values gives, for each entry of the permuted matrix,
     // the entry of `a` it copies.
@@ -730,7 +731,7 @@ class ParallelLLT : public SimplicialLLT {
     }
   }
 
-  // After keep_permuted(): the factor's shape (see FactorShape), and its row indices, which are
+  // After analyze(): the factor's shape (see FactorShape), and its row indices, which are
   // the same for every factorization and so are written once here. Returns each row's work for
   // plan(): 1 + the updates of y that compute it.
   std::vector<double> keep_shape() {
@@ -781,7 +782,7 @@ class ParallelLLT : public SimplicialLLT {
     return row_work;
   }
 
-  // factorize() of a + diag(d), for the `a` given to keep_permuted(), on up to `threads`
+  // factorize() of a + diag(d), for the `a` given to analyze(), on up to `threads`
   // threads. The sums are those of adding d to a copy of a's values, so the factor is the same.
   //
   // Row k of L depends only on the rows and columns of a + diag(d) in k's subtree of the
@@ -934,7 +935,6 @@ struct HeatSolver::Impl {
           stiffness = cotangent_stiffness(m.positions, m.triangles, m.edges);
         });
     solver.analyze(stiffness, ordering);
-    solver.keep_permuted(stiffness);
     solver.plan(threads, solver.keep_shape());
   }
 };
