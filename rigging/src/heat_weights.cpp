@@ -22,6 +22,7 @@
 #include <Eigen/SparseCore>
 
 #include "bone_spacing.h"
+#include "edge_adjacency.h"
 #include "huge_pages.h"
 #include "nearest_bones.h"
 #include "parallel.h"
@@ -406,25 +407,13 @@ using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int
 // matrix's columns hold them, so the edges alone give METIS the same graph before any value is
 // known. Empty where METIS fails, as Eigen's is.
 Permutation metis_inverse_permutation(const std::vector<std::array<int, 2>>& edges, int n) {
-  std::vector<idx_t> xadj(static_cast<std::size_t>(n) + 1, 0);
-  for (const auto& [a, b] : edges) {
-    ++xadj[a + 1];
-    ++xadj[b + 1];
-  }
-  for (int v = 0; v < n; ++v) xadj[v + 1] += xadj[v];
-  // Sorted edges give each vertex its lower neighbours first, ascending, then its higher ones.
-  std::vector<idx_t> adjncy(static_cast<std::size_t>(xadj[n]));
-  std::vector<idx_t> next(xadj.begin(), xadj.end() - 1);
-  for (const auto& [a, b] : edges) {
-    adjncy[next[a]++] = b;
-    adjncy[next[b]++] = a;
-  }
+  EdgeAdjacency<idx_t> graph = edge_adjacency<idx_t>(edges, n);
   idx_t count = n;
   std::vector<idx_t> perm(static_cast<std::size_t>(n));
   std::vector<idx_t> iperm(static_cast<std::size_t>(n));
   Permutation pinv;
-  if (METIS_NodeND(&count, xadj.data(), adjncy.data(), nullptr, nullptr, perm.data(),
-                   iperm.data()) != METIS_OK) {
+  if (METIS_NodeND(&count, graph.first.data(), graph.neighbour.data(), nullptr, nullptr,
+                   perm.data(), iperm.data()) != METIS_OK) {
     return pinv;
   }
   pinv.resize(n);

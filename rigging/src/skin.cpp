@@ -10,6 +10,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "edge_adjacency.h"
 #include "largest_weights.h"
 #include "parallel.h"
 #include "union_find.h"
@@ -58,20 +59,9 @@ namespace {
 // Each vertex's place in the order a breadth-first search along `edges` (each once, ascending)
 // reaches the vertices from vertex 0 (and from the lowest vertex not reached, part after part).
 std::vector<int> search_places(const std::vector<std::array<int, 2>>& edges, int n) {
-  std::vector<int> first(static_cast<std::size_t>(n) + 1, 0);
-  for (const auto& [a, c] : edges) {
-    ++first[a + 1];
-    ++first[c + 1];
-  }
-  for (int v = 0; v < n; ++v) first[v + 1] += first[v];
-  std::vector<int> next(static_cast<std::size_t>(first[n]));
-  {
-    std::vector<int> fill(first.begin(), first.end() - 1);
-    for (const auto& [a, c] : edges) {
-      next[fill[a]++] = c;
-      next[fill[c]++] = a;
-    }
-  }
+  const EdgeAdjacency<> adjacency = edge_adjacency(edges, n);
+  const std::vector<int>& first = adjacency.first;
+  const std::vector<int>& next = adjacency.neighbour;
   std::vector<int> place(static_cast<std::size_t>(n), -1);
   int reached = 0;
   std::vector<int> queue(static_cast<std::size_t>(n));
