@@ -17,9 +17,9 @@ namespace {
 // emulator's exec of the program may not reach the emulator again).
 #if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__) && \
     !defined(POSABLE_EMULATED)
-constexpr bool expect_restart = true;
+constexpr bool restarts_here = true;
 #else
-constexpr bool expect_restart = false;
+constexpr bool restarts_here = false;
 #endif
 
 // The probe's output when run with `environment` (words for env(1)) and two arguments.
@@ -43,22 +43,26 @@ std::string expected(int starts, const std::string& tunables) {
   return out + "argument one\nargument two words\ntunables " + tunables + "\n";
 }
 
-TEST(HugePageHeap, RestartsOnceWithTheTunableAndTheSameArguments) {
-  const std::string out = probe("-u GLIBC_TUNABLES");
-  if (expect_restart || out.rfind("start\nstart\n", 0) == 0) {
-    EXPECT_EQ(out, expected(2, "glibc.malloc.hugetlb=1"));
+// Expects the probe run with `environment` to start twice, the second time with `restarted` as
+// its tunables; or, where this build is not expected to restart and did not, once with
+// `unchanged`.
+void expect_restart(const std::string& environment, const std::string& restarted,
+                    const std::string& unchanged) {
+  const std::string out = probe(environment);
+  if (restarts_here || out.rfind("start\nstart\n", 0) == 0) {
+    EXPECT_EQ(out, expected(2, restarted));
   } else {
-    EXPECT_EQ(out, expected(1, "(unset)"));
+    EXPECT_EQ(out, expected(1, unchanged));
   }
 }
 
+TEST(HugePageHeap, RestartsOnceWithTheTunableAndTheSameArguments) {
+  expect_restart("-u GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", "(unset)");
+}
+
 TEST(HugePageHeap, AddsTheTunableAfterTheUsersOwn) {
-  const std::string out = probe("GLIBC_TUNABLES=glibc.malloc.arena_max=2");
-  if (expect_restart || out.rfind("start\nstart\n", 0) == 0) {
-    EXPECT_EQ(out, expected(2, "glibc.malloc.arena_max=2:glibc.malloc.hugetlb=1"));
-  } else {
-    EXPECT_EQ(out, expected(1, "glibc.malloc.arena_max=2"));
-  }
+  expect_restart("GLIBC_TUNABLES=glibc.malloc.arena_max=2",
+                 "glibc.malloc.arena_max=2:glibc.malloc.hugetlb=1", "glibc.malloc.arena_max=2");
 }
 
 TEST(HugePageHeap, LeavesTheUsersOwnValueAndDoesNotRestart) {
