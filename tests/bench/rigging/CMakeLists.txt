@@ -5,8 +5,8 @@
 #   build/<preset>/tests/bench/rigging/rigging_bench [--models] [--scaling] [--slider]
 #       [--repeats N] [MESH...]
 add_executable(rigging_bench rigging_bench.cpp)
-target_link_libraries(rigging_bench PRIVATE posable::base posable::editor posable::scene posable::rigging
-  nlohmann_json::nlohmann_json posable_warnings)
+target_link_libraries(rigging_bench PRIVATE posable::base posable::editor posable::scene
+  posable::rigging nlohmann_json::nlohmann_json posable_warnings)
 target_compile_definitions(rigging_bench PRIVATE POSABLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   POSABLE_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}" POSABLE_RIG="$<TARGET_FILE:posable-rig>")
 add_dependencies(rigging_bench posable-rig)
