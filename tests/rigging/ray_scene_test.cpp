@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "shapes.h"
+
 namespace posable::rigging {
 namespace {
 
@@ -51,40 +53,21 @@ Mesh cube_with_sheet() {
   return m;
 }
 
-// A closed UV sphere of radius 1 about the origin, `rings` by `segments` quads (two triangles
-// each, fans at the poles): enough triangles for Embree to build in parallel.
-Mesh uv_sphere(int rings, int segments) {
+// A test shape's flat arrays as the matrices a RayScene takes.
+Mesh from_shape(const test::Shape& shape) {
   Mesh m;
-  m.positions.resize(2 + (rings - 1) * segments, 3);
-  m.positions.row(0) << 0.0, 0.0, 1.0;
-  m.positions.row(1) << 0.0, 0.0, -1.0;
-  const double pi = 3.14159265358979323846;
-  for (int r = 1; r < rings; ++r) {
-    for (int s = 0; s < segments; ++s) {
-      const double theta = pi * r / rings, phi = 2.0 * pi * s / segments;
-      m.positions.row(2 + (r - 1) * segments + s) << std::sin(theta) * std::cos(phi),
-          std::sin(theta) * std::sin(phi), std::cos(theta);
-    }
-  }
-  const auto at = [&](int r, int s) { return 2 + (r - 1) * segments + s % segments; };
-  std::vector<std::array<int, 3>> faces;
-  for (int s = 0; s < segments; ++s) {
-    faces.push_back({0, at(1, s), at(1, s + 1)});
-    faces.push_back({1, at(rings - 1, s + 1), at(rings - 1, s)});
-    for (int r = 1; r + 1 < rings; ++r) {
-      faces.push_back({at(r, s), at(r + 1, s), at(r + 1, s + 1)});
-      faces.push_back({at(r, s), at(r + 1, s + 1), at(r, s + 1)});
-    }
-  }
-  m.triangles.resize(static_cast<Eigen::Index>(faces.size()), 3);
-  for (std::size_t t = 0; t < faces.size(); ++t) {
-    m.triangles.row(static_cast<Eigen::Index>(t)) << faces[t][0], faces[t][1], faces[t][2];
+  m.positions.resize(shape.vertex_count(), 3);
+  for (int v = 0; v < shape.vertex_count(); ++v) m.positions.row(v) = shape.vertex(v).transpose();
+  m.triangles.resize(static_cast<Eigen::Index>(shape.triangles.size() / 3), 3);
+  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t) {
+    for (int k = 0; k < 3; ++k) m.triangles(t, k) = static_cast<int>(shape.triangles[3 * t + k]);
   }
   return m;
 }
 
 TEST(RayScene, TheBuildsThreadCountChangesNoAnswer) {
-  const Mesh sphere = uv_sphere(150, 200);  // about 60k triangles
+  // Enough triangles (about 60k) for Embree to build in parallel.
+  const Mesh sphere = from_shape(test::uv_sphere(Eigen::Vector3d::Zero(), 1.0, 150, 200));
   const RayScene one(sphere.positions, sphere.triangles, 1);
   const RayScene every(sphere.positions, sphere.triangles, 0);
   ASSERT_TRUE(one.ok()) << one.error();
