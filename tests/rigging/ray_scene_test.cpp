@@ -58,10 +58,7 @@ Mesh from_shape(const test::Shape& shape) {
   Mesh m;
   m.positions.resize(shape.vertex_count(), 3);
   for (int v = 0; v < shape.vertex_count(); ++v) m.positions.row(v) = shape.vertex(v).transpose();
-  m.triangles.resize(static_cast<Eigen::Index>(shape.triangles.size() / 3), 3);
-  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t) {
-    for (int k = 0; k < 3; ++k) m.triangles(t, k) = static_cast<int>(shape.triangles[3 * t + k]);
-  }
+  m.triangles = shape.triangle_matrix();
   return m;
 }
 

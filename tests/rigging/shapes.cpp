@@ -6,6 +6,14 @@
 
 namespace posable::rigging::test {
 
+Eigen::MatrixX3i Shape::triangle_matrix() const {
+  Eigen::MatrixX3i m(static_cast<Eigen::Index>(triangles.size() / 3), 3);
+  for (Eigen::Index t = 0; t < m.rows(); ++t) {
+    for (int k = 0; k < 3; ++k) m(t, k) = static_cast<int>(triangles[3 * t + k]);
+  }
+  return m;
+}
+
 void Shape::append(const Shape& other) {
   const auto offset = static_cast<std::uint32_t>(vertex_count());
   positions.insert(positions.end(), other.positions.begin(), other.positions.end());

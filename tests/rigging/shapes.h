@@ -19,6 +19,8 @@ struct Shape {
     return {positions[at], positions[at + 1], positions[at + 2]};
   }
   void append(const Shape& other);
+  /// The triangles as the index matrix the rigging internals take.
+  [[nodiscard]] Eigen::MatrixX3i triangle_matrix() const;
 };
 
 /// A UV sphere with `rings` latitude bands and `segments` longitude segments.

@@ -29,10 +29,7 @@ TEST(Skin, SameSkinFromEdgesOrTrianglesOnAnyThreads) {
   const test::Shape s = test::uv_sphere({0, 0, 0}, 1.0, 80, 128);
   const int n = s.vertex_count();
   ASSERT_GT(n, 8192);
-  Eigen::MatrixX3i triangles(static_cast<Eigen::Index>(s.triangles.size() / 3), 3);
-  for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
-    for (int k = 0; k < 3; ++k) triangles(t, k) = static_cast<int>(s.triangles[3 * t + k]);
-  }
+  const Eigen::MatrixX3i triangles = s.triangle_matrix();
   constexpr int joints = 30;
   WeightMatrix weights = WeightMatrix::Zero(n, joints);
   std::mt19937 random(7);
@@ -138,10 +135,7 @@ TEST(Skin, IslandsAreCutAsComponentsOfEachJointsRegion) {
   // random heat-like weights (so that regions fall into pieces) in two parts, on 1 and 2 threads.
   const test::Shape s = test::uv_sphere({0, 0, 0}, 1.0, 80, 128);
   const int n = s.vertex_count();
-  Eigen::MatrixX3i triangles(static_cast<Eigen::Index>(s.triangles.size() / 3), 3);
-  for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
-    for (int k = 0; k < 3; ++k) triangles(t, k) = static_cast<int>(s.triangles[3 * t + k]);
-  }
+  const Eigen::MatrixX3i triangles = s.triangle_matrix();
   constexpr int joints = 40;
   WeightMatrix weights(n, joints);
   std::mt19937 random(5);
