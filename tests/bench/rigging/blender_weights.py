@@ -13,11 +13,16 @@ import sys
 import time
 
 import bpy
-import numpy
 from mathutils import Vector
 
-# Debian's Blender 3.4 glTF importer still uses numpy.bool, which numpy 1.24 removed.
-if "bool" not in numpy.__dict__:
+# Only Blender's glTF importer needs numpy, which Debian's Blender takes from the system
+# (python3-numpy), and Debian's Blender 3.4 importer still uses numpy.bool, which numpy 1.24
+# removed.
+try:
+    import numpy
+except ImportError:
+    numpy = None
+if numpy is not None and "bool" not in numpy.__dict__:
     numpy.bool = bool
 
 args = sys.argv[sys.argv.index("--") + 1:]
@@ -37,6 +42,8 @@ elif ext == ".ply":
 elif ext == ".stl":
     bpy.ops.import_mesh.stl(filepath=mesh_path, axis_forward="Y", axis_up="Z")
 elif ext in (".glb", ".gltf"):
+    if numpy is None:
+        sys.exit("blender_weights.py: Blender's glTF importer needs numpy (Debian: python3-numpy)")
     bpy.ops.import_scene.gltf(filepath=mesh_path)
     convert = lambda p: Vector((p[0], -p[2], p[1]))
 else:
