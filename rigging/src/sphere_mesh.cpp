@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <tuple>
 
 #include <Eigen/Geometry>
@@ -303,6 +304,50 @@ void sort_unique(std::vector<std::array<int, 2>>& pairs, int n) {
   }
 }
 
+// The vertices of the largest part and those of the rest, each with a grid of their own: a
+// vertex looks for a bridge only among other parts' vertices, and a ball of `distance` around
+// one of the largest part's (most of a scan's vertices, with holes and crumbs beside it) holds
+// hundreds of its own part's and seldom any other's.
+struct PartGrids {
+  PartGrids(const PreparedMesh& mesh, double distance) {
+    std::vector<int> size(static_cast<std::size_t>(mesh.part_count), 0);
+    for (const int p : mesh.part_of) ++size[p];
+    largest = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
+    for (int v = 0; v < static_cast<int>(mesh.part_of.size()); ++v) {
+      (mesh.part_of[v] == largest ? in_largest : in_rest).push_back(v);
+    }
+    const auto rows = [&](const std::vector<int>& of) {
+      Eigen::MatrixX3d points(static_cast<Eigen::Index>(of.size()), 3);
+      for (std::size_t i = 0; i < of.size(); ++i) points.row(i) = mesh.positions.row(of[i]);
+      return points;
+    };
+    largest_points = rows(in_largest);
+    rest_points = rows(in_rest);
+    largest_grid.emplace(largest_points, distance);
+    rest_grid.emplace(rest_points, distance);
+  }
+  PartGrids(const PartGrids&) = delete;  // the grids refer to the points
+  PartGrids& operator=(const PartGrids&) = delete;
+
+  // Calls f(vertex, squared distance) for every vertex within `distance` of p that lies in
+  // another part than `part`.
+  template <class F>
+  void for_each_near_other(const Eigen::Vector3d& p, int part, double distance,
+                           const std::vector<int>& part_of, F&& f) const {
+    if (part != largest) {
+      largest_grid->for_each_near(p, distance, [&](int i, double d2) { f(in_largest[i], d2); });
+    }
+    rest_grid->for_each_near(p, distance, [&](int i, double d2) {
+      if (part_of[in_rest[i]] != part) f(in_rest[i], d2);
+    });
+  }
+
+  int largest = 0;
+  std::vector<int> in_largest, in_rest;
+  Eigen::MatrixX3d largest_points, rest_points;
+  std::optional<PointGrid> largest_grid, rest_grid;
+};
+
 // Mesh edges plus, for every vertex, its nearest vertex in another part within `distance`.
 std::vector<std::array<int, 2>> candidate_pairs(const PreparedMesh& mesh, double distance,
                                                 int& bridges) {
@@ -311,21 +356,19 @@ std::vector<std::array<int, 2>> candidate_pairs(const PreparedMesh& mesh, double
   bridges = 0;
   if (mesh.part_count < 2 || distance <= 0.0) return pairs;
 
-  const PointGrid grid(mesh.positions, distance);
+  const PartGrids grids(mesh, distance);
   std::vector<std::array<int, 2>> extra;
-  for (Eigen::Index v = 0; v < mesh.positions.rows(); ++v) {
+  for (int v = 0; v < n; ++v) {
     int best = -1;
     double best_d2 = std::numeric_limits<double>::infinity();
-    const int part = mesh.part_of[v];
-    grid.for_each_near(mesh.positions.row(v).transpose(), distance, [&](int u, double d2) {
-      if (mesh.part_of[u] != part && (d2 < best_d2 || (d2 == best_d2 && u < best))) {
-        best = u;
-        best_d2 = d2;
-      }
-    });
-    if (best >= 0)
-      extra.push_back(
-          {std::min<int>(static_cast<int>(v), best), std::max<int>(static_cast<int>(v), best)});
+    grids.for_each_near_other(mesh.positions.row(v).transpose(), mesh.part_of[v], distance,
+                              mesh.part_of, [&](int u, double d2) {
+                                if (d2 < best_d2 || (d2 == best_d2 && u < best)) {
+                                  best = u;
+                                  best_d2 = d2;
+                                }
+                              });
+    if (best >= 0) extra.push_back({std::min(v, best), std::max(v, best)});
   }
   pairs.insert(pairs.end(), extra.begin(), extra.end());
   join_near_groups(mesh, pairs, extra);

@@ -142,6 +142,45 @@ TEST(SphereMesh, TouchingPartsJoinAndDistantPartsStayApart) {
   EXPECT_EQ(history.min_count(), 2);
 }
 
+TEST(SphereMesh, EachVertexBridgesToItsNearestVertexOfAnotherPart) {
+  // A large sphere with a smaller one beside it and a third beside that: bridges go from the
+  // largest part to the others, back, and between the two small ones.
+  test::Shape s = test::uv_sphere({0, 0, 0}, 1.0, 32, 64);
+  s.append(test::uv_sphere({1.305, 0, 0}, 0.3, 16, 32));
+  s.append(test::uv_sphere({1.81, 0.05, 0}, 0.2, 12, 24));
+  const PreparedMesh mesh = prepared(s);
+  ASSERT_EQ(mesh.part_count, 3);
+  const SphereMeshOptions options;
+  // Every vertex's nearest vertex of another part within the bridge distance (the lower index
+  // among equals), found by comparing all pairs.
+  std::vector<std::array<int, 2>> expected = mesh.edges;
+  const auto n = static_cast<int>(mesh.positions.rows());
+  int bridged_from_largest = 0;
+  for (int v = 0; v < n; ++v) {
+    int best = -1;
+    double best_d2 = options.bridge_distance * options.bridge_distance;
+    for (int u = 0; u < n; ++u) {
+      if (mesh.part_of[u] == mesh.part_of[v]) continue;
+      const double d2 = (mesh.positions.row(u) - mesh.positions.row(v)).squaredNorm();
+      if (d2 < best_d2 || (d2 == best_d2 && best >= 0 && u < best)) {
+        best = u;
+        best_d2 = d2;
+      }
+    }
+    if (best < 0) continue;
+    expected.push_back({std::min(v, best), std::max(v, best)});
+    bridged_from_largest += mesh.part_of[v] == mesh.part_of[0] ? 1 : 0;
+  }
+  std::sort(expected.begin(), expected.end());
+  expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+  EXPECT_GT(bridged_from_largest, 0);
+
+  // The bridges join all three parts, so no gap between groups adds any.
+  const CollapseHistory history = build_collapse_history(mesh);
+  EXPECT_GT(history.bridges, 0);
+  EXPECT_EQ(history.candidates, expected);
+}
+
 TEST(SphereMesh, CanBeCancelled) {
   const PreparedMesh mesh = prepared(test::uv_sphere({0, 0, 0}, 1, 48, 96));
   int calls = 0;
