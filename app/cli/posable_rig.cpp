@@ -156,7 +156,10 @@ int main(int argc, char** argv) {
   PhaseTimes times;
   const auto begin = std::chrono::steady_clock::now();
   auto start = begin;
-  posable::scene::LoadResult loaded = posable::scene::load_model(args.input);
+  // The images go out as they came in: only the preview draws them, so only it needs them decoded.
+  posable::scene::LoadResult loaded = posable::scene::load_model(
+      args.input, {},
+      args.render.empty() ? posable::scene::Images::encoded : posable::scene::Images::decoded);
   times.load = seconds_since(start);
   if (!loaded.ok()) {
     std::cerr << "posable-rig: " << loaded.error << "\n";

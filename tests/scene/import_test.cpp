@@ -577,6 +577,48 @@ TEST(Import, ExternalFilesAreReadOnlyFromInsideTheModelsFolder) {
   EXPECT_NE(link.error.find("outside the model's folder"), std::string::npos) << link.error;
 }
 
+TEST(Import, ImagesKeptEncodedHaveTheirBytesAndSizeButNoPixels) {
+  for (const char* name : {"cesium_milk_truck.glb", "fox.glb", "stool.glb"}) {
+    const std::string path = std::string(POSABLE_TEST_DATA "/meshes/") + name;
+    const LoadResult decoded = load_model(path);
+    const LoadResult encoded = load_model(path, {}, Images::encoded);
+    ASSERT_TRUE(decoded.ok() && encoded.ok()) << decoded.error << encoded.error;
+    ASSERT_FALSE(decoded.model.images.empty()) << name;
+    ASSERT_EQ(encoded.model.images.size(), decoded.model.images.size()) << name;
+    for (std::size_t i = 0; i < decoded.model.images.size(); ++i) {
+      const Image& d = decoded.model.images[i];
+      const Image& e = encoded.model.images[i];
+      EXPECT_EQ(e.encoded, d.encoded) << name;
+      EXPECT_EQ(e.mime_type, d.mime_type) << name;
+      EXPECT_EQ(e.width, d.width) << name;
+      EXPECT_EQ(e.height, d.height) << name;
+      EXPECT_EQ(d.rgba.size(), static_cast<std::size_t>(d.width) * d.height * 4) << name;
+      EXPECT_TRUE(e.rgba.empty()) << name;
+    }
+    ASSERT_EQ(encoded.model.textures.size(), decoded.model.textures.size()) << name;
+    for (std::size_t t = 0; t < decoded.model.textures.size(); ++t) {
+      EXPECT_EQ(encoded.model.textures[t].image, decoded.model.textures[t].image) << name;
+    }
+    EXPECT_EQ(encoded.warnings, decoded.warnings) << name;
+  }
+  // The limits and a header that is no image's still leave a texture out, with a warning.
+  ImportLimits small;
+  small.max_texture_pixels = 1;
+  const LoadResult over =
+      load_model(POSABLE_TEST_DATA "/meshes/cesium_milk_truck.glb", small, Images::encoded);
+  ASSERT_TRUE(over.ok()) << over.error;
+  EXPECT_TRUE(over.model.images.empty());
+  bool said = false;
+  for (const std::string& w : over.warnings) said |= w.find("1 pixels in all") != std::string::npos;
+  EXPECT_TRUE(said);
+  const LoadResult junk =
+      load_model(POSABLE_TEST_DATA "/bad/undecodable_image.gltf", {}, Images::encoded);
+  ASSERT_TRUE(junk.ok()) << junk.error;
+  EXPECT_TRUE(junk.model.images.empty());
+  EXPECT_EQ(junk.model.materials.at(0).base_color_texture.texture, -1);
+  EXPECT_FALSE(junk.warnings.empty());
+}
+
 TEST(Import, SparseAccessorOverridesValues) {
   // Three zero positions (no bufferView) of which sparse values set vertices 1 and 2.
   std::string bin;

@@ -34,44 +34,51 @@ bool decode_image(tinygltf::Image* image, const int index, std::string*, std::st
     return true;
   }
   stash->pixels += area;
-  unsigned char* pixels = stbi_load_from_memory(bytes, size, &w, &h, &c, 4);
-  if (!pixels) {
-    stash->warnings.push_back(label + " can't be decoded (" + std::string(stbi_failure_reason()) +
-                              "); its texture is left out");
-    return true;
+  if (stash->images == Images::decoded) {
+    unsigned char* pixels = stbi_load_from_memory(bytes, size, &w, &h, &c, 4);
+    if (!pixels) {
+      stash->warnings.push_back(label + " can't be decoded (" + std::string(stbi_failure_reason()) +
+                                "); its texture is left out");
+      return true;
+    }
+    stash->rgba[index].assign(pixels, pixels + area * 4);
+    stbi_image_free(pixels);
   }
   image->width = w;
   image->height = h;
   image->component = 4;
   image->bits = 8;
   image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-  image->image.assign(pixels,
-                      pixels + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
-  stbi_image_free(pixels);
   return true;
 }
 
-void copy_images_and_materials(const tinygltf::Model& m, const ImageStash& stash, Model& model) {
+void copy_images_and_materials(const tinygltf::Model& m, ImageStash& stash, Model& model) {
   std::vector<int> usable(m.images.size(), -1);
   for (std::size_t i = 0; i < m.images.size(); ++i) {
     const tinygltf::Image& src = m.images[i];
+    const int index = static_cast<int>(i);
     Image image;
     image.name = src.name;
-    const auto enc = stash.encoded.find(static_cast<int>(i));
-    if (enc != stash.encoded.end()) image.encoded = enc->second;
-    if (src.component == 4 && src.bits == 8 && src.width > 0 && src.height > 0 &&
-        src.image.size() ==
-            static_cast<std::size_t>(src.width) * static_cast<std::size_t>(src.height) * 4) {
+    if (const auto enc = stash.encoded.find(index); enc != stash.encoded.end()) {
+      image.encoded = std::move(enc->second);
+    }
+    // Taken by decode_image: within the limits, and decoded where asked to be.
+    bool taken = src.width > 0 && src.height > 0;
+    if (stash.images == Images::decoded) {
+      const auto pixels = stash.rgba.find(index);
+      taken = taken && pixels != stash.rgba.end();
+      if (taken) image.rgba = std::move(pixels->second);
+    }
+    if (taken) {
       image.width = src.width;
       image.height = src.height;
-      image.rgba = src.image;
     }
     if (image.encoded.size() >= 4 && image.encoded[0] == 0x89 && image.encoded[1] == 'P') {
       image.mime_type = "image/png";
     } else if (image.encoded.size() >= 3 && image.encoded[0] == 0xFF && image.encoded[1] == 0xD8) {
       image.mime_type = "image/jpeg";
     }
-    if (image.rgba.empty() || image.mime_type.empty()) continue;  // warned in decode_image
+    if (!taken || image.mime_type.empty()) continue;  // warned in decode_image
     usable[i] = static_cast<int>(model.images.size());
     model.images.push_back(std::move(image));
   }

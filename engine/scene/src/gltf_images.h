@@ -2,7 +2,8 @@
 // A glTF file's images, textures, samplers and materials as scene::Model's. Images are decoded as
 // tinygltf loads them (decode_image, its image callback), to RGBA8 with stb_image, which reads
 // 8- and 16-bit PNG (16 bits are rounded to 8), palette and grey PNGs and baseline and progressive
-// JPEG; images too large for the limits, or that don't decode, are left out with a warning.
+// JPEG; images too large for the limits, or that don't decode, are left out with a warning. Kept
+// encoded (Images::encoded), an image is checked by its header alone.
 
 #include <cstdint>
 #include <map>
@@ -17,22 +18,24 @@
 
 namespace posable::scene::detail {
 
-/// What decode_image keeps while tinygltf loads: each image's encoded bytes, the warnings, and the
-/// pixels decoded so far (against the limits).
+/// What decode_image keeps while tinygltf loads: each image's encoded bytes and (where decoded)
+/// RGBA8 pixels, the warnings, and the pixels taken so far (against the limits).
 struct ImageStash {
   const ImportLimits& limits;
+  Images images = Images::decoded;
   std::map<int, Bytes> encoded;
+  std::map<int, Bytes> rgba;
   std::vector<std::string> warnings;
-  std::uint64_t pixels = 0;  // decoded so far
+  std::uint64_t pixels = 0;  // taken so far
 };
 
 /// tinygltf's image loader: keeps the encoded bytes in the ImageStash `user` points at and
-/// decodes them. Never fails the load.
+/// decodes them there (the tinygltf image gets the size alone). Never fails the load.
 bool decode_image(tinygltf::Image* image, int index, std::string* err, std::string* warn,
                   int req_width, int req_height, const unsigned char* bytes, int size, void* user);
 
-/// Appends the decoded images, their textures and samplers, and the materials to `model`.
-/// Textures whose image was left out are left out too; materials keep their indices.
-void copy_images_and_materials(const tinygltf::Model& m, const ImageStash& stash, Model& model);
+/// Appends the images (moved out of `stash`), their textures and samplers, and the materials to
+/// `model`. Textures whose image was left out are left out too; materials keep their indices.
+void copy_images_and_materials(const tinygltf::Model& m, ImageStash& stash, Model& model);
 
 }  // namespace posable::scene::detail

@@ -21,7 +21,7 @@ namespace posable::scene::detail {
 namespace fs = std::filesystem;
 
 void read_gltf(const std::string& path, const Bytes& bytes, bool binary, const ImportLimits& limits,
-               LoadResult& out) {
+               Images images, LoadResult& out) {
   std::size_t json_at = 0;
   std::size_t json_size = bytes.size();
   if (binary) {
@@ -44,7 +44,7 @@ void read_gltf(const std::string& path, const Bytes& bytes, bool binary, const I
     out.error = "can't resolve the model's folder (" + ec.message() + ")";
     return;
   }
-  ImageStash stash{limits, {}, {}, 0};
+  ImageStash stash{limits, images, {}, {}, {}, 0};
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks(sandbox_callbacks(box));
   loader.SetImageLoader(&decode_image, &stash);

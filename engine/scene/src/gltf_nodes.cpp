@@ -62,7 +62,7 @@ std::vector<std::uint32_t> triangle_list(const std::vector<std::uint32_t>& idx, 
 
 class Converter {
  public:
-  Converter(const tinygltf::Model& m, const ImageStash& stash, const ImportLimits& limits,
+  Converter(const tinygltf::Model& m, ImageStash& stash, const ImportLimits& limits,
             LoadResult& out)
       : m_(m), stash_(stash), limits_(limits), out_(out) {}
 
@@ -396,7 +396,7 @@ class Converter {
   }
 
   const tinygltf::Model& m_;
-  const ImageStash& stash_;
+  ImageStash& stash_;
   const ImportLimits& limits_;
   std::size_t vertices_ = 0;
   std::size_t triangles_ = 0;
@@ -408,8 +408,8 @@ class Converter {
 
 }  // namespace
 
-std::string convert_gltf(const tinygltf::Model& m, const ImageStash& stash,
-                         const ImportLimits& limits, LoadResult& out) {
+std::string convert_gltf(const tinygltf::Model& m, ImageStash& stash, const ImportLimits& limits,
+                         LoadResult& out) {
   return Converter(m, stash, limits, out).run();
 }
 

@@ -12,9 +12,9 @@
 
 namespace posable::scene::detail {
 
-/// Fills `out.model` from `m` (images and materials from `stash`), within `limits`; warnings for
-/// what is left out go to `out.warnings`. Returns the problem, or empty.
-std::string convert_gltf(const tinygltf::Model& m, const ImageStash& stash,
-                         const ImportLimits& limits, LoadResult& out);
+/// Fills `out.model` from `m` (images, moved out of `stash`, and materials), within `limits`;
+/// warnings for what is left out go to `out.warnings`. Returns the problem, or empty.
+std::string convert_gltf(const tinygltf::Model& m, ImageStash& stash, const ImportLimits& limits,
+                         LoadResult& out);
 
 }  // namespace posable::scene::detail

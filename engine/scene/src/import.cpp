@@ -85,7 +85,7 @@ std::string check_model(const Model& model, const ImportLimits& limits) {
   return {};
 }
 
-LoadResult load(const std::string& path, const ImportLimits& limits) {
+LoadResult load(const std::string& path, const ImportLimits& limits, Images images) {
   LoadResult result;
   detail::Bytes bytes;
   result.error = read_file(path, limits.max_file_bytes, bytes);
@@ -99,12 +99,12 @@ LoadResult load(const std::string& path, const ImportLimits& limits) {
   const bool glb_magic =
       bytes.size() >= 4 && bytes[0] == 'g' && bytes[1] == 'l' && bytes[2] == 'T' && bytes[3] == 'F';
   if (glb_magic) {
-    detail::read_gltf(path, bytes, true, limits, result);
+    detail::read_gltf(path, bytes, true, limits, images, result);
   } else if (ext == ".glb") {
     result.error = "not a GLB file (it does not start with the magic 'glTF')";
   } else if (ext == ".gltf" || (starts_like_json(bytes) && ext != ".obj" && ext != ".off" &&
                                 ext != ".ply" && ext != ".stl")) {
-    detail::read_gltf(path, bytes, false, limits, result);
+    detail::read_gltf(path, bytes, false, limits, images, result);
   } else if (ext == ".obj") {
     detail::read_obj(text, limits, result);
   } else if (ext == ".ply") {
@@ -128,10 +128,10 @@ LoadResult load(const std::string& path, const ImportLimits& limits) {
 
 }  // namespace
 
-LoadResult load_model(const std::string& path, const ImportLimits& limits) {
+LoadResult load_model(const std::string& path, const ImportLimits& limits, Images images) {
   LoadResult result;
   try {
-    result = load(path, limits);
+    result = load(path, limits, images);
   } catch (const std::bad_alloc&) {
     result = {};
     result.error = "ran out of memory while reading (the file claims more data than fits)";

@@ -15,7 +15,7 @@ using Bytes = std::vector<std::uint8_t>;
 
 /// glTF 2.0, JSON (`binary` false) or GLB. `path` locates the folder external URIs resolve in.
 void read_gltf(const std::string& path, const Bytes& bytes, bool binary, const ImportLimits& limits,
-               LoadResult& out);
+               Images images, LoadResult& out);
 
 /// The polygon formats, one mesh each.
 void read_obj(std::string_view text, const ImportLimits& limits, LoadResult& out);

@@ -35,6 +35,12 @@ struct ImportLimits {
   std::uint64_t max_json_bytes = std::uint64_t{16} << 20;         // a glTF's JSON text
 };
 
+/// Whether load_model decodes a glTF file's images to RGBA8 (what a renderer uploads), or keeps
+/// them encoded only: a program that writes the model again without drawing it (export writes
+/// the encoded bytes unchanged) is spared the decoding, and its images are checked by their
+/// header alone (format, size and the limits).
+enum class Images { decoded, encoded };
+
 /// Reads the model at `path`. The format comes from the content where it can (the GLB magic, a
 /// JSON object), otherwise from the extension, case-insensitively: .gltf, .glb, .obj, .ply, .off,
 /// .stl.
@@ -43,7 +49,8 @@ struct ImportLimits {
 /// of scene 0, or of every root node when the file has no scenes, with the node transforms applied
 /// to positions and normals, so all meshes share the model's own coordinate frame. One
 /// scene::Mesh per drawn primitive (a mesh used by two nodes appears twice). Materials, textures,
-/// samplers and images are kept; images keep their encoded bytes and are decoded to RGBA8. Image
+/// samplers and images are kept; images keep their encoded bytes and, unless `images` says
+/// otherwise, are decoded to RGBA8 (Image::rgba; its size is set either way). Image
 /// and buffer URIs must stay inside the model's folder (data: URIs are fine); nothing outside it is
 /// opened. Extensions: quantized attributes (KHR_mesh_quantization) are read; meshes stored only
 /// with Draco or meshopt compression are refused with a message naming the extension; textures
@@ -59,6 +66,7 @@ struct ImportLimits {
 /// Fails (never crashes or hangs) on a file that can't be read, is empty or truncated, has bad
 /// JSON, claims more data than it holds or than `limits` allow, holds no triangles, has NaN or
 /// infinite coordinates, or indices out of range.
-LoadResult load_model(const std::string& path, const ImportLimits& limits = {});
+LoadResult load_model(const std::string& path, const ImportLimits& limits = {},
+                      Images images = Images::decoded);
 
 }  // namespace posable::scene

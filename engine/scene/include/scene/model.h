@@ -14,7 +14,8 @@
 namespace posable::scene {
 
 /// An image used by a texture. `encoded` keeps the file bytes (PNG or JPEG) so export writes them
-/// unchanged; `rgba` is the decoded RGBA8 image, row 0 at the top.
+/// unchanged; `rgba` is the decoded RGBA8 image, row 0 at the top (empty where the model was read
+/// with its images kept encoded).
 struct Image {
   std::string name;
   std::string mime_type;  // "image/png" or "image/jpeg"
