@@ -44,11 +44,9 @@ bool decode_image(tinygltf::Image* image, const int index, std::string*, std::st
     stash->rgba[index].assign(pixels, pixels + area * 4);
     stbi_image_free(pixels);
   }
+  // The size alone marks the image taken; its pixels, if any, are in the stash.
   image->width = w;
   image->height = h;
-  image->component = 4;
-  image->bits = 8;
-  image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
   return true;
 }
 
