@@ -240,6 +240,27 @@ TEST(EditingSession, ChangingTheHandleCountKeepsThePose) {
   EXPECT_LT(worst, 0.05 * model_size(session.model()));
 }
 
+TEST(EditingSession, EveryRigSharesTheModelsImagesRatherThanCopyingThem) {
+  // Each rig skins a copy of the model; a scan's texture is tens of MB decoded, and a copy per
+  // handle count would make the slider wait on memory.
+  editor::EditingSession session;
+  ASSERT_EQ(session.load_model(std::string(POSABLE_TEST_DATA) + "/meshes/cesium_milk_truck.glb", 6),
+            "");
+  const scene::Model opened = session.model();  // shares what the session holds
+  ASSERT_FALSE(opened.images.empty());
+  ASSERT_FALSE(opened.images[0].rgba.empty());
+  for (const int handles : {6, 9}) {
+    session.set_handle_count(handles);
+    ASSERT_TRUE(session.wait_for_rig(60.0));
+    ASSERT_TRUE(session.rigged()) << session.rig_status().message;
+    ASSERT_EQ(session.model().images.size(), opened.images.size());
+    for (std::size_t i = 0; i < opened.images.size(); ++i) {
+      EXPECT_TRUE(session.model().images[i].rgba.same_as(opened.images[i].rgba)) << handles;
+      EXPECT_TRUE(session.model().images[i].encoded.same_as(opened.images[i].encoded)) << handles;
+    }
+  }
+}
+
 TEST(EditingSession, CommitBakesThePoseIntoTheRestShapeAndReRigs) {
   editor::EditingSession session;
   load_rigged(session, 16);

@@ -317,7 +317,8 @@ Model code_built_quad() {
   image.name = "checker";
   image.width = 2;
   image.height = 2;
-  image.rgba = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+  image.rgba =
+      std::vector<std::uint8_t>{255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
   model.images.push_back(image);
   model.samplers.push_back({});
   model.textures.push_back({0, 0});

@@ -1,4 +1,5 @@
-// Mesh::area_weighted_normals against normals worked out by hand.
+// Mesh::area_weighted_normals against normals worked out by hand; copies of a model share its
+// images.
 
 #include <gtest/gtest.h>
 #include <scene/model.h>
@@ -45,4 +46,36 @@ TEST(MeshNormals, MatchTheTubesOutwardNormals) {
 }
 
 }  // namespace
+TEST(ModelImages, CopiesShareThePixelsAndTheFileBytes) {
+  Model model = testing::make_tube_model();
+  ASSERT_FALSE(model.images.empty());
+  model.images[0].encoded = std::vector<std::uint8_t>{0x89, 'P', 'N', 'G'};
+  const Model copy = model;  // as the rig worker takes one
+  EXPECT_TRUE(copy.images[0].rgba.same_as(model.images[0].rgba));
+  EXPECT_TRUE(copy.images[0].encoded.same_as(model.images[0].encoded));
+  EXPECT_EQ(copy.images[0].rgba.data(), model.images[0].rgba.data());  // not copied
+  EXPECT_EQ(copy.images[0].rgba.size(), 8u * 8u * 4u);
+
+  // Equal bytes made apart are equal, but not the same; new bytes leave the copy as it was.
+  const SharedBytes apart = copy.images[0].rgba.bytes();  // a copy of the vector
+  EXPECT_EQ(apart, copy.images[0].rgba);
+  EXPECT_FALSE(apart.same_as(copy.images[0].rgba));
+  model.images[0].rgba = std::vector<std::uint8_t>(8 * 8 * 4, 7);
+  EXPECT_EQ(copy.images[0].rgba, apart);
+  EXPECT_EQ(model.images[0].rgba[5], 7);
+}
+
+TEST(ModelImages, EmptyBytesAreNothingAndAllAlike) {
+  const SharedBytes none;
+  const SharedBytes also_none = std::vector<std::uint8_t>();
+  EXPECT_TRUE(none.empty());
+  EXPECT_EQ(none.size(), 0u);
+  EXPECT_EQ(none, also_none);
+  EXPECT_EQ(none, std::vector<std::uint8_t>());
+  SharedBytes some = std::vector<std::uint8_t>{1, 2, 3};
+  EXPECT_FALSE(some == none);
+  some.clear();
+  EXPECT_TRUE(some.empty());
+}
+
 }  // namespace posable::scene

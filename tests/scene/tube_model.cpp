@@ -57,12 +57,14 @@ Model make_tube_model(int rings, int segments) {
   image.name = "checker";
   image.width = 8;
   image.height = 8;
+  std::vector<std::uint8_t> rgba;
   for (int y = 0; y < 8; ++y) {
     for (int x = 0; x < 8; ++x) {
       const std::uint8_t v = ((x + y) % 2 == 0) ? 255 : 150;
-      image.rgba.insert(image.rgba.end(), {v, v, v, 255});
+      rgba.insert(rgba.end(), {v, v, v, 255});
     }
   }
+  image.rgba = std::move(rgba);
   model.images.push_back(image);
   Sampler sampler;
   sampler.mag_filter = 0x2600;  // GL_NEAREST: crisp checks

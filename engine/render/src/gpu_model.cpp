@@ -50,9 +50,14 @@ std::string check(const scene::Model& model, int max_joints) {
   return {};
 }
 
-GlTexture upload_texture(const Gl& gl, const scene::Model& model, const scene::Texture& t) {
-  if (t.image < 0 || t.image >= static_cast<int>(model.images.size())) return {};
-  const scene::Image& image = model.images[static_cast<std::size_t>(t.image)];
+scene::Sampler sampler_of(const scene::Model& model, const scene::Texture& t) {
+  if (t.sampler >= 0 && t.sampler < static_cast<int>(model.samplers.size())) {
+    return model.samplers[static_cast<std::size_t>(t.sampler)];
+  }
+  return {};
+}
+
+GlTexture upload_texture(const Gl& gl, const scene::Image& image, const scene::Sampler& sampler) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
     return {};
@@ -63,10 +68,6 @@ GlTexture upload_texture(const Gl& gl, const scene::Model& model, const scene::T
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
   gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                 image.rgba.data());
-  scene::Sampler sampler;
-  if (t.sampler >= 0 && t.sampler < static_cast<int>(model.samplers.size())) {
-    sampler = model.samplers[static_cast<std::size_t>(t.sampler)];
-  }
   const int min_filter = sampler.min_filter > 0 ? sampler.min_filter : GL_LINEAR_MIPMAP_LINEAR;
   const int mag_filter = sampler.mag_filter > 0 ? sampler.mag_filter : GL_LINEAR;
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
@@ -147,14 +148,48 @@ void GpuModel::init(const Gl& gl) {
   palette_.resize(1);
 }
 
+bool GpuModel::TextureSource::same_as(const TextureSource& other) const {
+  return !rgba.empty() && rgba.same_as(other.rgba) && width == other.width &&
+         height == other.height && sampler.mag_filter == other.sampler.mag_filter &&
+         sampler.min_filter == other.sampler.min_filter && sampler.wrap_s == other.sampler.wrap_s &&
+         sampler.wrap_t == other.sampler.wrap_t;
+}
+
 std::string GpuModel::upload(const scene::Model& model, int max_joints) {
   if (std::string e = check(model, max_joints); !e.empty()) return e;
   const Gl& gl = *gl_;
   meshes_.clear();
-  textures_.clear();
   materials_ = model.materials;
   skeleton_ = model.skeleton;
-  for (const scene::Texture& t : model.textures) textures_.push_back(upload_texture(gl, model, t));
+  std::vector<GlTexture> kept = std::move(textures_);
+  std::vector<TextureSource> kept_sources = std::move(texture_sources_);
+  textures_.clear();
+  texture_sources_.clear();
+  upload_stats_ = {};
+  for (const scene::Texture& t : model.textures) {
+    TextureSource source;
+    source.sampler = sampler_of(model, t);
+    const bool has_image = t.image >= 0 && t.image < static_cast<int>(model.images.size());
+    if (has_image) {
+      const scene::Image& image = model.images[static_cast<std::size_t>(t.image)];
+      source.rgba = image.rgba;
+      source.width = image.width;
+      source.height = image.height;
+    }
+    std::size_t k = 0;
+    while (k < kept.size() && !(kept[k].id() != 0 && source.same_as(kept_sources[k]))) ++k;
+    if (k < kept.size()) {
+      textures_.push_back(std::move(kept[k]));
+      ++upload_stats_.textures_kept;
+    } else {
+      textures_.push_back(
+          has_image
+              ? upload_texture(gl, model.images[static_cast<std::size_t>(t.image)], source.sampler)
+              : GlTexture());
+      if (textures_.back().id() != 0) ++upload_stats_.textures_sent;
+    }
+    texture_sources_.push_back(std::move(source));
+  }
   for (const scene::Mesh& mesh : model.meshes) {
     if (mesh.positions.empty() || mesh.indices.empty()) continue;
     meshes_.push_back(upload_mesh(gl, mesh));

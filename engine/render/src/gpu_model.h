@@ -4,7 +4,12 @@
 // read them; the second set is zero weights on a mesh with 4 influences), the textures,
 // materials and skeleton, the joint palette and the joints' posed positions. The passes draw from
 // it; only the renderer changes it. Private to posable::render; GL thread only.
+//
+// A re-rig replaces the model with a copy that shares its images (scene/shared_bytes.h): an upload
+// keeps the textures it made of the very same pixels and sampler, rather than sending megabytes
+// of texture and building their mipmaps again for each handle count.
 
+#include <render/renderer.h>
 #include <scene/model.h>
 
 #include <glm/glm.hpp>
@@ -52,13 +57,25 @@ class GpuModel {
   /// without drawable meshes.
   [[nodiscard]] const std::pair<glm::vec3, glm::vec3>& bounds() const { return bounds_; }
   [[nodiscard]] const JointPalette& palette() const { return palette_; }
+  [[nodiscard]] const UploadStats& upload_stats() const { return upload_stats_; }
 
  private:
   void write_palette(const std::vector<glm::mat4>& palette);
 
+  // What a texture was made of: the pixels (shared with the model) and the sampler's values.
+  struct TextureSource {
+    scene::SharedBytes rgba;
+    int width = 0;
+    int height = 0;
+    scene::Sampler sampler;
+    [[nodiscard]] bool same_as(const TextureSource& other) const;
+  };
+
   const Gl* gl_ = nullptr;
   std::vector<GpuMesh> meshes_;
-  std::vector<GlTexture> textures_;  // per scene::Texture; empty where unusable
+  std::vector<GlTexture> textures_;             // per scene::Texture; empty where unusable
+  std::vector<TextureSource> texture_sources_;  // of each of textures_
+  UploadStats upload_stats_;
   std::vector<scene::Material> materials_;
   scene::Skeleton skeleton_;
   std::pair<glm::vec3, glm::vec3> bounds_{glm::vec3(0.0f), glm::vec3(0.0f)};

@@ -171,6 +171,7 @@ bool Renderer::is_gles() const { return impl_->gl.gles; }
 bool Renderer::can_draw_camera_texture() const { return impl_->background.draws_camera_texture(); }
 int Renderer::max_joints() const { return impl_->max_texture_size; }
 const DrawStats& Renderer::last_stats() const { return impl_->stats; }
+const UploadStats& Renderer::last_upload() const { return impl_->model.upload_stats(); }
 std::pair<glm::vec3, glm::vec3> Renderer::model_bounds() const { return impl_->model.bounds(); }
 
 }  // namespace posable::render

@@ -216,7 +216,7 @@ std::string build(const Model& model, const ExportOptions& options,
   for (std::size_t i = 0; i < model.images.size(); ++i) {
     const Image& image = model.images[i];
     std::vector<std::uint8_t> png;
-    const std::vector<std::uint8_t>* bytes = &image.encoded;
+    const std::vector<std::uint8_t>* bytes = &image.encoded.bytes();
     std::string mime = image.mime_type;
     if (image.encoded.empty() || (mime != "image/png" && mime != "image/jpeg")) {
       if (image.rgba.size() !=

@@ -130,6 +130,12 @@ struct DrawStats {
   int handles = 0;
 };
 
+/// What the last upload() did with the model's textures, for tests and the benchmark.
+struct UploadStats {
+  int textures_sent = 0;  // made from the model's pixels
+  int textures_kept = 0;  // kept from the model uploaded before
+};
+
 class Renderer {
  public:
   using GetProcAddress = void* (*)(const char*);
@@ -145,8 +151,12 @@ class Renderer {
 
   /// Uploads a model's meshes, textures and skeleton, replacing what was there; the palette is
   /// reset to the rest pose. Returns an error (empty on success) for a model the GPU cannot hold
-  /// (more joints than the palette texture height allows, joint indices out of range).
+  /// (more joints than the palette texture height allows, joint indices out of range). A
+  /// texture of the very pixels (copies of a model share them, scene/shared_bytes.h) and sampler
+  /// that the model uploaded before had is kept rather than sent again: a re-rig sends only the
+  /// meshes and the skeleton.
   std::string upload(const scene::Model& model);
+  [[nodiscard]] const UploadStats& last_upload() const;
 
   /// Sets the joint palette (one matrix per joint of the uploaded skeleton, as from
   /// scene::skinning_palette). Also derives the handles' positions. Cheap: one texture update.

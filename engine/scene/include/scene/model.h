@@ -11,18 +11,20 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/type_precision.hpp>
 
+#include <scene/shared_bytes.h>
+
 namespace posable::scene {
 
 /// An image used by a texture. `encoded` keeps the file bytes (PNG or JPEG) so export writes them
 /// unchanged; `rgba` is the decoded RGBA8 image, row 0 at the top (empty where the model was read
-/// with its images kept encoded).
+/// with its images kept encoded). Copies of a model share both (scene/shared_bytes.h).
 struct Image {
   std::string name;
   std::string mime_type;  // "image/png" or "image/jpeg"
-  std::vector<std::uint8_t> encoded;
+  SharedBytes encoded;
   int width = 0;
   int height = 0;
-  std::vector<std::uint8_t> rgba;
+  SharedBytes rgba;
 };
 
 /// glTF sampler values (GL enums); -1 where the file left them unset.
