@@ -159,7 +159,7 @@ int main(int argc, char** argv) {
   // The images go out as they came in: only the preview draws them, so only it needs them decoded.
   posable::scene::LoadResult loaded = posable::scene::load_model(
       args.input, {},
-      args.render.empty() ? posable::scene::Images::encoded : posable::scene::Images::decoded);
+      args.render.empty() ? posable::scene::Images::encoded : posable::scene::Images::base_color);
   times.load = seconds_since(start);
   if (!loaded.ok()) {
     std::cerr << "posable-rig: " << loaded.error << "\n";

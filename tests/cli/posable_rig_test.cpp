@@ -126,7 +126,8 @@ TEST(PosableRig, BrokenFilesGetAnErrorNamingTheFile) {
                                                         "quantized.gltf",
                                                         "texture_png16.gltf",
                                                         "texture_palette.gltf",
-                                                        "texture_basisu.gltf"};
+                                                        "texture_basisu.gltf",
+                                                        "texture_corrupt_pixels.gltf"};
     const bool legal = name.starts_with("control_") || odd_but_legal.count(name) > 0;
     if (legal) continue;
     ++broken;

@@ -83,6 +83,7 @@ const std::map<std::string, std::string>& expected() {
       {"texture_png16.gltf", ""},
       {"texture_palette.gltf", ""},
       {"texture_basisu.gltf", ""},
+      {"texture_corrupt_pixels.gltf", ""},
   };
   return table;
 }

@@ -619,6 +619,62 @@ TEST(Import, ImagesKeptEncodedHaveTheirBytesAndSizeButNoPixels) {
   EXPECT_FALSE(junk.warnings.empty());
 }
 
+TEST(Import, OnlyTheImagesABaseColourShowsAreDecodedForDrawing) {
+  // The stool and the table carry normal and metallic-roughness maps beside their base colour;
+  // the renderer draws only the base colour.
+  for (const char* name : {"stool.glb", "table.glb", "cesium_milk_truck.glb", "fox.glb"}) {
+    const std::string path = std::string(POSABLE_TEST_DATA "/meshes/") + name;
+    const LoadResult decoded = load_model(path);
+    const LoadResult drawn = load_model(path, {}, Images::base_color);
+    ASSERT_TRUE(decoded.ok() && drawn.ok()) << decoded.error << drawn.error;
+    ASSERT_EQ(drawn.model.images.size(), decoded.model.images.size()) << name;
+    std::vector<bool> shown(decoded.model.images.size(), false);
+    for (const Material& m : decoded.model.materials) {
+      if (m.base_color_texture.texture >= 0) {
+        shown.at(decoded.model.textures.at(m.base_color_texture.texture).image) = true;
+      }
+    }
+    int decoded_here = 0;
+    for (std::size_t i = 0; i < decoded.model.images.size(); ++i) {
+      const Image& d = decoded.model.images[i];
+      const Image& b = drawn.model.images[i];
+      EXPECT_EQ(b.encoded, d.encoded) << name;
+      EXPECT_EQ(b.mime_type, d.mime_type) << name;
+      EXPECT_EQ(b.width, d.width) << name;
+      EXPECT_EQ(b.height, d.height) << name;
+      if (shown[i]) {
+        EXPECT_EQ(b.rgba, d.rgba) << name << " image " << i;
+        ++decoded_here;
+      } else {
+        EXPECT_TRUE(b.rgba.empty()) << name << " image " << i;
+      }
+    }
+    EXPECT_GE(decoded_here, 1) << name;
+    ASSERT_EQ(drawn.model.textures.size(), decoded.model.textures.size()) << name;
+    for (std::size_t t = 0; t < decoded.model.textures.size(); ++t) {
+      EXPECT_EQ(drawn.model.textures[t].image, decoded.model.textures[t].image) << name;
+    }
+    EXPECT_EQ(drawn.warnings, decoded.warnings) << name;
+  }
+  // A base colour whose header reads but whose pixels do not is left out with a warning, as when
+  // every image is decoded; kept encoded, it stays (its header is sound).
+  const std::string corrupt = POSABLE_TEST_DATA "/bad/texture_corrupt_pixels.gltf";
+  for (const Images images : {Images::decoded, Images::base_color}) {
+    const LoadResult r = load_model(corrupt, {}, images);
+    ASSERT_TRUE(r.ok()) << r.error;
+    EXPECT_TRUE(r.model.images.empty());
+    EXPECT_EQ(r.model.materials.at(0).base_color_texture.texture, -1);
+    bool said = false;
+    for (const std::string& w : r.warnings)
+      said |= w.find("can't be decoded (") != std::string::npos;
+    EXPECT_TRUE(said);
+  }
+  const LoadResult kept = load_model(corrupt, {}, Images::encoded);
+  ASSERT_TRUE(kept.ok()) << kept.error;
+  ASSERT_EQ(kept.model.images.size(), 1u);
+  EXPECT_EQ(kept.model.images[0].width, 4);
+}
+
 TEST(Import, SparseAccessorOverridesValues) {
   // Three zero positions (no bufferView) of which sparse values set vertices 1 and 2.
   std::string bin;

@@ -80,9 +80,10 @@ struct EditingSession::Loaded {
 
 namespace {
 
-// Reads what open_model()/open_saved() and their blocking twins need; never throws.
+// Reads what open_model()/open_saved() and their blocking twins need; never throws. Only the
+// images the renderer draws are decoded; the others keep their bytes for export.
 void read_model(const std::string& file, scene::LoadResult& out, std::string& error) {
-  error = guarded([&] { out = scene::load_model(file); });
+  error = guarded([&] { out = scene::load_model(file, {}, scene::Images::base_color); });
   if (!error.empty()) {
     error = file + ": " + error;
   } else if (!out.ok()) {

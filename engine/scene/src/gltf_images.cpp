@@ -6,6 +6,32 @@
 
 namespace posable::scene::detail {
 
+namespace {
+
+std::string label_of(int index, const std::string& name) {
+  return "image " + std::to_string(index) + " ('" + name + "')";
+}
+
+// Decodes image `index` into the stash; false, with a warning, where it does not decode.
+bool decode_pixels(const unsigned char* bytes, int size, const std::string& label,
+                   ImageStash& stash, int index) {
+  int w = 0;
+  int h = 0;
+  int c = 0;
+  unsigned char* pixels = stbi_load_from_memory(bytes, size, &w, &h, &c, 4);
+  if (!pixels) {
+    stash.warnings.push_back(label + " can't be decoded (" + std::string(stbi_failure_reason()) +
+                             "); its texture is left out");
+    return false;
+  }
+  const std::size_t area = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  stash.rgba[index].assign(pixels, pixels + area * 4);
+  stbi_image_free(pixels);
+  return true;
+}
+
+}  // namespace
+
 bool decode_image(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
                   const unsigned char* bytes, int size, void* user) {
   auto* stash = static_cast<ImageStash*>(user);
@@ -14,7 +40,7 @@ bool decode_image(tinygltf::Image* image, const int index, std::string*, std::st
   int w = 0;
   int h = 0;
   int c = 0;
-  const std::string label = "image " + std::to_string(index) + " ('" + image->name + "')";
+  const std::string label = label_of(index, image->name);
   if (!stbi_info_from_memory(bytes, size, &w, &h, &c) || w <= 0 || h <= 0) {
     stash->warnings.push_back(label + " can't be decoded; its texture is left out");
     return true;
@@ -34,20 +60,40 @@ bool decode_image(tinygltf::Image* image, const int index, std::string*, std::st
     return true;
   }
   stash->pixels += area;
-  if (stash->images == Images::decoded) {
-    unsigned char* pixels = stbi_load_from_memory(bytes, size, &w, &h, &c, 4);
-    if (!pixels) {
-      stash->warnings.push_back(label + " can't be decoded (" + std::string(stbi_failure_reason()) +
-                                "); its texture is left out");
-      return true;
-    }
-    stash->rgba[index].assign(pixels, pixels + area * 4);
-    stbi_image_free(pixels);
+  if (stash->images == Images::decoded && !decode_pixels(bytes, size, label, *stash, index)) {
+    return true;
   }
-  // The size alone marks the image taken; its pixels, if any, are in the stash.
+  // The size alone marks the image taken; its pixels, if any, are in the stash (base colour
+  // images are decoded once the materials are known, by decode_base_color_images()).
   image->width = w;
   image->height = h;
   return true;
+}
+
+// With Images::base_color: decodes the images taken (sized by decode_image) that a material's
+// base colour texture shows. One that does not decode is left out, with its warning, as it would
+// have been had every image been decoded.
+void decode_base_color_images(tinygltf::Model& m, ImageStash& stash) {
+  std::vector<char> shown(m.images.size(), 0);
+  for (const tinygltf::Material& material : m.materials) {
+    const int t = material.pbrMetallicRoughness.baseColorTexture.index;
+    if (t < 0 || static_cast<std::size_t>(t) >= m.textures.size()) continue;
+    const int source = m.textures[static_cast<std::size_t>(t)].source;
+    if (source >= 0 && static_cast<std::size_t>(source) < shown.size()) shown[source] = 1;
+  }
+  for (std::size_t i = 0; i < m.images.size(); ++i) {
+    tinygltf::Image& image = m.images[i];
+    const int index = static_cast<int>(i);
+    const auto encoded = stash.encoded.find(index);
+    if (!shown[i] || image.width <= 0 || image.height <= 0 || encoded == stash.encoded.end()) {
+      continue;
+    }
+    const Bytes& bytes = encoded->second;
+    if (!decode_pixels(bytes.data(), static_cast<int>(bytes.size()), label_of(index, image.name),
+                       stash, index)) {
+      image.width = image.height = 0;  // not taken
+    }
+  }
 }
 
 void copy_images_and_materials(const tinygltf::Model& m, ImageStash& stash, Model& model) {
@@ -61,11 +107,9 @@ void copy_images_and_materials(const tinygltf::Model& m, ImageStash& stash, Mode
       image.encoded = std::move(enc->second);
     }
     // Taken by decode_image: within the limits, and decoded where asked to be.
-    bool taken = src.width > 0 && src.height > 0;
-    if (stash.images == Images::decoded) {
-      const auto pixels = stash.rgba.find(index);
-      taken = taken && pixels != stash.rgba.end();
-      if (taken) image.rgba = std::move(pixels->second);
+    const bool taken = src.width > 0 && src.height > 0;
+    if (const auto pixels = stash.rgba.find(index); taken && pixels != stash.rgba.end()) {
+      image.rgba = std::move(pixels->second);
     }
     if (taken) {
       image.width = src.width;

@@ -3,7 +3,8 @@
 // tinygltf loads them (decode_image, its image callback), to RGBA8 with stb_image, which reads
 // 8- and 16-bit PNG (16 bits are rounded to 8), palette and grey PNGs and baseline and progressive
 // JPEG; images too large for the limits, or that don't decode, are left out with a warning. Kept
-// encoded (Images::encoded), an image is checked by its header alone.
+// encoded (Images::encoded, and with Images::base_color those no base colour texture shows), an
+// image is checked by its header alone.
 
 #include <cstdint>
 #include <map>
@@ -36,6 +37,11 @@ bool decode_image(tinygltf::Image* image, int index, std::string* err, std::stri
 
 /// Appends the images (moved out of `stash`), their textures and samplers, and the materials to
 /// `model`. Textures whose image was left out are left out too; materials keep their indices.
+/// With Images::base_color, once tinygltf has loaded: decodes into the stash the images that
+/// decode_image took and a material's base colour texture shows. One that does not decode is
+/// left out with its warning (its size in `m` is cleared), as with Images::decoded.
+void decode_base_color_images(tinygltf::Model& m, ImageStash& stash);
+
 void copy_images_and_materials(const tinygltf::Model& m, ImageStash& stash, Model& model);
 
 }  // namespace posable::scene::detail

@@ -81,6 +81,7 @@ void read_gltf(const std::string& path, const Bytes& bytes, bool binary, const I
       start = end + 1;
     }
   }
+  if (images == Images::base_color) decode_base_color_images(gltf, stash);
   out.error = convert_gltf(gltf, stash, limits, out);
   out.warnings.insert(out.warnings.end(), stash.warnings.begin(), stash.warnings.end());
   if (!gltf.scenes.empty() || !gltf.nodes.empty()) {

@@ -291,6 +291,13 @@ palette = bytes([255, 0, 0, 0, 255, 0, 0, 0, 255])
 png_palette = png(2, 2, 4, 3, [bytes([0x01]), bytes([0x20])], plte=palette,
                   trns=bytes([255, 255, 128]))
 write('texture_palette.gltf', json.dumps(textured_with(png_palette)))
+# A PNG whose header is sound (4 x 4 RGBA) but whose pixel data is not zlib: the size reads, the
+# pixels do not. The model loads; the texture is dropped with a warning where it is decoded.
+corrupt = png(4, 4, 8, 6, [bytes(16)] * 4)
+idat = corrupt.index(b'IDAT') - 4
+corrupt = corrupt[:idat] + struct.pack('>I', 12) + b'IDAT' + b'not zlib at ' + b'\0\0\0\0' + \
+    corrupt[corrupt.index(b'IEND') - 4:]
+write('texture_corrupt_pixels.gltf', json.dumps(textured_with(corrupt)))
 # Basis Universal textures (KTX2), required: the model loads, the texture is left out.
 basisu = textured_with(png16, {'extensionsUsed': ['KHR_texture_basisu'],
                                'extensionsRequired': ['KHR_texture_basisu']})

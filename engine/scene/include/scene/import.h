@@ -35,11 +35,15 @@ struct ImportLimits {
   std::uint64_t max_json_bytes = std::uint64_t{16} << 20;         // a glTF's JSON text
 };
 
-/// Whether load_model decodes a glTF file's images to RGBA8 (what a renderer uploads), or keeps
-/// them encoded only: a program that writes the model again without drawing it (export writes
-/// the encoded bytes unchanged) is spared the decoding, and its images are checked by their
-/// header alone (format, size and the limits).
-enum class Images { decoded, encoded };
+/// Which of a glTF file's images load_model decodes to RGBA8 (what a renderer uploads); the rest
+/// keep their encoded bytes only (export writes those unchanged) and are checked by their header
+/// alone (format, size and the limits).
+/// - decoded: every image.
+/// - base_color: those a material's base colour texture shows, all that Posable's renderer draws.
+///   A PBR model's normal, metallic-roughness and occlusion maps are often as large as its base
+///   colour, and decoding them would triple the wait and the memory for pixels nothing draws.
+/// - encoded: none, for a program that writes the model again without drawing it.
+enum class Images { decoded, base_color, encoded };
 
 /// Reads the model at `path`. The format comes from the content where it can (the GLB magic, a
 /// JSON object), otherwise from the extension, case-insensitively: .gltf, .glb, .obj, .ply, .off,
