@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <future>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
@@ -27,6 +28,7 @@ using namespace posable;
 namespace {
 
 const std::string trex = std::string(POSABLE_ASSETS) + "/models/trex.glb";
+const std::string truck = std::string(POSABLE_TEST_DATA) + "/meshes/cesium_milk_truck.glb";
 
 fs::path temp_dir(const std::string& name) {
   // One folder per test process: the same tests may run in other checkouts at once.
@@ -240,12 +242,69 @@ TEST(EditingSession, ChangingTheHandleCountKeepsThePose) {
   EXPECT_LT(worst, 0.05 * model_size(session.model()));
 }
 
+// Whether every image of `model` that a base colour shows has the pixels `decoded` has, and the
+// others none.
+void expect_drawn_pixels(const scene::Model& model, const scene::Model& decoded) {
+  ASSERT_EQ(model.images.size(), decoded.images.size());
+  for (std::size_t i = 0; i < model.images.size(); ++i) {
+    EXPECT_EQ(model.images[i].rgba, decoded.images[i].rgba) << "image " << i;
+    EXPECT_EQ(model.images[i].encoded, decoded.images[i].encoded) << "image " << i;
+  }
+}
+
+TEST(EditingSession, TexturesDecodeBesideTheFirstRigWhicheverFinishesFirst) {
+  // Rigging needs no pixels: the model is read with its images encoded, the rig starts at once,
+  // and the base colour is decoded on the I/O thread meanwhile.
+  const scene::LoadResult reference = scene::load_model(truck, {}, scene::Images::base_color);
+  ASSERT_TRUE(reference.ok()) << reference.error;
+  {  // The rig first: the I/O thread is held until the rig is in.
+    editor::EditingSession session;
+    std::promise<void> release;
+    std::shared_future<void> gate = release.get_future().share();
+    session.io().post([gate]() -> editor::IoWorker::Completion {
+      gate.wait();
+      return nullptr;
+    });
+    ASSERT_EQ(session.load_model(truck, 6), "");
+    EXPECT_TRUE(session.model().images.at(0).rgba.empty());
+    EXPECT_FALSE(session.model().images.at(0).encoded.empty());
+    const auto start = std::chrono::steady_clock::now();
+    while (!session.rigged() &&
+           std::chrono::steady_clock::now() - start < std::chrono::minutes(1)) {
+      session.poll();
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    ASSERT_TRUE(session.rigged()) << session.rig_status().message;
+    EXPECT_TRUE(session.model().images.at(0).rgba.empty());
+    const std::uint64_t version = session.model_version();
+    const std::size_t joints = session.model().skeleton.joints.size();
+    release.set_value();
+    ASSERT_TRUE(session.wait_for_rig(60.0));
+    EXPECT_GT(session.model_version(), version);  // a renderer uploads the pixels
+    EXPECT_EQ(session.model().skeleton.joints.size(), joints);
+    expect_drawn_pixels(session.model(), reference.model);
+  }
+  {  // The pixels first: they are in before the rig is taken, and the rig takes them.
+    editor::EditingSession session;
+    ASSERT_EQ(session.load_model(truck, 6), "");
+    session.io().wait_idle();  // decoded; the rig is installed only by the next poll
+    EXPECT_FALSE(session.rigged());
+    expect_drawn_pixels(session.model(), reference.model);
+    ASSERT_TRUE(session.wait_for_rig(60.0));
+    ASSERT_TRUE(session.rigged()) << session.rig_status().message;
+    expect_drawn_pixels(session.model(), reference.model);
+    session.set_handle_count(9);
+    ASSERT_TRUE(session.wait_for_rig(60.0));
+    expect_drawn_pixels(session.model(), reference.model);
+  }
+}
+
 TEST(EditingSession, EveryRigSharesTheModelsImagesRatherThanCopyingThem) {
   // Each rig skins a copy of the model; a scan's texture is tens of MB decoded, and a copy per
   // handle count would make the slider wait on memory.
   editor::EditingSession session;
-  ASSERT_EQ(session.load_model(std::string(POSABLE_TEST_DATA) + "/meshes/cesium_milk_truck.glb", 6),
-            "");
+  ASSERT_EQ(session.load_model(truck, 6), "");
+  ASSERT_TRUE(session.wait_for_rig(60.0));
   const scene::Model opened = session.model();  // shares what the session holds
   ASSERT_FALSE(opened.images.empty());
   ASSERT_FALSE(opened.images[0].rgba.empty());

@@ -675,6 +675,31 @@ TEST(Import, OnlyTheImagesABaseColourShowsAreDecodedForDrawing) {
   EXPECT_EQ(kept.model.images[0].width, 4);
 }
 
+TEST(Import, BaseColoursDecodedLaterAreThoseReadDecodedAtOnce) {
+  for (const char* name : {"stool.glb", "cesium_milk_truck.glb"}) {
+    const std::string path = std::string(POSABLE_TEST_DATA "/meshes/") + name;
+    const LoadResult at_once = load_model(path, {}, Images::base_color);
+    LoadResult later = load_model(path, {}, Images::encoded);
+    ASSERT_TRUE(at_once.ok() && later.ok()) << at_once.error << later.error;
+    EXPECT_TRUE(decode_base_color_images(later.model).empty()) << name;
+    ASSERT_EQ(later.model.images.size(), at_once.model.images.size());
+    for (std::size_t i = 0; i < later.model.images.size(); ++i) {
+      EXPECT_EQ(later.model.images[i].rgba, at_once.model.images[i].rgba) << name << " " << i;
+    }
+    const SharedBytes pixels = later.model.images[0].rgba;
+    EXPECT_TRUE(decode_base_color_images(later.model).empty());  // nothing left to decode
+    EXPECT_TRUE(later.model.images[0].rgba.same_as(pixels));
+  }
+  // A header that reads over pixels that do not: a warning, and no pixels.
+  LoadResult corrupt =
+      load_model(POSABLE_TEST_DATA "/bad/texture_corrupt_pixels.gltf", {}, Images::encoded);
+  ASSERT_TRUE(corrupt.ok()) << corrupt.error;
+  const std::vector<std::string> warnings = decode_base_color_images(corrupt.model);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("can't be decoded"), std::string::npos) << warnings[0];
+  EXPECT_TRUE(corrupt.model.images.at(0).rgba.empty());
+}
+
 TEST(Import, SparseAccessorOverridesValues) {
   // Three zero positions (no bufferView) of which sparse values set vertices 1 and 2.
   std::string bin;

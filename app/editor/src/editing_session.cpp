@@ -44,12 +44,14 @@ std::string guarded(Body&& body) {
 
 struct EditingSession::Job {
   std::shared_ptr<const scene::Model> base;
+  std::uint64_t shape = 0;                    // base_shape_ when started
   std::shared_ptr<const ModelRigger> rigger;  // null: build it first
   int handles = 0;
 };
 
 struct EditingSession::Done {
   std::shared_ptr<const scene::Model> base;
+  std::uint64_t shape = 0;
   std::shared_ptr<const ModelRigger> rigger;
   std::shared_ptr<const scene::Model> model;  // rigged; null on failure or cancel
   rigging::RigReport report;
@@ -80,10 +82,11 @@ struct EditingSession::Loaded {
 
 namespace {
 
-// Reads what open_model()/open_saved() and their blocking twins need; never throws. Only the
-// images the renderer draws are decoded; the others keep their bytes for export.
+// Reads what open_model()/open_saved() and their blocking twins need; never throws. The images
+// are kept encoded: rigging needs none of them, and the ones the renderer draws are decoded on the
+// I/O thread while the model rigs (EditingSession::decode_images).
 void read_model(const std::string& file, scene::LoadResult& out, std::string& error) {
-  error = guarded([&] { out = scene::load_model(file, {}, scene::Images::base_color); });
+  error = guarded([&] { out = scene::load_model(file, {}, scene::Images::encoded); });
   if (!error.empty()) {
     error = file + ": " + error;
   } else if (!out.ok()) {
@@ -177,6 +180,7 @@ std::string EditingSession::install_model(Loaded loaded) {
   retire_worker();
   pending_handles_ = 0;
   base_ = std::make_shared<const scene::Model>(std::move(model));
+  ++base_shape_;
   model_ = base_;
   rigger_.reset();
   model_path_ = loaded.path;
@@ -213,11 +217,50 @@ std::string EditingSession::install_model(Loaded loaded) {
   status_ = RigStatus{};
   status_.requested_handles = handles_;
   start_job(handles_);
+  decode_images();
   return {};
 }
 
+void EditingSession::decode_images() {
+  // Only what decoding reads goes to the I/O thread: the images (their bytes are shared) and
+  // the textures and materials that say which of them are drawn.
+  auto pictures = std::make_shared<scene::Model>();
+  pictures->images = base_->images;
+  pictures->textures = base_->textures;
+  pictures->materials = base_->materials;
+  const std::uint64_t opened = opened_;
+  decoding_ = opened;
+  io_.post([this, pictures, opened]() -> IoWorker::Completion {
+    // An image that does not decode after all is drawn without its texture, as the import
+    // leaves out one whose header it cannot read.
+    const std::string thrown = guarded([&] { (void)scene::decode_base_color_images(*pictures); });
+    return [this, pictures, opened, thrown] {
+      if (opened_ != opened) return;  // another model was opened meanwhile
+      decoding_ = 0;
+      if (!thrown.empty()) {
+        status_.message = "decoding the model's textures failed: " + thrown;
+        return;
+      }
+      // The pixels go into the model as drawn and the one being rigged; a rig still on the
+      // worker takes them when it is installed (install()).
+      const auto with_pixels = [&](const std::shared_ptr<const scene::Model>& m) {
+        if (!m || m->images.size() != pictures->images.size()) return m;
+        auto copy = std::make_shared<scene::Model>(*m);
+        copy->images = pictures->images;
+        return std::shared_ptr<const scene::Model>(std::move(copy));
+      };
+      const std::shared_ptr<const scene::Model> old_base = base_;
+      base_ = with_pixels(base_);
+      model_ = model_ == old_base ? base_ : with_pixels(model_);
+      if (model_base_ == old_base) model_base_ = base_;
+      if (committed_written_ == old_base) committed_written_ = base_;
+      ++model_version_;
+    };
+  });
+}
+
 void EditingSession::start_job(int handles) {
-  Job job{base_, rigger_, handles};
+  Job job{base_, base_shape_, rigger_, handles};
   shared_ = std::make_shared<Shared>();
   shared_->phase = static_cast<int>(rigger_ ? RigPhase::Rigging : RigPhase::Preparing);
   status_.phase = rigger_ ? RigPhase::Rigging : RigPhase::Preparing;
@@ -226,6 +269,7 @@ void EditingSession::start_job(int handles) {
   worker_ = std::thread([shared = shared_, job = std::move(job)] {
     Done done;
     done.base = job.base;
+    done.shape = job.shape;
     done.rigger = job.rigger;
     auto progress = [&](double fraction) {
       shared->progress = fraction;
@@ -303,7 +347,13 @@ bool EditingSession::poll() {
 }
 
 void EditingSession::install(Done done) {
-  if (done.base != base_) return;  // work for a model that has been replaced
+  if (done.shape != base_shape_) return;  // work for a model that has been replaced
+  if (done.base != base_ && done.model) {
+    // The textures were decoded while it rigged: the rig takes them.
+    auto model = std::make_shared<scene::Model>(*done.model);
+    model->images = base_->images;
+    done.model = std::move(model);
+  }
   if (done.rigger) rigger_ = done.rigger;
   if (done.built_rigger) status_.prepare_seconds = done.prepare_seconds;
   if (!done.model) {
@@ -346,7 +396,7 @@ bool EditingSession::wait_for_rig(double timeout_seconds) {
   const auto start = std::chrono::steady_clock::now();
   while (true) {
     poll();
-    if (!rig_busy()) return true;
+    if (!rig_busy() && decoding_ == 0) return true;
     if (seconds_since(start) > timeout_seconds) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
@@ -440,6 +490,7 @@ std::string EditingSession::commit() {
   if (worker_.joinable()) return "rigging is in progress; commit once it is done";
   auto baked = std::make_shared<const scene::Model>(bake_pose(*model_, poser_.pose()));
   base_ = baked;
+  ++base_shape_;
   model_ = baked;
   rigger_.reset();
   committed_ = true;

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <future>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <render/offscreen.h>
@@ -142,11 +143,27 @@ int textured_rerigs(simulator::Desktop& desktop, int rigs) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
         .count();
   };
-  if (std::string e = session.load_model(path, 10); !e.empty()) {
-    std::fprintf(stderr, "simulator_bench: %s\n", e.c_str());
-    return 1;
+  // Opening it: the file read, the first rig, and its texture decoded (each open a fresh one).
+  std::vector<double> open_ms;
+  std::vector<double> open_rigged_ms;
+  for (int r = 0; r < 5; ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    if (std::string e = session.load_model(path, 10); !e.empty()) {
+      std::fprintf(stderr, "simulator_bench: %s\n", e.c_str());
+      return 1;
+    }
+    while (!session.rigged()) {
+      session.poll();
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    open_rigged_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count());
+    session.wait_for_rig(300.0);
+    open_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count());
   }
-  session.wait_for_rig(300.0);
   frame();
   std::vector<double> rig_ms;
   std::vector<double> frame_ms;
@@ -165,7 +182,12 @@ int textured_rerigs(simulator::Desktop& desktop, int rigs) {
       "\nre-rig of the fox (%d vertices) with a 4096x4096 texture, counts 10 and 11 in "
       "turn, %d rigs\n",
       static_cast<int>(session.model().vertex_count()), rigs);
+  std::sort(open_ms.begin(), open_ms.end());
+  std::sort(open_rigged_ms.begin(), open_rigged_ms.end());
   std::printf("%-36s %10s %10s\n", "step", "median ms", "p90 ms");
+  std::printf("%-36s %10.2f %10.2f\n", "open to the first rig in use", open_rigged_ms[2],
+              open_rigged_ms[4]);
+  std::printf("%-36s %10.2f %10.2f\n", "open to rigged and textured", open_ms[2], open_ms[4]);
   std::printf("%-36s %10.2f %10.2f\n", "new count to the rig in use", rig_ms[rig_ms.size() / 2],
               rig_ms[rig_ms.size() * 9 / 10]);
   std::printf("%-36s %10.2f %10.2f\n", "the frame that draws it first",

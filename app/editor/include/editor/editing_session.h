@@ -12,6 +12,11 @@
 // so and are for tools, tests, start-up and shutdown. No member throws, and nothing thrown on a
 // worker escapes it; failures come back as messages and leave the session as it was.
 //
+// Opening: a model is read with its images encoded and starts rigging at once; the images its
+// materials' base colours show are decoded on the I/O thread meanwhile and reach the model as
+// drawn (and every rig) when done, so a large texture delays neither the first rig nor the
+// handles. Copies of the model (one per rig) share the images' bytes and pixels.
+//
 // Rigging: the model's ModelRigger (preparation and the sphere-mesh collapse history) is built
 // once per model on the worker; every handle count after that re-rigs from it. Changing the count
 // keeps the pose by fitting it onto the new rig (editor/pose_transfer.h). Commit bakes the pose
@@ -94,8 +99,8 @@ class EditingSession {
   /// Takes finished work from the rig worker and the I/O thread, and starts queued work. Cheap;
   /// call once a frame. Returns true when model() changed.
   bool poll();
-  /// Polls until the worker is idle or `timeout_seconds` pass; true when idle. For tests, tools
-  /// and the headless simulator.
+  /// Polls until the worker is idle and the model's textures are decoded, or `timeout_seconds`
+  /// pass; true when idle. For tests, tools and the headless simulator.
   bool wait_for_rig(double timeout_seconds);
   [[nodiscard]] bool rig_busy() const {
     return worker_.joinable() || pending_handles_ > 0 || loading_ != 0;
@@ -180,11 +185,13 @@ class EditingSession {
   void retire_worker();
   void install(Done done);
   std::string install_model(Loaded loaded);
+  void decode_images();
   void autosave();
   void autosave_if_changed();
   void post_save(const std::string& path, std::function<void(const std::string&)> done);
 
-  std::shared_ptr<const scene::Model> base_;        // the static model being rigged
+  std::shared_ptr<const scene::Model> base_;  // the static model being rigged
+  std::uint64_t base_shape_ = 0;  // bumped when base_'s shape changes (not when pixels arrive)
   std::shared_ptr<const scene::Model> model_;       // what is drawn: base_ rigged, or base_
   std::shared_ptr<const ModelRigger> rigger_;       // built once per base_
   std::shared_ptr<const scene::Model> model_base_;  // the base_ that model_'s rig was made from
@@ -214,7 +221,8 @@ class EditingSession {
   std::vector<std::shared_ptr<Shared>> retired_shared_;
   int pending_handles_ = 0;  // queued count, started when the worker is free
   RigStatus status_;
-  std::uint64_t loading_ = 0;  // the open_model()/open_saved() whose result is awaited; 0: none
+  std::uint64_t loading_ = 0;   // the open_model()/open_saved() whose result is awaited; 0: none
+  std::uint64_t decoding_ = 0;  // the opened_ whose textures are being decoded; 0: none
   std::uint64_t load_serial_ = 0;
 
   std::string autosave_path_;

@@ -73,4 +73,11 @@ enum class Images { decoded, base_color, encoded };
 LoadResult load_model(const std::string& path, const ImportLimits& limits = {},
                       Images images = Images::decoded);
 
+/// Decodes the images of a model read with Images::encoded that a material's base colour
+/// texture shows, as Images::base_color would have: a program that wants to rig sooner reads the
+/// model encoded and decodes what it draws beside the rig. Images with pixels already are left
+/// as they are. Returns a warning for each image that does not decode after all (its header was
+/// sound); its pixels stay empty, so it is drawn without its texture.
+std::vector<std::string> decode_base_color_images(Model& model);
+
 }  // namespace posable::scene
