@@ -297,6 +297,13 @@ TEST(EditingSession, TexturesDecodeBesideTheFirstRigWhicheverFinishesFirst) {
     ASSERT_TRUE(session.wait_for_rig(60.0));
     expect_drawn_pixels(session.model(), reference.model);
   }
+  {  // A model without textures is replaced only by the open and by its rig.
+    editor::EditingSession session;
+    const std::uint64_t before = session.model_version();
+    ASSERT_EQ(session.load_model(trex, 8), "");
+    ASSERT_TRUE(session.wait_for_rig(60.0));
+    EXPECT_EQ(session.model_version(), before + 2);
+  }
 }
 
 TEST(EditingSession, EveryRigSharesTheModelsImagesRatherThanCopyingThem) {

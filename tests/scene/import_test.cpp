@@ -681,7 +681,9 @@ TEST(Import, BaseColoursDecodedLaterAreThoseReadDecodedAtOnce) {
     const LoadResult at_once = load_model(path, {}, Images::base_color);
     LoadResult later = load_model(path, {}, Images::encoded);
     ASSERT_TRUE(at_once.ok() && later.ok()) << at_once.error << later.error;
+    EXPECT_TRUE(has_base_color_to_decode(later.model)) << name;
     EXPECT_TRUE(decode_base_color_images(later.model).empty()) << name;
+    EXPECT_FALSE(has_base_color_to_decode(later.model)) << name;
     ASSERT_EQ(later.model.images.size(), at_once.model.images.size());
     for (std::size_t i = 0; i < later.model.images.size(); ++i) {
       EXPECT_EQ(later.model.images[i].rgba, at_once.model.images[i].rgba) << name << " " << i;

@@ -228,6 +228,7 @@ void EditingSession::decode_images() {
   pictures->images = base_->images;
   pictures->textures = base_->textures;
   pictures->materials = base_->materials;
+  if (!scene::has_base_color_to_decode(*pictures)) return;  // an untextured model: nothing to do
   const std::uint64_t opened = opened_;
   decoding_ = opened;
   io_.post([this, pictures, opened]() -> IoWorker::Completion {

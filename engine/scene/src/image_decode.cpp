@@ -1,10 +1,15 @@
 #include <scene/import.h>
 
+#include <algorithm>
+
 #include <stb_image.h>
 
 namespace posable::scene {
 
-std::vector<std::string> decode_base_color_images(Model& model) {
+namespace {
+
+// Per image: a material's base colour shows it, and it has its file bytes but no pixels yet.
+std::vector<bool> to_decode(const Model& model) {
   std::vector<bool> shown(model.images.size(), false);
   for (const Material& m : model.materials) {
     const int t = m.base_color_texture.texture;
@@ -12,10 +17,25 @@ std::vector<std::string> decode_base_color_images(Model& model) {
     const int image = model.textures[static_cast<std::size_t>(t)].image;
     if (image >= 0 && static_cast<std::size_t>(image) < shown.size()) shown[image] = true;
   }
+  for (std::size_t i = 0; i < model.images.size(); ++i) {
+    shown[i] = shown[i] && model.images[i].rgba.empty() && !model.images[i].encoded.empty();
+  }
+  return shown;
+}
+
+}  // namespace
+
+bool has_base_color_to_decode(const Model& model) {
+  const std::vector<bool> wanted = to_decode(model);
+  return std::find(wanted.begin(), wanted.end(), true) != wanted.end();
+}
+
+std::vector<std::string> decode_base_color_images(Model& model) {
+  const std::vector<bool> wanted = to_decode(model);
   std::vector<std::string> warnings;
   for (std::size_t i = 0; i < model.images.size(); ++i) {
     Image& image = model.images[i];
-    if (!shown[i] || !image.rgba.empty() || image.encoded.empty()) continue;
+    if (!wanted[i]) continue;
     int w = 0;
     int h = 0;
     int c = 0;

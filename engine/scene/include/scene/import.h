@@ -79,5 +79,7 @@ LoadResult load_model(const std::string& path, const ImportLimits& limits = {},
 /// as they are. Returns a warning for each image that does not decode after all (its header was
 /// sound); its pixels stay empty, so it is drawn without its texture.
 std::vector<std::string> decode_base_color_images(Model& model);
+/// Whether decode_base_color_images() has anything to decode in `model`.
+bool has_base_color_to_decode(const Model& model);
 
 }  // namespace posable::scene
