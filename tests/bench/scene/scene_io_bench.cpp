@@ -1,6 +1,7 @@
-// Times scene::load_model and scene::save_glb (static, and with a 20-joint skin) on every sample
-// model in assets/models and tests/data/meshes. Prints a table of medians over 7 runs, in
-// milliseconds. Run: build/<dir>/tests/bench/scene/scene_io_bench
+// Times scene::load_model (every image decoded, the base colours only, none) and scene::save_glb
+// (static, and with a 20-joint skin) on every sample model in assets/models and tests/data/meshes.
+// Prints a table of medians over 7 runs, in milliseconds.
+// Run: build/<dir>/tests/bench/scene/scene_io_bench
 
 #include <algorithm>
 #include <chrono>
@@ -71,10 +72,16 @@ int main() {
   const std::string out = (std::filesystem::temp_directory_path() /
                            ("posable_scene_bench_" + std::to_string(::getpid()) + ".glb"))
                               .string();
-  std::printf("%-24s %9s %9s %8s %10s %10s %10s\n", "model", "vertices", "triangles", "images",
-              "load ms", "export ms", "skinned ms");
+  // load: every image decoded; drawn: only the base colours (what the app's renderer draws);
+  // encoded: none (what posable-rig reads).
+  std::printf("%-24s %9s %9s %8s %10s %10s %10s %10s %10s\n", "model", "vertices", "triangles",
+              "images", "load ms", "drawn ms", "encoded ms", "export ms", "skinned ms");
   for (const std::string& path : files) {
     scene::LoadResult r;
+    const double drawn =
+        median_ms([&] { r = scene::load_model(path, {}, scene::Images::base_color); });
+    const double encoded =
+        median_ms([&] { r = scene::load_model(path, {}, scene::Images::encoded); });
     const double load = median_ms([&] { r = scene::load_model(path); });
     if (!r.ok()) {
       std::printf("%s: %s\n", path.c_str(), r.error.c_str());
@@ -83,9 +90,10 @@ int main() {
     const double save = median_ms([&] { (void)scene::save_glb(r.model, out); });
     add_chain_skin(r.model, 20);
     const double skinned = median_ms([&] { (void)scene::save_glb(r.model, out); });
-    std::printf("%-24s %9zu %9zu %8zu %10.2f %10.2f %10.2f\n",
+    std::printf("%-24s %9zu %9zu %8zu %10.2f %10.2f %10.2f %10.2f %10.2f\n",
                 std::filesystem::path(path).filename().string().c_str(), r.model.vertex_count(),
-                r.model.triangle_count(), r.model.images.size(), load, save, skinned);
+                r.model.triangle_count(), r.model.images.size(), load, drawn, encoded, save,
+                skinned);
   }
   std::filesystem::remove(out);
   return 0;
