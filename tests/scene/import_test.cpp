@@ -577,6 +577,25 @@ TEST(Import, ExternalFilesAreReadOnlyFromInsideTheModelsFolder) {
   EXPECT_NE(link.error.find("outside the model's folder"), std::string::npos) << link.error;
 }
 
+// Whether `a` and `b`, one file read two ways, have the same images but for their pixels (bytes,
+// types and sizes), the same textures and the same warnings.
+void expect_same_images_but_pixels(const LoadResult& a, const LoadResult& b, const char* name) {
+  ASSERT_EQ(a.model.images.size(), b.model.images.size()) << name;
+  for (std::size_t i = 0; i < a.model.images.size(); ++i) {
+    const Image& x = a.model.images[i];
+    const Image& y = b.model.images[i];
+    EXPECT_EQ(x.encoded, y.encoded) << name << " image " << i;
+    EXPECT_EQ(x.mime_type, y.mime_type) << name << " image " << i;
+    EXPECT_EQ(x.width, y.width) << name << " image " << i;
+    EXPECT_EQ(x.height, y.height) << name << " image " << i;
+  }
+  ASSERT_EQ(a.model.textures.size(), b.model.textures.size()) << name;
+  for (std::size_t t = 0; t < a.model.textures.size(); ++t) {
+    EXPECT_EQ(a.model.textures[t].image, b.model.textures[t].image) << name;
+  }
+  EXPECT_EQ(a.warnings, b.warnings) << name;
+}
+
 TEST(Import, ImagesKeptEncodedHaveTheirBytesAndSizeButNoPixels) {
   for (const char* name : {"cesium_milk_truck.glb", "fox.glb", "stool.glb"}) {
     const std::string path = std::string(POSABLE_TEST_DATA "/meshes/") + name;
@@ -584,22 +603,13 @@ TEST(Import, ImagesKeptEncodedHaveTheirBytesAndSizeButNoPixels) {
     const LoadResult encoded = load_model(path, {}, Images::encoded);
     ASSERT_TRUE(decoded.ok() && encoded.ok()) << decoded.error << encoded.error;
     ASSERT_FALSE(decoded.model.images.empty()) << name;
+    expect_same_images_but_pixels(encoded, decoded, name);
     ASSERT_EQ(encoded.model.images.size(), decoded.model.images.size()) << name;
     for (std::size_t i = 0; i < decoded.model.images.size(); ++i) {
       const Image& d = decoded.model.images[i];
-      const Image& e = encoded.model.images[i];
-      EXPECT_EQ(e.encoded, d.encoded) << name;
-      EXPECT_EQ(e.mime_type, d.mime_type) << name;
-      EXPECT_EQ(e.width, d.width) << name;
-      EXPECT_EQ(e.height, d.height) << name;
       EXPECT_EQ(d.rgba.size(), static_cast<std::size_t>(d.width) * d.height * 4) << name;
-      EXPECT_TRUE(e.rgba.empty()) << name;
+      EXPECT_TRUE(encoded.model.images[i].rgba.empty()) << name;
     }
-    ASSERT_EQ(encoded.model.textures.size(), decoded.model.textures.size()) << name;
-    for (std::size_t t = 0; t < decoded.model.textures.size(); ++t) {
-      EXPECT_EQ(encoded.model.textures[t].image, decoded.model.textures[t].image) << name;
-    }
-    EXPECT_EQ(encoded.warnings, decoded.warnings) << name;
   }
   // The limits and a header that is no image's still leave a texture out, with a warning.
   ImportLimits small;
@@ -627,6 +637,7 @@ TEST(Import, OnlyTheImagesABaseColourShowsAreDecodedForDrawing) {
     const LoadResult decoded = load_model(path);
     const LoadResult drawn = load_model(path, {}, Images::base_color);
     ASSERT_TRUE(decoded.ok() && drawn.ok()) << decoded.error << drawn.error;
+    expect_same_images_but_pixels(drawn, decoded, name);
     ASSERT_EQ(drawn.model.images.size(), decoded.model.images.size()) << name;
     std::vector<bool> shown(decoded.model.images.size(), false);
     for (const Material& m : decoded.model.materials) {
@@ -638,10 +649,6 @@ TEST(Import, OnlyTheImagesABaseColourShowsAreDecodedForDrawing) {
     for (std::size_t i = 0; i < decoded.model.images.size(); ++i) {
       const Image& d = decoded.model.images[i];
       const Image& b = drawn.model.images[i];
-      EXPECT_EQ(b.encoded, d.encoded) << name;
-      EXPECT_EQ(b.mime_type, d.mime_type) << name;
-      EXPECT_EQ(b.width, d.width) << name;
-      EXPECT_EQ(b.height, d.height) << name;
       if (shown[i]) {
         EXPECT_EQ(b.rgba, d.rgba) << name << " image " << i;
         ++decoded_here;
@@ -650,11 +657,6 @@ TEST(Import, OnlyTheImagesABaseColourShowsAreDecodedForDrawing) {
       }
     }
     EXPECT_GE(decoded_here, 1) << name;
-    ASSERT_EQ(drawn.model.textures.size(), decoded.model.textures.size()) << name;
-    for (std::size_t t = 0; t < decoded.model.textures.size(); ++t) {
-      EXPECT_EQ(drawn.model.textures[t].image, decoded.model.textures[t].image) << name;
-    }
-    EXPECT_EQ(drawn.warnings, decoded.warnings) << name;
   }
   // A base colour whose header reads but whose pixels do not is left out with a warning, as when
   // every image is decoded; kept encoded, it stays (its header is sound).

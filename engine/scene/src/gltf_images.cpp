@@ -17,16 +17,13 @@ bool decode_pixels(const unsigned char* bytes, int size, const std::string& labe
                    ImageStash& stash, int index) {
   int w = 0;
   int h = 0;
-  int c = 0;
-  unsigned char* pixels = stbi_load_from_memory(bytes, size, &w, &h, &c, 4);
-  if (!pixels) {
-    stash.warnings.push_back(label + " can't be decoded (" + std::string(stbi_failure_reason()) +
-                             "); its texture is left out");
+  std::string why;
+  Bytes pixels = decode_rgba8(bytes, static_cast<std::size_t>(size), w, h, why);
+  if (pixels.empty()) {
+    stash.warnings.push_back(label + " can't be decoded (" + why + "); its texture is left out");
     return false;
   }
-  const std::size_t area = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-  stash.rgba[index].assign(pixels, pixels + area * 4);
-  stbi_image_free(pixels);
+  stash.rgba[index] = std::move(pixels);
   return true;
 }
 

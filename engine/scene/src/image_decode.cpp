@@ -1,10 +1,34 @@
 #include <scene/import.h>
 
 #include <algorithm>
+#include <limits>
 
 #include <stb_image.h>
 
+#include "import_formats.h"
+
 namespace posable::scene {
+
+detail::Bytes detail::decode_rgba8(const std::uint8_t* bytes, std::size_t size, int& width,
+                                   int& height, std::string& why) {
+  width = height = 0;
+  if (size > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+    why = "too large";
+    return {};
+  }
+  int channels = 0;
+  unsigned char* pixels =
+      stbi_load_from_memory(bytes, static_cast<int>(size), &width, &height, &channels, 4);
+  if (pixels == nullptr) {
+    why = stbi_failure_reason();
+    width = height = 0;
+    return {};
+  }
+  Bytes out(pixels,
+            pixels + static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+  stbi_image_free(pixels);
+  return out;
+}
 
 namespace {
 
@@ -38,19 +62,17 @@ std::vector<std::string> decode_base_color_images(Model& model) {
     if (!wanted[i]) continue;
     int w = 0;
     int h = 0;
-    int c = 0;
-    unsigned char* pixels = stbi_load_from_memory(
-        image.encoded.data(), static_cast<int>(image.encoded.size()), &w, &h, &c, 4);
-    if (pixels == nullptr || w != image.width || h != image.height) {
-      warnings.push_back("image " + std::to_string(i) + " ('" + image.name + "') can't be decoded" +
-                         (pixels == nullptr ? " (" + std::string(stbi_failure_reason()) + ")"
-                                            : std::string(" (its size changed)")) +
-                         "; it is drawn without its texture");
-      stbi_image_free(pixels);
+    std::string why;
+    detail::Bytes pixels =
+        detail::decode_rgba8(image.encoded.data(), image.encoded.size(), w, h, why);
+    if (pixels.empty() || w != image.width || h != image.height) {
+      warnings.push_back("image " + std::to_string(i) + " ('" + image.name +
+                         "') can't be decoded (" +
+                         (pixels.empty() ? why : std::string("its size changed")) +
+                         "); it is drawn without its texture");
       continue;
     }
-    image.rgba = std::vector<std::uint8_t>(pixels, pixels + static_cast<std::size_t>(w) * h * 4);
-    stbi_image_free(pixels);
+    image.rgba = std::move(pixels);
   }
   return warnings;
 }

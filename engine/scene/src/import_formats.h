@@ -23,4 +23,9 @@ void read_ply(const Bytes& bytes, const ImportLimits& limits, LoadResult& out);
 void read_off(std::string_view text, const ImportLimits& limits, LoadResult& out);
 void read_stl(const Bytes& bytes, const ImportLimits& limits, LoadResult& out);
 
+/// A PNG or JPEG decoded to RGBA8 (stb_image), with its size; empty where it does not decode,
+/// with stb's reason in `why`. The one place images are decoded (image_decode.cpp).
+Bytes decode_rgba8(const std::uint8_t* bytes, std::size_t size, int& width, int& height,
+                   std::string& why);
+
 }  // namespace posable::scene::detail
